@@ -1,0 +1,294 @@
+//! Flow down a heap: the free-surface flow whose velocity vanishes deep down
+//! (section "Heap flows").
+//!
+//! With τxz = tanθ τzz everywhere, eqs. (stress), (tzz), (txz) give τzz = F cosθ/K and
+//! μT V′² = s F/K, where
+//!
+//! $$ K(\theta) = 1 - \frac{\mu_N}{\mu_T}(\tan\theta - \mu), \qquad s(\theta) = \sin\theta - \mu\cos\theta. $$
+//!
+//! A stationary flow needs s > 0 and K > 0: θmin < θ < θmax with tanθmin = μ and
+//! tanθmax = μ + μT/μN. Both factors vanish at an edge of that range, so they are computed
+//! from the exact differences tanθ − μ and tanθmax − tanθ in double-double arithmetic:
+//! K = (μN/μT)(tanθmax − tanθ) and s = cosθ (tanθ − μ) keep full relative precision for θ
+//! within 1e-12 rad of either edge, where the naive forms have lost four to ten digits.
+
+use super::{check_depth, logistic};
+use crate::error::{check, Error, Range, Result};
+use crate::model::{Compaction, Params};
+use crate::special::double_double::{tan as tan_dd, DoubleDouble};
+use crate::special::polylog::log_power_integral;
+
+/// θmin = atan μ, the angle below which the heap does not flow.
+///
+/// ```
+/// use granshear::{Params, analytic::heap};
+/// let p = Params::default();
+/// assert!((heap::theta_min(&p)?.tan() - 0.36).abs() < 1e-15);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn theta_min(p: &Params) -> Result<f64> {
+    p.validate()?;
+    Ok(p.mu.atan())
+}
+
+/// θmax = atan(μ + μT/μN), the angle above which no stationary flow exists (K ≤ 0).
+///
+/// ```
+/// use granshear::{Params, analytic::heap};
+/// let p = Params::default();
+/// assert!((heap::theta_max(&p)?.tan() - (0.36 + 1.0 / 4.7)).abs() < 1e-15);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn theta_max(p: &Params) -> Result<f64> {
+    p.validate()?;
+    Ok(tan_theta_max(p).to_f64().atan())
+}
+
+/// tanθmax = μ + 1/(μN/μT) in double-double.
+fn tan_theta_max(p: &Params) -> DoubleDouble {
+    DoubleDouble::from(p.mu) + DoubleDouble::from(1.0) / DoubleDouble::from(p.dilatancy)
+}
+
+/// The velocity coefficient of eq. (vheap) for the paper's closure with F0 = μT0 = 1:
+///
+/// $$ c_V = \int_{\phi_m}^{\phi_M} \left(\frac{F}{\mu_T}\right)^{1/2} F' \frac{d\phi}{\phi}
+///      = \int_0^1 \frac{(-\ln t)^{1/2}}{\phi_M - \Delta t}\,dt
+///      = \frac{\Gamma(3/2)\,\mathrm{Li}_{3/2}(x)}{\Delta}, \qquad x = \frac{\Delta}{\phi_M}, $$
+///
+/// by t = u/Δ and the expansion of 1/(φM − Δt) in powers of t. It depends on φm, φM only.
+///
+/// ```
+/// use granshear::{Params, analytic::heap};
+/// let c = heap::velocity_coefficient(&Params::default())?;
+/// assert!(c > 1.45 && c < 1.55);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn velocity_coefficient(p: &Params) -> Result<f64> {
+    p.validate()?;
+    Ok(heap_integral(p, 0.5))
+}
+
+/// The flux coefficient of eq. (qheap) for the paper's closure with F0 = μT0 = 1:
+///
+/// $$ c_Q = \int_{\phi_m}^{\phi_M} \left(\frac{F^3}{\mu_T}\right)^{1/2} F' \frac{d\phi}{\phi}
+///      = \int_0^1 \frac{(-\ln t)^{3/2}}{\phi_M - \Delta t}\,dt
+///      = \frac{\Gamma(5/2)\,\mathrm{Li}_{5/2}(x)}{\Delta}. $$
+///
+/// The paper prints 1.4 for φm = 0.5, φM = 0.65; the integral is 2.14 (see the report).
+///
+/// ```
+/// use granshear::{Params, analytic::heap};
+/// let c = heap::flux_coefficient(&Params::default())?;
+/// assert!(c > 2.1 && c < 2.2);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn flux_coefficient(p: &Params) -> Result<f64> {
+    p.validate()?;
+    Ok(heap_integral(p, 1.5))
+}
+
+/// ∫₀¹ (−ln t)^a/(φM − Δt) dt = I_a(Δ/φM)/φM.
+fn heap_integral(p: &Params, a: f64) -> f64 {
+    log_power_integral(a, p.delta() / p.phi_max) / p.phi_max
+}
+
+/// A heap flowing at angle θ, with the angle factors computed once.
+///
+/// ```
+/// use granshear::{Params, analytic::heap::Heap};
+/// let heap = Heap::new(&Params::default(), 25f64.to_radians())?;
+/// assert!(heap.thickness() > 1.0 / 0.65);
+/// assert!(Heap::new(&Params::default(), 40f64.to_radians()).is_err());
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Heap {
+    params: Params,
+    theta: f64,
+    /// tanθ − μ, exact to full relative precision.
+    tan_excess: f64,
+    /// tanθmax − tanθ, exact to full relative precision.
+    tan_deficit: f64,
+}
+
+impl Heap {
+    /// The heap at angle θ (radians); θ must lie in (θmin, θmax).
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap, Error};
+    /// let err = Heap::new(&Params::default(), 0.3).unwrap_err();
+    /// assert!(matches!(err, Error::OutOfRange { name: "theta", .. }));
+    /// ```
+    pub fn new(params: &Params, theta: f64) -> Result<Self> {
+        params.validate()?;
+        let params = *params;
+        let range = Range::open(params.mu.atan(), tan_theta_max(&params).to_f64().atan()).as_angle();
+        let out = || Error::out_of_range("theta", theta, range, "(theta_min, theta_max)");
+        // tan is monotone on (0, π/2), so the exact signs of tanθ − μ and tanθmax − tanθ
+        // decide membership, even where atan has rounded the printed bounds.
+        check("theta", theta, Range::open(0.0, std::f64::consts::FRAC_PI_2).as_angle(), "")
+            .map_err(|_| out())?;
+        let tan_theta = tan_dd(theta);
+        let tan_excess = (tan_theta - DoubleDouble::from(params.mu)).to_f64();
+        let tan_deficit = (tan_theta_max(&params) - tan_theta).to_f64();
+        if !(tan_excess > 0.0 && tan_deficit > 0.0) {
+            return Err(out());
+        }
+        Ok(Heap { params, theta, tan_excess, tan_deficit })
+    }
+
+    /// The parameters.
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// assert_eq!(Heap::new(&Params::default(), 0.4)?.params().mu, 0.36);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The angle θ in radians.
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// assert_eq!(Heap::new(&Params::default(), 0.4)?.theta(), 0.4);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn theta(&self) -> f64 {
+        self.theta
+    }
+
+    /// The dilatancy factor K(θ) = 1 − (μN/μT)(tanθ − μ) = (μN/μT)(tanθmax − tanθ),
+    /// in (0, 1); it vanishes at θmax.
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// let p = Params::default();
+    /// let heap = Heap::new(&p, 0.4)?;
+    /// assert!((heap.dilatancy_factor() - (1.0 - 4.7 * (0.4f64.tan() - 0.36))).abs() < 1e-14);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn dilatancy_factor(&self) -> f64 {
+        self.params.dilatancy * self.tan_deficit
+    }
+
+    /// The driving factor s(θ) = sinθ − μ cosθ = cosθ (tanθ − μ); it vanishes at θmin.
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// let heap = Heap::new(&Params::default(), 0.4)?;
+    /// assert!((heap.driving_factor() - (0.4f64.sin() - 0.36 * 0.4f64.cos())).abs() < 1e-15);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn driving_factor(&self) -> f64 {
+        self.theta.cos() * self.tan_excess
+    }
+
+    /// The thickness of the flowing layer, in grain diameters (eq. ltetha):
+    ///
+    /// $$ L(\theta) = \frac{F_0}{\phi_M \left(1 - \frac{\mu_N}{\mu_T}(\tan\theta - \mu)\right)}, $$
+    ///
+    /// from F0/φM at θmin to infinity at θmax.
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// let l = Heap::new(&Params::default(), 25f64.to_radians())?.thickness();
+    /// assert!(l > 1.0 / 0.65);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn thickness(&self) -> f64 {
+        self.params.f0 / (self.params.phi_max * self.dilatancy_factor())
+    }
+
+    /// The compaction φ_heap(z) and its gap φM − φ at depth z ≥ 0 below the free surface
+    /// (eq. plog):
+    ///
+    /// $$ \phi_{heap}(z) = \frac{\phi_M}{1 + \left(\frac{\phi_M}{\phi_m} - 1\right) e^{-z/L(\theta)}}. $$
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// let heap = Heap::new(&Params::default(), 0.45)?;
+    /// assert_eq!(heap.compaction(0.0)?.phi, 0.5);
+    /// assert!(heap.compaction(1e3)?.gap < 1e-100);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn compaction(&self, z: f64) -> Result<Compaction> {
+        let z = check_depth(z)?;
+        Ok(logistic::profile(self.params.phi_max, self.surface(), z / self.thickness()))
+    }
+
+    /// The reduced compaction (φ_heap(z) − φm)/(φM − φm) of eq. (vsimpl), without the
+    /// cancellation of φ − φm near the surface.
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// let heap = Heap::new(&Params::default(), 0.45)?;
+    /// assert_eq!(heap.reduced_compaction(0.0)?, 0.0);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn reduced_compaction(&self, z: f64) -> Result<f64> {
+        let z = check_depth(z)?;
+        Ok(logistic::reduced(self.surface(), z / self.thickness()))
+    }
+
+    /// The paper's fit of the relative velocity (eq. vsimpl):
+    ///
+    /// $$ \frac{V_{heap}(z)}{V_{heap}(0)} \approx 1 - \left(\frac{\phi_{heap}(z) - \phi_m}{\phi_M - \phi_m}\right)^{3/2}. $$
+    ///
+    /// An approximation; its error against the exact profile is measured by the report.
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// let heap = Heap::new(&Params::default(), 0.45)?;
+    /// assert_eq!(heap.velocity_fit(0.0)?, 1.0);
+    /// assert!(heap.velocity_fit(100.0)? < 1e-6);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn velocity_fit(&self, z: f64) -> Result<f64> {
+        // 1 − (φ − φm)/Δ = u/Δ: the gap gives the complement without cancellation deep down.
+        let below_max = self.compaction(z)?.gap / self.params.delta();
+        Ok(logistic::one_minus_three_halves_power(self.reduced_compaction(z)?, below_max))
+    }
+
+    /// The free-surface velocity in units of √(gD) (eq. vheap) for the paper's closure:
+    ///
+    /// $$ V_{heap}(0) = \frac{s^{1/2}}{K^{3/2}} \frac{F_0^{3/2}}{\mu_{T0}^{1/2}} c_V, $$
+    ///
+    /// with c_V the [`velocity_coefficient`].
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// let v = Heap::new(&Params::default(), 0.45)?.surface_velocity();
+    /// assert!(v > 0.0);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn surface_velocity(&self) -> f64 {
+        let p = &self.params;
+        let k = self.dilatancy_factor();
+        (self.driving_factor() / p.mu_t0).sqrt() * (p.f0 / k).powf(1.5) * heap_integral(p, 0.5)
+    }
+
+    /// The grain volume flux in units of D√(gD) (eq. qheap) for the paper's closure:
+    ///
+    /// $$ Q_{heap} = \frac{s^{1/2}}{K^{5/2}} \frac{F_0^{5/2}}{\mu_{T0}^{1/2}} c_Q, $$
+    ///
+    /// with c_Q the [`flux_coefficient`].
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::heap::Heap};
+    /// let p = Params::default();
+    /// let (low, high) = (Heap::new(&p, 0.40)?.flux(), Heap::new(&p, 0.45)?.flux());
+    /// assert!(high > low);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn flux(&self) -> f64 {
+        let p = &self.params;
+        let k = self.dilatancy_factor();
+        (self.driving_factor() / p.mu_t0).sqrt() * (p.f0 / k).powf(2.5) * heap_integral(p, 1.5)
+    }
+
+    fn surface(&self) -> Compaction {
+        Compaction { phi: self.params.phi_m, gap: self.params.delta() }
+    }
+}
