@@ -1,0 +1,191 @@
+//! `granshear`: the command line over the library. Angles are taken and printed in degrees.
+//!
+//! Every library error becomes one line on stderr and exit code 2, with nothing on stdout.
+
+use clap::{Args, Parser, Subcommand};
+use granshear::eval::{evaluate, Inputs, Quantity};
+use granshear::{Error, Params};
+use serde_json::json;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "granshear",
+    version,
+    about = "Dense granular shear flows: the Josserand–Lagrée–Lhuillier model"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Evaluate one quantity (`granshear quantities` lists them).
+    Eval(Box<EvalArgs>),
+    /// List every quantity with the inputs it needs.
+    Quantities {
+        /// Print the README's Markdown table instead.
+        #[arg(long)]
+        markdown: bool,
+    },
+}
+
+/// The model parameters, defaults from MODEL.md (3D set).
+#[derive(Args)]
+struct ParamArgs {
+    /// φm, loosest compaction with a contact network.
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    phi_m: f64,
+    /// φM, random close packing.
+    #[arg(long, default_value_t = 0.65, allow_negative_numbers = true)]
+    phi_max: f64,
+    /// F0, scale of the contact stress.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    f0: f64,
+    /// μT0, scale of the Bagnold shear coefficient.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    mu_t0: f64,
+    /// μ, Coulomb friction.
+    #[arg(long, default_value_t = 0.36, allow_negative_numbers = true)]
+    mu: f64,
+    /// μN/μT, dilatancy ratio.
+    #[arg(long, default_value_t = 4.7, allow_negative_numbers = true)]
+    dilatancy: f64,
+}
+
+impl ParamArgs {
+    fn params(&self) -> Result<Params, Error> {
+        Params::new(self.phi_m, self.phi_max, self.f0, self.mu_t0, self.mu, self.dilatancy)
+    }
+}
+
+/// The flow inputs; each quantity reads those it needs.
+#[derive(Args)]
+struct InputArgs {
+    /// θ, inclination in degrees.
+    #[arg(long, allow_negative_numbers = true)]
+    theta: Option<f64>,
+    /// z, coordinate across the flow (grain diameters).
+    #[arg(long, allow_negative_numbers = true)]
+    z: Option<f64>,
+    /// h, layer thickness or gap (grain diameters).
+    #[arg(long, allow_negative_numbers = true)]
+    h: Option<f64>,
+    /// Vs, slip velocity on the plate (√(gD)).
+    #[arg(long, allow_negative_numbers = true)]
+    vs: Option<f64>,
+    /// φ0, compaction at rest.
+    #[arg(long, allow_negative_numbers = true)]
+    phi0: Option<f64>,
+    /// S, shear stress (ρgD).
+    #[arg(long, allow_negative_numbers = true)]
+    s: Option<f64>,
+    /// P, pressure load (ρgD).
+    #[arg(long, allow_negative_numbers = true)]
+    p: Option<f64>,
+    /// φw, wall compaction.
+    #[arg(long, allow_negative_numbers = true)]
+    phi_w: Option<f64>,
+    /// Q, imposed flux (D√(gD)).
+    #[arg(long, allow_negative_numbers = true)]
+    q: Option<f64>,
+    /// φ(0), top compaction of a moving profile.
+    #[arg(long, allow_negative_numbers = true)]
+    phi_top: Option<f64>,
+}
+
+impl InputArgs {
+    /// The library's inputs: θ converted to radians.
+    fn inputs(&self) -> Inputs {
+        Inputs {
+            theta: self.theta.map(f64::to_radians),
+            z: self.z,
+            h: self.h,
+            vs: self.vs,
+            phi0: self.phi0,
+            s: self.s,
+            p: self.p,
+            phi_w: self.phi_w,
+            q: self.q,
+            phi_top: self.phi_top,
+        }
+    }
+}
+
+#[derive(Args)]
+struct EvalArgs {
+    /// The quantity's name, e.g. heap-thickness.
+    quantity: String,
+    #[command(flatten)]
+    params: ParamArgs,
+    #[command(flatten)]
+    inputs: InputArgs,
+    /// Print one JSON object instead of the bare value.
+    #[arg(long)]
+    json: bool,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Eval(args) => run_eval(&args),
+        Command::Quantities { markdown } => Ok(list_quantities(markdown)),
+    };
+    match result {
+        Ok(text) => {
+            println!("{text}");
+            ExitCode::SUCCESS
+        }
+        Err(error) => {
+            eprintln!("granshear: {error}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run_eval(args: &EvalArgs) -> Result<String, Error> {
+    let quantity = Quantity::from_name(&args.quantity)?;
+    let params = args.params.params()?;
+    let evaluation = evaluate(quantity, &params, &args.inputs.inputs())?;
+    let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };
+    let value = evaluation.value.map(to_cli_units);
+    if !args.json {
+        for warning in &evaluation.warnings {
+            eprintln!("granshear: warning: {warning}");
+        }
+        return Ok(value.map_or_else(|| "none".to_string(), |v| v.to_string()));
+    }
+    // The inputs echo what was given, in CLI units (θ in degrees).
+    let mut inputs =
+        serde_json::to_value(granshear::eval::Inputs { theta: args.inputs.theta, ..args.inputs.inputs() })
+            .map_err(|e| Error::NoSolution(e.to_string()))?;
+    if let Some(map) = inputs.as_object_mut() {
+        map.retain(|name, _| quantity.inputs().iter().any(|i| i.name() == name));
+    }
+    let object = json!({
+        "quantity": quantity.name(),
+        "value": value,
+        "unit": if quantity.is_angle() { "degree" } else { "dimensionless" },
+        "inputs": inputs,
+        "params": params,
+        "method": evaluation.method,
+        "error_estimate": evaluation.error_estimate.map(to_cli_units),
+        "warnings": evaluation.warnings,
+    });
+    Ok(object.to_string())
+}
+
+fn list_quantities(markdown: bool) -> String {
+    let rows = Quantity::ALL.iter().map(|q| {
+        let inputs =
+            q.inputs().iter().map(|i| format!("--{}", i.name().replace('_', "-"))).collect::<Vec<_>>();
+        if markdown {
+            format!("| `{}` | {} | {} |", q.name(), inputs.join(" "), q.summary())
+        } else {
+            format!("{:<28} {:<24} {}", q.name(), inputs.join(" "), q.summary())
+        }
+    });
+    let header = if markdown { "| quantity | inputs | what it is |\n|---|---|---|\n" } else { "" };
+    format!("{header}{}", rows.collect::<Vec<_>>().join("\n"))
+}
