@@ -1,0 +1,52 @@
+//! The CLI: JSON shape, exit codes, and nothing on stdout on error.
+
+use std::process::{Command, Output};
+
+fn granshear(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_granshear")).args(args).output().expect("the binary runs")
+}
+
+#[test]
+fn eval_json_has_the_documented_fields() {
+    let out = granshear(&["eval", "heap-thickness", "--theta", "25", "--json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["quantity", "value", "inputs", "method", "error_estimate"] {
+        assert!(v.get(key).is_some(), "missing {key}: {v}");
+    }
+    assert_eq!(v["quantity"], "heap-thickness");
+    assert_eq!(v["inputs"]["theta"], 25.0);
+    assert!(v["value"].as_f64().unwrap() > 1.0 / 0.65);
+}
+
+#[test]
+fn eval_plain_prints_the_value_alone() {
+    let out = granshear(&["eval", "theta-min"]);
+    assert!(out.status.success());
+    let value: f64 = String::from_utf8(out.stdout).unwrap().trim().parse().unwrap();
+    assert!((value - 0.36f64.atan().to_degrees()).abs() < 1e-12);
+}
+
+#[test]
+fn invalid_angle_exits_2_naming_theta_and_the_range() {
+    let out = granshear(&["eval", "heap-thickness", "--theta", "40"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("theta") && err.contains("19.798876°") && err.contains("29.802613°"), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+}
+
+#[test]
+fn bad_usage_exits_2() {
+    for args in [
+        &["eval", "no-such-quantity"][..],
+        &["eval", "heap-phi", "--theta", "25"],
+        &["eval", "heap-phi", "--theta", "abc", "--z", "1"],
+        &["eval", "theta-min", "--phi-m", "0.7"],
+    ] {
+        let out = granshear(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+    }
+}

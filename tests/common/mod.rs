@@ -1,0 +1,80 @@
+//! Reading the reference data that `tools/reference/*.py` writes into `tests/data/`.
+#![allow(dead_code)] // each test crate uses part of this module
+
+use granshear::eval::Inputs;
+use granshear::Params;
+use serde::Deserialize;
+use std::path::PathBuf;
+
+/// One reference case: a parameter set, inputs (radians for angles), and the value.
+#[derive(Debug, Deserialize)]
+pub struct Case {
+    pub set: String,
+    pub params: Params,
+    pub inputs: CaseInputs,
+    pub value: f64,
+    #[serde(default)]
+    pub note: String,
+    /// Relative condition number Σ|x ∂ln f/∂x| over the inputs, where the generator gives it:
+    /// the error that rounding the inputs alone would cause is about `condition`·ε.
+    #[serde(default, alias = "cond")]
+    pub condition: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseInputs {
+    pub theta: Option<f64>,
+    pub z: Option<f64>,
+    pub h: Option<f64>,
+    pub vs: Option<f64>,
+    pub phi0: Option<f64>,
+    pub s: Option<f64>,
+    pub p: Option<f64>,
+    pub phi_w: Option<f64>,
+    pub q: Option<f64>,
+    pub phi_top: Option<f64>,
+}
+
+impl CaseInputs {
+    pub fn to_inputs(&self) -> Inputs {
+        Inputs {
+            theta: self.theta,
+            z: self.z,
+            h: self.h,
+            vs: self.vs,
+            phi0: self.phi0,
+            s: self.s,
+            p: self.p,
+            phi_w: self.phi_w,
+            q: self.q,
+            phi_top: self.phi_top,
+        }
+    }
+}
+
+#[derive(Debug, Deserialize)]
+pub struct ReferenceFile {
+    pub quantity: String,
+    pub cases: Vec<Case>,
+}
+
+pub fn data_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests").join("data")
+}
+
+/// The reference file of one quantity, `tests/data/<quantity>.json`.
+pub fn load(quantity: &str) -> ReferenceFile {
+    let path = data_dir().join(format!("{quantity}.json"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Relative error, with an absolute floor for values that are exactly zero.
+pub fn relative_error(got: f64, want: f64) -> f64 {
+    if want == 0.0 {
+        got.abs()
+    } else {
+        ((got - want) / want).abs()
+    }
+}

@@ -1,0 +1,109 @@
+//! Every closed form against the independent mpmath reference (`tools/reference/closed_forms.py`).
+//!
+//! Each case must agree to 1e-13 relative. Where rounding the inputs to doubles already
+//! moves the exact value by more than that (the generator writes the condition number κ,
+//! e.g. a wall compaction 1e-9 from φ*), the bound is 8κε, what any algorithm that is
+//! exact for its rounded intermediates can reach; such cases are few and named in the output.
+
+mod common;
+
+use common::{load, relative_error};
+use granshear::eval::{evaluate, Quantity};
+
+const TOLERANCE: f64 = 1e-13;
+
+/// The starred quantities of the foundation issue and the library closed forms beside them.
+const CLOSED_FORMS: &[&str] = &[
+    "theta-min",
+    "theta-max",
+    "heap-thickness",
+    "heap-phi",
+    "heap-velocity-fit",
+    "heap-velocity-coefficient",
+    "heap-flux-coefficient",
+    "heap-surface-velocity",
+    "heap-flux",
+    "plate-flux-small-h",
+    "plane-pressure",
+    "plane-shear-rate",
+    "plane-friction",
+    "gravity-static-length",
+    "gravity-moving-length",
+    "gravity-phi-star",
+    "gravity-static-phi",
+    "gravity-moving-phi",
+    "gravity-phi-top-uniform",
+    "chute-phi-star",
+    "chute-plug-half-width",
+    "chute-layer-length",
+    "chute-layer-width",
+    "chute-phi",
+    "chute-velocity-fit",
+];
+
+/// The plane shear rate at an excess stress S − μP0 = 8εS, the most a double evaluation
+/// of the threshold can misjudge: (u0/Δ)(8εS/(μT0(1 + μ μN/μT)))^{1/2}.
+fn branch_ambiguity(p: &granshear::Params, inputs: &common::CaseInputs) -> f64 {
+    let (phi0, s) = (inputs.phi0.unwrap(), inputs.s.unwrap());
+    (p.phi_max - phi0) / p.delta() * (8.0 * f64::EPSILON * s / (p.mu_t0 * (1.0 + p.mu * p.dilatancy))).sqrt()
+}
+
+#[test]
+fn every_closed_form_matches_the_mpmath_reference() {
+    let mut failures = Vec::new();
+    println!("{:<28} {:>6} {:>11}  worst case", "quantity", "cases", "max rel err");
+    for name in CLOSED_FORMS {
+        let reference = load(name);
+        assert_eq!(&reference.quantity, name);
+        assert!(!reference.cases.is_empty(), "{name}: no cases");
+        let quantity = Quantity::from_name(name).unwrap();
+        let mut worst = (0.0f64, String::new());
+        let mut conditioned = (0usize, 0.0f64); // cases beyond 1e-13 that conditioning allows
+        for case in &reference.cases {
+            let label = format!("set {} inputs {:?} {}", case.set, case.inputs, case.note);
+            let got = match evaluate(quantity, &case.params, &case.inputs.to_inputs()) {
+                Ok(e) => e.value.expect("closed forms always have a value"),
+                Err(e) => {
+                    failures.push(format!("{name}: {label}: error {e}"));
+                    continue;
+                }
+            };
+            let err = relative_error(got, case.value);
+            let bound = TOLERANCE.max(8.0 * case.condition.unwrap_or(0.0) * f64::EPSILON);
+            if *name == "plane-shear-rate" && case.note.contains("either branch") {
+                // S within rounding of μP0: an input one ulp away flips static/moving, so
+                // the answer may be either 0 or the rate at an excess stress of a few ulps.
+                let ambiguous = branch_ambiguity(&case.params, &case.inputs);
+                let within = (got - case.value).abs() <= ambiguous; // false for NaN
+                if !within {
+                    failures
+                        .push(format!("{name}: {label}: got {got:e}, want {:e} ± {ambiguous:e}", case.value));
+                }
+                continue;
+            }
+            if err > TOLERANCE && err <= bound {
+                conditioned = (conditioned.0 + 1, conditioned.1.max(case.condition.unwrap_or(0.0)));
+            }
+            let within = err <= bound; // false for NaN
+            if !within {
+                failures.push(format!(
+                    "{name}: {label}: got {got:e}, want {:e}, rel err {err:.2e} > {bound:.1e}",
+                    case.value
+                ));
+            }
+            if err > worst.0 {
+                worst = (err, label);
+            }
+        }
+        let label = if conditioned.0 > 0 {
+            format!(
+                "{} cases past 1e-13 within 8κε (κ ≤ {:.1e}); worst: {}",
+                conditioned.0, conditioned.1, worst.1
+            )
+        } else {
+            worst.1
+        };
+        println!("{name:<28} {:>6} {:>11.2e}  {label}", reference.cases.len(), worst.0);
+    }
+    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+}
