@@ -1,0 +1,177 @@
+//! The vertical chute for any closure (section "Vertical chute flows").
+//!
+//! τzz = P and τxz = ∫₀ᶻ φ dξ. The plug, where τxz ≤ μ(φ*)P, has F(φ*) = P and ends at
+//! z* = μ(φ*) P/φ*. In the shear layer eqs. (tzzbis) and (txz) give μN V′² = P − F(φ) and
+//! τxz = J(φ) = μ(φ)P + (P − F(φ))/(μN/μT)(φ); dτxz/dz = φ then gives eq. (denschute),
+//! dz = −J′(φ) dφ/φ, and eq. (velochute) integrates to
+//!
+//! $$ z_w - z^* = \int_{\phi_w}^{\phi^*} \frac{-J'}{\phi} d\phi, \qquad
+//!    V_{plug} - V_w = \int_{\phi_w}^{\phi^*} \left(\frac{P - F}{\mu_N}\right)^{1/2} \frac{-J'}{\phi} d\phi, $$
+//!
+//! with −J′ = F′/(μN/μT) + (P − F)(μN/μT)′/(μN/μT)² − μ′P.
+
+use super::ode::{Dop853, State};
+use super::profile::Profile;
+use super::quad::{Integral, TanhSinh};
+use super::roots::{expand_bracket, Brent};
+use crate::error::{check, Error, Range, Result};
+use crate::model::{Closure, Compaction};
+
+/// A vertical chute under pressure P for a closure, with its plug solved.
+///
+/// ```
+/// use granshear::{Params, model::PaperClosure, numeric::chute::ChuteSolver};
+/// let closure = PaperClosure::new(Params::default())?;
+/// let chute = ChuteSolver::new(&closure, 3.0)?;
+/// let jump = chute.velocity_jump(0.55)?;
+/// assert!(jump.converged && jump.value > 0.0);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct ChuteSolver<'c, C: Closure> {
+    closure: &'c C,
+    pressure: f64,
+    plug: Compaction,
+    /// The quadrature rule of the layer integrals.
+    pub quadrature: TanhSinh,
+    /// The integrator of eq. (denschute) across the layer.
+    pub ode: Dop853,
+}
+
+impl<'c, C: Closure> ChuteSolver<'c, C> {
+    /// Solves F(φ*) = P for the plug (Brent on ln u, so that u* keeps its digits however
+    /// close φ* is to φM). P > 0.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::chute::ChuteSolver};
+    /// let p = Params::default();
+    /// let closure = PaperClosure::new(p)?;
+    /// let chute = ChuteSolver::new(&closure, 30.0)?;
+    /// let exact = p.gap_at_contact_stress(30.0);
+    /// assert!(((chute.plug().gap - exact) / exact).abs() < 1e-14);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn new(closure: &'c C, pressure: f64) -> Result<Self> {
+        check("p", pressure, Range::positive_from(0.0), "")?;
+        let delta = closure.phi_max() - closure.phi_m();
+        let excess = |log_gap: f64| closure.contact_stress(closure.at_gap(log_gap.exp())) - pressure;
+        // F(φm) = 0 < P; F grows without bound as u → 0: step ln u down until F > P.
+        let (a, b) = expand_bracket(excess, delta.ln(), -1.0, 2.0, 64)?;
+        let root = Brent::default().find(excess, a, b)?;
+        let plug = closure.at_gap(root.value.exp());
+        let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
+        let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
+        Ok(ChuteSolver { closure, pressure, plug, quadrature, ode })
+    }
+
+    /// The plug compaction φ*.
+    pub fn plug(&self) -> Compaction {
+        self.plug
+    }
+
+    /// z* = μ(φ*) P/φ*.
+    pub fn plug_half_width(&self) -> f64 {
+        self.closure.friction(self.plug) * self.pressure / self.plug.phi
+    }
+
+    /// −J′(φ), the depth per unit compaction times φ.
+    fn layer_slope(&self, c: Compaction) -> f64 {
+        let cl = self.closure;
+        let ratio = cl.dilatancy(c);
+        let relief = self.pressure - cl.contact_stress(c);
+        cl.contact_stress_slope(c) / ratio + relief * cl.dilatancy_slope(c) / (ratio * ratio)
+            - cl.friction_slope(c) * self.pressure
+    }
+
+    /// |V′| = ((P − F)/μN)^{1/2} (eq. velochute); F ≤ P up to rounding at the plug edge.
+    fn shear_rate(&self, c: Compaction) -> f64 {
+        let cl = self.closure;
+        ((self.pressure - cl.contact_stress(c)) / cl.normal_coefficient(c)).max(0.0).sqrt()
+    }
+
+    fn check_wall(&self, phi_w: f64) -> Result<Compaction> {
+        let wall = Compaction::from_phi(self.closure.phi_max(), phi_w);
+        if !(phi_w > self.closure.phi_m() && wall.gap > self.plug.gap) {
+            let range = Range::open(self.closure.phi_m(), self.plug.phi);
+            return Err(Error::out_of_range("phi_w", phi_w, range, "(phi_m, phi_star)"));
+        }
+        Ok(wall)
+    }
+
+    fn integrate_gap(&self, f: impl Fn(Compaction) -> f64, u_low: f64, u_high: f64) -> Integral {
+        let phi_max = self.closure.phi_max();
+        self.quadrature.integrate(|u, _, _| f(Compaction::from_gap(phi_max, u)), u_low, u_high)
+    }
+
+    /// zw − z* = ∫_{φw}^{φ*} −J′ dφ/φ, the shear-layer width. φm < φw < φ*.
+    pub fn layer_width(&self, phi_w: f64) -> Result<Integral> {
+        let wall = self.check_wall(phi_w)?;
+        Ok(self.integrate_gap(|c| self.layer_slope(c) / c.phi, self.plug.gap, wall.gap))
+    }
+
+    /// Vplug − Vw = ∫_{φw}^{φ*} ((P − F)/μN)^{1/2} (−J′) dφ/φ. φm < φw < φ*.
+    pub fn velocity_jump(&self, phi_w: f64) -> Result<Integral> {
+        let wall = self.check_wall(phi_w)?;
+        Ok(self.integrate_gap(|c| self.shear_rate(c) * self.layer_slope(c) / c.phi, self.plug.gap, wall.gap))
+    }
+
+    /// The profile from the mid-plane to the wall at `points` (≥ 2) equally spaced z, with
+    /// the relative velocity (V − Vw)/(Vplug − Vw) in `velocity`: φ by DOP853 on
+    /// d ln u/dz = φ/(u (−J′)) from z*, V by quadrature summed from the wall inwards.
+    pub fn profile(&self, phi_w: f64, points: usize) -> Result<Profile> {
+        let wall = self.check_wall(phi_w)?;
+        check("points", points as f64, Range::at_least(2.0), "")?;
+        let z_star = self.plug_half_width();
+        let width = self.layer_width(phi_w)?;
+        let z_wall = z_star + width.value;
+        let z: Vec<f64> = (0..points).map(|i| z_wall * i as f64 / (points - 1) as f64).collect();
+        let in_layer: Vec<f64> = z.iter().copied().filter(|&x| x > z_star).collect();
+        let phi_max = self.closure.phi_max();
+        let rate = |_z: f64, y: &State<1>| {
+            let c = Compaction::from_gap(phi_max, y[0].exp());
+            State::<1>::new(c.phi / (c.gap * self.layer_slope(c)))
+        };
+        let solution = self.ode.solve(rate, z_star, State::<1>::new(self.plug.gap.ln()), &in_layer)?;
+        let mut compactions = vec![self.plug; points - in_layer.len()];
+        // At zw the ODE's gap may pass u_w by its own error; the velocity pieces stop at the wall.
+        compactions
+            .extend(solution.y.iter().map(|y| Compaction::from_gap(phi_max, y[0].exp().min(wall.gap))));
+        let jump = self.velocity_jump(phi_w)?;
+        let mut evaluations = width.evaluations + jump.evaluations + solution.evaluations;
+        let mut error = jump.error_estimate;
+        let mut velocity = vec![0.0; points];
+        let mut outer = (wall.gap, 0.0); // (gap, V − Vw) of the point nearer the wall
+        for i in (0..points).rev() {
+            let gap = compactions[i].gap;
+            let piece =
+                self.integrate_gap(|c| self.shear_rate(c) * self.layer_slope(c) / c.phi, gap, outer.0);
+            evaluations += piece.evaluations;
+            error += piece.error_estimate;
+            outer = (gap, outer.1 + piece.value);
+            velocity[i] = outer.1 / jump.value;
+        }
+        let cl = self.closure;
+        let tau_xz = z
+            .iter()
+            .zip(&compactions)
+            .map(|(&x, &c)| {
+                if x <= z_star {
+                    self.plug.phi * x
+                } else {
+                    cl.friction(c) * self.pressure + (self.pressure - cl.contact_stress(c)) / cl.dilatancy(c)
+                }
+            })
+            .collect();
+        Ok(Profile {
+            phi: compactions.iter().map(|c| c.phi).collect(),
+            gap: compactions.iter().map(|c| c.gap).collect(),
+            z,
+            velocity,
+            tau_xz,
+            tau_zz: vec![self.pressure; points],
+            velocity_error: error / jump.value,
+            evaluations,
+            warnings: Vec::new(),
+        })
+    }
+}

@@ -1,0 +1,276 @@
+//! Free-surface flows (heap, rough plate) for any closure, by quadrature in the gap
+//! u = φM − φ and ODE integration in depth.
+//!
+//! With τxz = tanθ τzz, eqs. (stress), (tzz), (txz) give, for any closure,
+//!
+//! $$ \tau_{zz} = \cos\theta\,G(\phi), \quad G = \frac{F}{K}, \quad
+//!    K(\phi) = 1 - \frac{\mu_N}{\mu_T}(\phi)\big(\tan\theta - \mu(\phi)\big), $$
+//! $$ \frac{d\phi}{dz} = \frac{\phi}{G'(\phi)} \;\text{(eq. dens)}, \qquad
+//!    \left|\frac{dV}{dz}\right| = \left(\frac{s(\phi) F}{\mu_T K}\right)^{1/2}, \quad
+//!    s = \sin\theta - \mu(\phi)\cos\theta \;\text{(eq. velo)}. $$
+//!
+//! Changing variable from z to φ (dz = G′ dφ/φ) turns every heap quantity into an
+//! integral over the dense range: V(z) = ∫_{φ(z)}^{φM} |V′| G′ dφ/φ (eq. vprof without
+//! the normalisation), V(0) (eq. vheap), and, integrating Q = ∫φV dz by parts with
+//! ∫₀ᶻφ = G, Q = ∫ G |V′| G′ dφ/φ (eq. qheap). For the paper's closure these reduce to the
+//! closed forms of [`crate::analytic::heap`]; here they hold for any μ(φ), μN/μT(φ).
+//! The integrands have a logarithmic singularity at φM and a square-root zero at φm,
+//! which [`TanhSinh`] integrates to full precision from the exact gap.
+
+use super::ode::{Dop853, State};
+use super::profile::Profile;
+use super::quad::{Integral, TanhSinh};
+use super::roots::Brent;
+use crate::error::{check, Error, Range, Result};
+use crate::model::{Closure, Compaction};
+use crate::special::double_double::{tan as tan_dd, DoubleDouble};
+
+/// A free-surface flow at angle θ for a closure.
+///
+/// ```
+/// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+/// let closure = PaperClosure::new(Params::default())?;
+/// let flow = FreeSurface::new(&closure, 0.45)?;
+/// let v0 = flow.surface_velocity();
+/// assert!(v0.converged && v0.value > 0.0);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct FreeSurface<'c, C: Closure> {
+    closure: &'c C,
+    theta: f64,
+    tan_theta: DoubleDouble,
+    /// The quadrature rule for every integral over the dense range.
+    pub quadrature: TanhSinh,
+    /// The integrator of eq. (dens) in depth.
+    pub ode: Dop853,
+}
+
+impl<'c, C: Closure> FreeSurface<'c, C> {
+    /// The flow at θ (radians), which must lie where every compaction flows:
+    /// sup μ < tanθ < inf(μ + μT/μN) ([`Closure::free_surface_tan_range`]).
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// assert!(FreeSurface::new(&closure, 0.6).is_err());
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn new(closure: &'c C, theta: f64) -> Result<Self> {
+        let (tan_low, tan_high) = closure.free_surface_tan_range();
+        let range = Range::open(tan_low.atan(), tan_high.atan()).as_angle();
+        let out = || Error::out_of_range("theta", theta, range, "(theta_min, theta_max)");
+        check("theta", theta, Range::open(0.0, std::f64::consts::FRAC_PI_2), "").map_err(|_| out())?;
+        let tan_theta = tan_dd(theta);
+        let above = (tan_theta - DoubleDouble::from(tan_low)).to_f64();
+        let below = (DoubleDouble::from(tan_high) - tan_theta).to_f64();
+        if !(above > 0.0 && below > 0.0) {
+            return Err(out());
+        }
+        let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
+        // ln u is integrated over many thicknesses; its absolute error is u's relative one.
+        let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
+        Ok(FreeSurface { closure, theta, tan_theta, quadrature, ode })
+    }
+
+    /// The closure.
+    pub fn closure(&self) -> &C {
+        self.closure
+    }
+
+    /// tanθ − μ(φ), exact to full relative precision for constant μ.
+    fn tan_excess(&self, c: Compaction) -> f64 {
+        (self.tan_theta - DoubleDouble::from(self.closure.friction(c))).to_f64()
+    }
+
+    /// K(φ) = 1 − (μN/μT)(tanθ − μ).
+    pub fn dilatancy_factor(&self, c: Compaction) -> f64 {
+        1.0 - self.closure.dilatancy(c) * self.tan_excess(c)
+    }
+
+    /// s(φ) = sinθ − μ cosθ = cosθ (tanθ − μ).
+    pub fn driving_factor(&self, c: Compaction) -> f64 {
+        self.theta.cos() * self.tan_excess(c)
+    }
+
+    /// G = F/K = τzz/cosθ, the weight of grains above the depth where φ is reached.
+    pub fn weight_above(&self, c: Compaction) -> f64 {
+        self.closure.contact_stress(c) / self.dilatancy_factor(c)
+    }
+
+    /// G′(φ) = F′/K − F K′/K², with K′ = −(μN/μT)′(tanθ − μ) + (μN/μT) μ′.
+    pub fn weight_slope(&self, c: Compaction) -> f64 {
+        let k = self.dilatancy_factor(c);
+        let cl = self.closure;
+        let k_slope = -cl.dilatancy_slope(c) * self.tan_excess(c) + cl.dilatancy(c) * cl.friction_slope(c);
+        cl.contact_stress_slope(c) / k - cl.contact_stress(c) * k_slope / (k * k)
+    }
+
+    /// |dV/dz| = (s F/(μT K))^{1/2} (eq. velo).
+    pub fn shear_rate(&self, c: Compaction) -> f64 {
+        let cl = self.closure;
+        // At φm, F = 0 up to rounding, which may leave it a few ulps negative.
+        (self.driving_factor(c) * cl.contact_stress(c) / (cl.shear_coefficient(c) * self.dilatancy_factor(c)))
+            .max(0.0)
+            .sqrt()
+    }
+
+    /// |V′| dz/dφ = |V′| G′/φ, the velocity gained per unit compaction.
+    fn velocity_density(&self, c: Compaction) -> f64 {
+        self.shear_rate(c) * self.weight_slope(c) / c.phi
+    }
+
+    /// ∫ f(φ) dφ over the gaps [u_low, u_high], each node's compaction built from its gap.
+    fn integrate_gap(&self, f: impl Fn(Compaction) -> f64, u_low: f64, u_high: f64) -> Integral {
+        let phi_max = self.closure.phi_max();
+        self.quadrature.integrate(|u, _, _| f(Compaction::from_gap(phi_max, u)), u_low, u_high)
+    }
+
+    fn delta(&self) -> f64 {
+        self.closure.phi_max() - self.closure.phi_m()
+    }
+
+    /// V_heap(0) = ∫_{φm}^{φM} |V′| G′ dφ/φ (eq. vheap for any closure).
+    pub fn surface_velocity(&self) -> Integral {
+        self.integrate_gap(|c| self.velocity_density(c), 0.0, self.delta())
+    }
+
+    /// Q_heap = ∫_{φm}^{φM} G |V′| G′ dφ/φ (eq. qheap for any closure).
+    pub fn flux(&self) -> Integral {
+        self.integrate_gap(|c| self.weight_above(c) * self.velocity_density(c), 0.0, self.delta())
+    }
+
+    /// V_heap where the gap is u: ∫₀ᵘ |V′| G′ du/φ, the velocity left to lose below.
+    pub fn velocity_at_gap(&self, gap: f64) -> Integral {
+        self.integrate_gap(|c| self.velocity_density(c), 0.0, gap)
+    }
+
+    /// The compaction at each depth of `depths` (sorted, ≥ 0), by DOP853 on eq. (dens)
+    /// written for ln u, d ln u/dz = −φ/(u G′), which stays smooth as u → 0.
+    pub fn compactions(&self, depths: &[f64]) -> Result<(Vec<Compaction>, u32)> {
+        for &z in depths {
+            check("z", z, Range::closed_open(0.0, f64::INFINITY), "")?;
+        }
+        if depths.windows(2).any(|w| w[1] < w[0]) {
+            return Err(Error::NoSolution("depths must be sorted increasingly".to_string()));
+        }
+        let phi_max = self.closure.phi_max();
+        let rate = |_z: f64, y: &State<1>| {
+            let c = Compaction::from_gap(phi_max, y[0].exp());
+            State::<1>::new(-c.phi / (c.gap * self.weight_slope(c)))
+        };
+        let solution = self.ode.solve(rate, 0.0, State::<1>::new(self.delta().ln()), depths)?;
+        let compactions = solution.y.iter().map(|y| Compaction::from_gap(phi_max, y[0].exp())).collect();
+        Ok((compactions, solution.evaluations))
+    }
+
+    /// The heap profile at the given depths: φ by ODE, V by cumulative quadrature from the
+    /// deepest point up (each V is a sum of positive pieces, so it keeps its relative
+    /// precision in the exponential tail), τzz = cosθ G, τxz = tanθ τzz.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// let flow = FreeSurface::new(&closure, 0.45)?;
+    /// let profile = flow.profile(&[0.0, 1.0, 10.0])?;
+    /// assert!(profile.velocity[0] > profile.velocity[1] && profile.velocity[1] > profile.velocity[2]);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn profile(&self, depths: &[f64]) -> Result<Profile> {
+        let (compactions, mut evaluations) = self.compactions(depths)?;
+        let mut velocity = vec![0.0; depths.len()];
+        let mut error = 0.0;
+        let mut below = (0.0, 0.0); // (gap, velocity) of the point below
+        for i in (0..depths.len()).rev() {
+            let gap = compactions[i].gap;
+            let piece = self.integrate_gap(|c| self.velocity_density(c), below.0, gap);
+            evaluations += piece.evaluations;
+            error += piece.error_estimate;
+            below = (gap, below.1 + piece.value);
+            velocity[i] = below.1;
+        }
+        let cos = self.theta.cos();
+        let tau_zz: Vec<f64> = compactions.iter().map(|&c| cos * self.weight_above(c)).collect();
+        Ok(Profile {
+            z: depths.to_vec(),
+            phi: compactions.iter().map(|c| c.phi).collect(),
+            gap: compactions.iter().map(|c| c.gap).collect(),
+            velocity,
+            tau_xz: tau_zz.iter().map(|t| t * self.theta.tan()).collect(),
+            tau_zz,
+            velocity_error: error,
+            evaluations,
+            warnings: Vec::new(),
+        })
+    }
+
+    /// The flux through a core layer of thickness h above a slip velocity Vs (eq. qplate
+    /// for any closure): Q = G(φ(h)) Vs + ∫_{φm}^{φ(h)} G |V′| G′ dφ/φ.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// let flow = FreeSurface::new(&closure, 0.45)?;
+    /// assert!(flow.plate_flux(3.0, 0.0)?.value < flow.flux().value);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn plate_flux(&self, h: f64, vs: f64) -> Result<Integral> {
+        check("h", h, Range::positive_from(0.0), "")?;
+        check("vs", vs, Range::at_least(0.0), "")?;
+        let (bottom, evaluations) = self.compactions(&[h])?;
+        let bottom = bottom[0];
+        let core =
+            self.integrate_gap(|c| self.weight_above(c) * self.velocity_density(c), bottom.gap, self.delta());
+        Ok(Integral {
+            value: self.weight_above(bottom) * vs + core.value,
+            evaluations: core.evaluations + evaluations,
+            ..core
+        })
+    }
+}
+
+/// The "immature sliding" angle α of section 2.2: for a flux Q imposed on a plate at θ
+/// that exceeds Q_heap(θ), the grains build a heap at θ + α with Q_heap(θ + α) = Q.
+/// `heap_flux` gives Q_heap at an angle (analytic or numeric), increasing up to θmax.
+///
+/// ```
+/// use granshear::{Params, analytic::heap::{self, Heap}, numeric::free_surface::sliding_angle};
+/// let p = Params::default();
+/// let flux = |t: f64| Ok(Heap::new(&p, t)?.flux());
+/// let theta = 0.4;
+/// let q = Heap::new(&p, 0.45)?.flux();
+/// let alpha = sliding_angle(flux, theta, heap::theta_max(&p)?, q)?;
+/// assert!((alpha.value - 0.05).abs() < 1e-12);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn sliding_angle(
+    heap_flux: impl Fn(f64) -> Result<f64>,
+    theta: f64,
+    theta_max: f64,
+    q: f64,
+) -> Result<super::roots::Root> {
+    check("q", q, Range::positive_from(0.0), "")?;
+    let at_theta = heap_flux(theta)?;
+    if q <= at_theta {
+        return Err(Error::out_of_range(
+            "q",
+            q,
+            Range::positive_from(at_theta),
+            "(no immature sliding: the plate carries Q <= Q_heap(theta))",
+        ));
+    }
+    // Q_heap → ∞ at θmax: walk towards it until the heap carries Q.
+    let mut high = theta + 0.5 * (theta_max - theta);
+    let mut gap = theta_max - high;
+    while heap_flux(high)? < q {
+        gap *= 0.5;
+        high = theta_max - gap;
+        if gap < 4.0 * f64::EPSILON * theta_max {
+            return Err(Error::NoSolution(format!("no angle below theta_max carries Q = {q}")));
+        }
+    }
+    let log_q = q.ln();
+    let f = |t: f64| heap_flux(t).map_or(f64::NAN, |v| v.ln() - log_q);
+    let root = Brent { rel_tol: 4.0 * f64::EPSILON, ..Brent::default() }.find(f, theta, high)?;
+    Ok(super::roots::Root { value: root.value - theta, ..root })
+}

@@ -1,0 +1,364 @@
+//! Plane shear with gravity for any closure, including shear localization
+//! (section "With gravity").
+//!
+//! z = 0 is the upper plate, z = h the lower one (at rest). τxz = S and
+//! τzz(z) = P(0) + ∫₀ᶻ φ dξ. Where the layer moves, eqs. (tzzbis) and (txz) give
+//! μT V′² = S − μτzz and μN V′² = τzz − F, so
+//!
+//! $$ \tau_{zz} = H(\phi) = \frac{(\mu_N/\mu_T)\,S + F(\phi)}{1 + \mu\,\mu_N/\mu_T}, \qquad
+//!    \frac{d\phi}{dz} = \frac{\phi}{H'(\phi)}, \qquad
+//!    \mu_T V'^2 = S - \mu H(\phi). $$
+//!
+//! Motion needs S > μH, i.e. φ < φ* with S = μ(φ*)F(φ*) (there H(φ*) = F(φ*), so τzz and φ
+//! are continuous where the motion stops). Where the layer is at rest, τzz = F(φ) and
+//! dφ/dz = φ/F′ (the static law).
+//!
+//! **Our reading of the localized case** (the paper leaves it loose): given the top
+//! compaction φ(0) < φ*, the layer moves from the upper plate down to the depth z_loc where
+//! the moving profile reaches φ*, and below z_loc it is at rest and follows the static law
+//! from φ* down to the lower plate. Since the weight above any depth is τzz − P(0), the
+//! mass of this composite layer is F(φ(h)) − H(φ(0)) (or H(φ(h)) − H(φ(0)) without
+//! localization), and mass conservation sets it equal to the static mass
+//! F(φ0(h)) − F(φ0(0)); φ(0) is the root of that equation. When S ≤ μ(φ0(0))F(φ0(0)) the
+//! whole layer stays at rest and nothing is solved.
+
+use super::ode::{Dop853, State};
+use super::profile::Profile;
+use super::quad::TanhSinh;
+use super::roots::{expand_bracket, Brent};
+use crate::error::{check, Error, Range, Result};
+use crate::model::{Closure, Compaction};
+
+/// How the layer responds to the shear stress.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShearState {
+    /// S ≤ μ P0(0): nothing moves.
+    Static,
+    /// The whole layer moves.
+    Moving,
+    /// The layer moves above a depth and rests below it.
+    Localized,
+}
+
+/// The solved layer.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct GravityShearSolution {
+    /// Static, moving or localized.
+    pub state: ShearState,
+    /// φ(0), the compaction at the upper plate.
+    pub phi_top: Compaction,
+    /// φ(h), the compaction at the lower plate.
+    pub phi_bottom: Compaction,
+    /// The depth where the shear stops, when it localizes.
+    pub localization_depth: Option<f64>,
+    /// V(0) − V(h), with V(h) = 0.
+    pub velocity_drop: f64,
+    /// An estimate of the absolute error of φ(0) (from the root bracket and the ODE).
+    pub phi_top_error: f64,
+    /// An estimate of the absolute error of the velocity drop.
+    pub velocity_drop_error: f64,
+    /// Closure evaluations spent.
+    pub evaluations: u32,
+    /// Validity warnings: φ(0) below φm, where the model's dense range ends.
+    pub warnings: Vec<String>,
+}
+
+/// Plane shear with gravity of a layer of height h, at rest with φ0(0) at the upper
+/// plate, under shear stress S, for a closure.
+///
+/// ```
+/// use granshear::{Params, model::PaperClosure, numeric::gravity::{GravityShear, ShearState}};
+/// let closure = PaperClosure::new(Params::default())?;
+/// let solution = GravityShear::new(&closure, 60.0, 0.55, 0.9)?.solve()?;
+/// assert_eq!(solution.state, ShearState::Localized);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct GravityShear<'c, C: Closure> {
+    closure: &'c C,
+    h: f64,
+    rest_top: Compaction,
+    s: f64,
+    /// The integrator of the density equations (moving and static).
+    pub ode: Dop853,
+    /// The quadrature rule of the velocity drop.
+    pub quadrature: TanhSinh,
+}
+
+impl<'c, C: Closure> GravityShear<'c, C> {
+    /// h > 0, φm ≤ φ0(0) < φM, S ≥ 0.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::gravity::GravityShear};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// assert!(GravityShear::new(&closure, 60.0, 0.7, 0.9).is_err());
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn new(closure: &'c C, h: f64, phi0: f64, s: f64) -> Result<Self> {
+        check("h", h, Range::positive_from(0.0), "")?;
+        let dense = Range::closed_open(closure.phi_m(), closure.phi_max());
+        check("phi0", phi0, dense, "[phi_m, phi_max)")?;
+        check("s", s, Range::at_least(0.0), "")?;
+        let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
+        let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
+        Ok(GravityShear {
+            closure,
+            h,
+            rest_top: Compaction::from_phi(closure.phi_max(), phi0),
+            s,
+            ode,
+            quadrature,
+        })
+    }
+
+    fn ratio_terms(&self, c: Compaction) -> (f64, f64) {
+        let cl = self.closure;
+        (cl.dilatancy(c), 1.0 + cl.friction(c) * cl.dilatancy(c))
+    }
+
+    /// H(φ) = ((μN/μT) S + F)/(1 + μ μN/μT), τzz where the layer moves.
+    pub fn moving_pressure(&self, c: Compaction) -> f64 {
+        let (ratio, lambda) = self.ratio_terms(c);
+        (ratio * self.s + self.closure.contact_stress(c)) / lambda
+    }
+
+    /// H′(φ).
+    fn moving_pressure_slope(&self, c: Compaction) -> f64 {
+        let cl = self.closure;
+        let (ratio, lambda) = self.ratio_terms(c);
+        let numerator = ratio * self.s + cl.contact_stress(c);
+        let numerator_slope = cl.dilatancy_slope(c) * self.s + cl.contact_stress_slope(c);
+        let lambda_slope = cl.friction_slope(c) * ratio + cl.friction(c) * cl.dilatancy_slope(c);
+        (numerator_slope * lambda - numerator * lambda_slope) / (lambda * lambda)
+    }
+
+    /// φ* with S = μ(φ*)F(φ*), or None without friction (then the layer always moves).
+    pub fn phi_star(&self) -> Result<Option<Compaction>> {
+        let cl = self.closure;
+        let delta = cl.phi_max() - cl.phi_m();
+        let threshold = |log_gap: f64| {
+            let c = cl.at_gap(log_gap.exp());
+            cl.friction(c) * cl.contact_stress(c) - self.s
+        };
+        if cl.friction(cl.at_gap(0.0)) <= 0.0 {
+            return Ok(None);
+        }
+        let (a, b) = expand_bracket(threshold, delta.ln(), -1.0, 2.0, 64)?;
+        let root = Brent::default().find(threshold, a, b)?;
+        Ok(Some(cl.at_gap(root.value.exp())))
+    }
+
+    /// Integrates d ln u/dz = −φ/(u·slope(φ)) from `start` over `depth`, optionally
+    /// stopping where u falls to `stop_gap`. Returns the end, the depth reached, evaluations.
+    fn descend(
+        &self,
+        slope: impl Fn(Compaction) -> f64,
+        start: Compaction,
+        depth: f64,
+        stop_gap: Option<f64>,
+    ) -> Result<(Compaction, f64, u32)> {
+        let phi_max = self.closure.phi_max();
+        let rate = |_z: f64, y: &State<1>| {
+            let c = Compaction::from_gap(phi_max, y[0].exp());
+            State::<1>::new(-c.phi / (c.gap * slope(c)))
+        };
+        let y0 = State::<1>::new(start.gap.ln());
+        let solution = match stop_gap {
+            Some(stop) => {
+                let log_stop = stop.ln();
+                self.ode.solve_until(rate, |_z, y: &State<1>| y[0] - log_stop, 0.0, y0, &[depth])?
+            }
+            None => self.ode.solve(rate, 0.0, y0, &[depth])?,
+        };
+        if let Some(event) = &solution.event {
+            return Ok((
+                Compaction::from_gap(phi_max, stop_gap.unwrap_or(event.y[0].exp())),
+                event.x,
+                solution.evaluations,
+            ));
+        }
+        let end = solution.y.last().map_or(y0[0], |y| y[0]);
+        Ok((Compaction::from_gap(phi_max, end.exp()), depth, solution.evaluations))
+    }
+
+    fn static_slope(&self, c: Compaction) -> f64 {
+        self.closure.contact_stress_slope(c)
+    }
+
+    /// The composite layer below a top compaction: (bottom, localization depth, mass, evals).
+    fn layer_below(
+        &self,
+        top: Compaction,
+        star: Option<Compaction>,
+    ) -> Result<(Compaction, Option<f64>, f64, u32)> {
+        let (end, reached, mut evals) =
+            self.descend(|c| self.moving_pressure_slope(c), top, self.h, star.map(|s| s.gap))?;
+        if reached < self.h {
+            let (bottom, _, more) = self.descend(|c| self.static_slope(c), end, self.h - reached, None)?;
+            evals += more;
+            let mass = self.closure.contact_stress(bottom) - self.moving_pressure(top);
+            return Ok((bottom, Some(reached), mass, evals));
+        }
+        Ok((end, None, self.moving_pressure(end) - self.moving_pressure(top), evals))
+    }
+
+    /// Solves for φ(0) by mass conservation, with localization, and the velocity drop.
+    pub fn solve(&self) -> Result<GravityShearSolution> {
+        let cl = self.closure;
+        let rest_pressure = cl.contact_stress(self.rest_top);
+        let (rest_bottom, _, mut evaluations) =
+            self.descend(|c| self.static_slope(c), self.rest_top, self.h, None)?;
+        if self.s <= cl.friction(self.rest_top) * rest_pressure {
+            return Ok(GravityShearSolution {
+                state: ShearState::Static,
+                phi_top: self.rest_top,
+                phi_bottom: rest_bottom,
+                localization_depth: Some(0.0),
+                velocity_drop: 0.0,
+                phi_top_error: 0.0,
+                velocity_drop_error: 0.0,
+                evaluations,
+                warnings: Vec::new(),
+            });
+        }
+        let static_mass = cl.contact_stress(rest_bottom) - rest_pressure;
+        let star = self.phi_star()?;
+        // Search φ(0) in ln u between φ* (or φM) and looser packings; mass conservation may
+        // put it below φm, which is returned with a warning, never clamped.
+        let upper_gap = star.map_or(0.0, |s| s.gap);
+        let spent = std::cell::Cell::new(0u32);
+        let excess = |log_gap: f64| match self.layer_below(cl.at_gap(log_gap.exp()), star) {
+            Ok((_, _, mass, evals)) => {
+                spent.set(spent.get() + evals);
+                mass - static_mass
+            }
+            Err(_) => f64::NAN,
+        };
+        let start = self.rest_top.gap.ln();
+        let (a, b) = expand_bracket(excess, start, 0.25, 1.5, 60)
+            .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
+        let (a, b) = (a.max(upper_gap.ln()), b.min(cl.phi_max().ln()));
+        let root = Brent { rel_tol: 1e-15, ..Brent::default() }.find(excess, a.min(b), a.max(b))?;
+        let top = cl.at_gap(root.value.exp());
+        let (bottom, localization_depth, _, evals) = self.layer_below(top, star)?;
+        evaluations += evals + spent.get();
+        let end = if localization_depth.is_some() { star.unwrap_or(bottom) } else { bottom };
+        let drop = self.quadrature.integrate(
+            |u, _, _| {
+                let c = cl.at_gap(u);
+                let excess_stress = (self.s - cl.friction(c) * self.moving_pressure(c)).max(0.0);
+                (excess_stress / cl.shear_coefficient(c)).sqrt() * self.moving_pressure_slope(c) / c.phi
+            },
+            end.gap,
+            top.gap,
+        );
+        evaluations += drop.evaluations;
+        let mut warnings = Vec::new();
+        if top.phi < cl.phi_m() {
+            warnings.push(format!(
+                "phi(0) = {} is below phi_m = {}: mass conservation leaves the dense range where the model holds",
+                top.phi,
+                cl.phi_m()
+            ));
+        }
+        Ok(GravityShearSolution {
+            state: if localization_depth.is_some() { ShearState::Localized } else { ShearState::Moving },
+            phi_top: top,
+            phi_bottom: bottom,
+            localization_depth,
+            velocity_drop: drop.value,
+            phi_top_error: top.phi * root.error_estimate.abs() + top.phi * 1e-13,
+            velocity_drop_error: drop.error_estimate,
+            evaluations,
+            warnings,
+        })
+    }
+
+    /// The profile at `points` (≥ 2) equally spaced depths from the upper plate to the
+    /// lower one: φ by the moving law down to the localization depth and the static law
+    /// below; V from the lower plate up (zero in the resting part).
+    pub fn profile(&self, points: usize) -> Result<Profile> {
+        check("points", points as f64, Range::at_least(2.0), "")?;
+        let solution = self.solve()?;
+        let cl = self.closure;
+        let z: Vec<f64> = (0..points).map(|i| self.h * i as f64 / (points - 1) as f64).collect();
+        let moving_end = match solution.state {
+            ShearState::Static => 0.0,
+            ShearState::Moving => self.h,
+            ShearState::Localized => solution.localization_depth.unwrap_or(self.h),
+        };
+        let phi_max = cl.phi_max();
+        let integrate = |slope: &dyn Fn(Compaction) -> f64, start: Compaction, z0: f64, out: &[f64]| {
+            let rate = |_z: f64, y: &State<1>| {
+                let c = Compaction::from_gap(phi_max, y[0].exp());
+                State::<1>::new(-c.phi / (c.gap * slope(c)))
+            };
+            self.ode.solve(rate, z0, State::<1>::new(start.gap.ln()), out)
+        };
+        let (upper, lower): (Vec<f64>, Vec<f64>) =
+            z.iter().partition(|&&x| x <= moving_end && moving_end > 0.0);
+        let mut gaps = Vec::with_capacity(points);
+        let mut evaluations = solution.evaluations;
+        if !upper.is_empty() {
+            let moving = integrate(&|c| self.moving_pressure_slope(c), solution.phi_top, 0.0, &upper)?;
+            evaluations += moving.evaluations;
+            gaps.extend(moving.y.iter().map(|y| y[0].exp()));
+        }
+        if !lower.is_empty() {
+            let (start, z0) = if moving_end > 0.0 {
+                (self.phi_star()?.unwrap_or(solution.phi_bottom), moving_end)
+            } else {
+                (solution.phi_top, 0.0)
+            };
+            let resting = integrate(&|c| self.static_slope(c), start, z0, &lower)?;
+            evaluations += resting.evaluations;
+            gaps.extend(resting.y.iter().map(|y| y[0].exp()));
+        }
+        let compactions: Vec<Compaction> = gaps.iter().map(|&u| cl.at_gap(u)).collect();
+        let moving_points = upper.len();
+        let mut velocity = vec![0.0; points];
+        let mut error = 0.0;
+        if moving_points > 0 {
+            let end_gap = if solution.state == ShearState::Localized {
+                self.phi_star()?.map_or(solution.phi_bottom.gap, |s| s.gap)
+            } else {
+                solution.phi_bottom.gap
+            };
+            let mut below = (end_gap, 0.0);
+            for i in (0..moving_points).rev() {
+                let gap = compactions[i].gap.max(below.0);
+                let piece = self.quadrature.integrate(
+                    |u, _, _| {
+                        let c = cl.at_gap(u);
+                        let excess_stress = (self.s - cl.friction(c) * self.moving_pressure(c)).max(0.0);
+                        (excess_stress / cl.shear_coefficient(c)).sqrt() * self.moving_pressure_slope(c)
+                            / c.phi
+                    },
+                    below.0,
+                    gap,
+                );
+                evaluations += piece.evaluations;
+                error += piece.error_estimate;
+                below = (gap, below.1 + piece.value);
+                velocity[i] = below.1;
+            }
+        }
+        let tau_zz = compactions
+            .iter()
+            .enumerate()
+            .map(|(i, &c)| if i < moving_points { self.moving_pressure(c) } else { cl.contact_stress(c) })
+            .collect();
+        Ok(Profile {
+            z,
+            phi: compactions.iter().map(|c| c.phi).collect(),
+            gap: gaps,
+            velocity,
+            tau_xz: vec![self.s; points],
+            tau_zz,
+            velocity_error: error,
+            evaluations,
+            warnings: solution.warnings,
+        })
+    }
+}

@@ -1,0 +1,48 @@
+//! A flow profile across the gap or depth: z ↦ (φ, V, τxz, τzz), as the solvers return it
+//! and as `granshear profile` prints it.
+
+use serde::Serialize;
+
+/// Values on a grid of z, one row per point, with what it cost.
+///
+/// ```
+/// use granshear::numeric::profile::Profile;
+/// let p = Profile { z: vec![0.0, 1.0], phi: vec![0.5, 0.6], gap: vec![0.15, 0.05],
+///                   velocity: vec![1.0, 0.5], tau_xz: vec![0.0, 0.2], tau_zz: vec![0.0, 0.5],
+///                   velocity_error: 1e-15, evaluations: 10, warnings: vec![] };
+/// assert!(p.to_csv().starts_with("z,phi,gap,velocity,tau_xz,tau_zz\n0,0.5,"));
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Profile {
+    /// The coordinate across the flow (its meaning depends on the flow).
+    pub z: Vec<f64>,
+    /// φ(z).
+    pub phi: Vec<f64>,
+    /// u(z) = φM − φ(z), exact where φ has rounded to φM.
+    pub gap: Vec<f64>,
+    /// V(z).
+    pub velocity: Vec<f64>,
+    /// τxz(z), the shear stress (ρgD).
+    pub tau_xz: Vec<f64>,
+    /// τzz(z), the normal stress (ρgD).
+    pub tau_zz: Vec<f64>,
+    /// An estimate of the largest absolute error of V over the grid.
+    pub velocity_error: f64,
+    /// Closure evaluations spent.
+    pub evaluations: u32,
+    /// Validity warnings (e.g. compactions outside the dense range).
+    pub warnings: Vec<String>,
+}
+
+impl Profile {
+    /// The profile as CSV with a header row, shortest round-trip digits.
+    pub fn to_csv(&self) -> String {
+        let mut out = String::from("z,phi,gap,velocity,tau_xz,tau_zz\n");
+        for i in 0..self.z.len() {
+            let row = [self.z[i], self.phi[i], self.gap[i], self.velocity[i], self.tau_xz[i], self.tau_zz[i]];
+            out.push_str(&row.map(|v| v.to_string()).join(","));
+            out.push('\n');
+        }
+        out
+    }
+}

@@ -1,0 +1,70 @@
+//! The general free-surface path against the closed forms, for the paper's closure.
+
+use granshear::analytic::heap::{self, Heap};
+use granshear::model::{Closure, PaperClosure};
+use granshear::numeric::free_surface::FreeSurface;
+use granshear::Params;
+
+fn sets() -> Vec<Params> {
+    vec![
+        Params::default(),
+        Params::two_d(),
+        Params { phi_m: 0.3, phi_max: 0.9, f0: 2.5, mu_t0: 0.4, mu: 0.6, dilatancy: 1.3 },
+        Params { phi_m: 0.02, phi_max: 0.97, f0: 0.7, mu_t0: 3.0, mu: 0.1, dilatancy: 12.0 },
+    ]
+}
+
+fn angles(p: &Params) -> Vec<f64> {
+    let (low, high) = (heap::theta_min(p).unwrap(), heap::theta_max(p).unwrap());
+    [0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99].iter().map(|f| low + f * (high - low)).collect()
+}
+
+#[test]
+fn surface_velocity_and_flux_agree_with_the_closed_forms_to_1e_12() {
+    let mut worst = (0.0f64, 0.0f64);
+    for p in sets() {
+        let closure = PaperClosure::new(p).unwrap();
+        for theta in angles(&p) {
+            let exact = Heap::new(&p, theta).unwrap();
+            let flow = FreeSurface::new(&closure, theta).unwrap();
+            let (v, q) = (flow.surface_velocity(), flow.flux());
+            let ev = ((v.value - exact.surface_velocity()) / exact.surface_velocity()).abs();
+            let eq = ((q.value - exact.flux()) / exact.flux()).abs();
+            assert!(v.converged && q.converged);
+            assert!(ev <= 1e-12 && eq <= 1e-12, "{p:?} θ={theta}: {ev:e} {eq:e}");
+            worst = (worst.0.max(ev), worst.1.max(eq));
+        }
+    }
+    println!("max relative difference numeric vs analytic: V(0) {:.2e}, Q {:.2e}", worst.0, worst.1);
+}
+
+#[test]
+fn compaction_profile_agrees_with_eq_plog_to_1e_10() {
+    for p in sets() {
+        let closure = PaperClosure::new(p).unwrap();
+        for theta in angles(&p) {
+            let exact = Heap::new(&p, theta).unwrap();
+            let l = exact.thickness();
+            let depths: Vec<f64> = (0..200).map(|i| l * 0.05 * f64::from(i)).collect();
+            let flow = FreeSurface::new(&closure, theta).unwrap();
+            let (got, _) = flow.compactions(&depths).unwrap();
+            for (z, c) in depths.iter().zip(&got) {
+                let want = exact.compaction(*z).unwrap();
+                let e = ((c.gap - want.gap) / want.gap).abs();
+                assert!(e <= 1e-10, "{p:?} θ={theta} z={z}: gap {:e} vs {:e} ({e:e})", c.gap, want.gap);
+            }
+        }
+    }
+}
+
+#[test]
+fn velocity_profile_starts_at_the_surface_velocity() {
+    let p = Params::default();
+    let closure = PaperClosure::new(p).unwrap();
+    let flow = FreeSurface::new(&closure, 0.45).unwrap();
+    let profile = flow.profile(&[0.0, 0.5, 3.0, 30.0]).unwrap();
+    let v0 = Heap::new(&p, 0.45).unwrap().surface_velocity();
+    assert!(((profile.velocity[0] - v0) / v0).abs() < 1e-13);
+    assert!(profile.velocity.windows(2).all(|w| w[1] < w[0]));
+    let _ = closure.phi_m();
+}
