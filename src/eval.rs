@@ -16,6 +16,11 @@
 use crate::analytic::{chute, gravity, heap, plane, plate};
 use crate::error::{Error, Result};
 use crate::model::Params;
+use crate::model::{Closure, LinearFrictionClosure, PaperClosure};
+use crate::numeric::chute::ChuteSolver;
+use crate::numeric::free_surface::{sliding_angle, FreeSurface};
+use crate::numeric::gravity::{self as general_gravity, GravityShear, ShearState};
+use crate::numeric::quad::Integral;
 use serde::Serialize;
 
 /// An input a quantity may need (code names of MODEL.md).
@@ -261,7 +266,56 @@ impl Quantity {
     }
 }
 
-/// Computes `quantity` for `params` from the inputs it needs.
+/// How to compute a quantity.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Method {
+    /// The closed form of the paper's closure where there is one, else the general path.
+    #[default]
+    Analytic,
+    /// The general numeric path (quadrature, roots, ODE) for any closure.
+    Numeric,
+}
+
+/// The method and the closure of an evaluation.
+///
+/// ```
+/// use granshear::eval::{Method, Options};
+/// let options = Options { method: Method::Numeric, mu_loose: Some(0.46) };
+/// assert_ne!(options, Options::default());
+/// ```
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Options {
+    /// Analytic (default) or numeric.
+    pub method: Method,
+    /// With `Some(μ(φm))`, the [`LinearFrictionClosure`] from μ(φm) to μ(φM) = `params.mu`
+    /// instead of the paper's constant μ; every quantity then takes the general path.
+    pub mu_loose: Option<f64>,
+}
+
+impl Quantity {
+    /// Whether the paper's closure gives it in closed form (else only the numeric path does).
+    ///
+    /// ```
+    /// use granshear::eval::Quantity;
+    /// assert!(Quantity::HeapFlux.has_closed_form() && !Quantity::PlateFlux.has_closed_form());
+    /// ```
+    pub fn has_closed_form(self) -> bool {
+        !matches!(
+            self,
+            Quantity::HeapVelocity
+                | Quantity::PlateFlux
+                | Quantity::PlateSlidingAngle
+                | Quantity::GravityPhiTop
+                | Quantity::GravityPhiBottom
+                | Quantity::GravityLocalizationDepth
+                | Quantity::GravityVelocityDrop
+                | Quantity::ChuteVelocityJump
+        )
+    }
+}
+
+/// Computes `quantity` for `params` from the inputs it needs, by the default method
+/// (closed forms of the paper's closure where they exist).
 ///
 /// A missing input is an [`Error::MissingInput`]; an input outside its range an
 /// [`Error::OutOfRange`] that names it.
@@ -272,12 +326,48 @@ impl Quantity {
 /// assert!(matches!(err, Error::MissingInput { name: "theta", .. }));
 /// ```
 pub fn evaluate(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Evaluation> {
+    evaluate_with(quantity, params, inputs, &Options::default())
+}
+
+/// Computes `quantity` with a chosen method and closure.
+///
+/// ```
+/// use granshear::{Params, eval::{evaluate, evaluate_with, Inputs, Method, Options, Quantity}};
+/// let p = Params::default();
+/// let inputs = Inputs { theta: Some(0.45), ..Inputs::default() };
+/// let exact = evaluate(Quantity::HeapFlux, &p, &inputs)?.value.unwrap();
+/// let options = Options { method: Method::Numeric, ..Options::default() };
+/// let numeric = evaluate_with(Quantity::HeapFlux, &p, &inputs, &options)?;
+/// assert!((numeric.value.unwrap() / exact - 1.0).abs() < 1e-12);
+/// assert!(numeric.error_estimate.is_some());
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn evaluate_with(
+    quantity: Quantity,
+    params: &Params,
+    inputs: &Inputs,
+    options: &Options,
+) -> Result<Evaluation> {
     params.validate()?;
-    let need = |input: Input| {
-        inputs
-            .get(input)
-            .ok_or_else(|| Error::MissingInput { quantity: quantity.name().to_string(), name: input.name() })
-    };
+    match options.mu_loose {
+        Some(mu_loose) => {
+            numeric(quantity, &LinearFrictionClosure::new(*params, mu_loose, params.mu)?, inputs)
+        }
+        None if options.method == Method::Numeric || !quantity.has_closed_form() => {
+            numeric(quantity, &PaperClosure::new(*params)?, inputs)
+        }
+        None => analytic(quantity, params, inputs),
+    }
+}
+
+fn required(quantity: Quantity, inputs: &Inputs, input: Input) -> Result<f64> {
+    inputs
+        .get(input)
+        .ok_or_else(|| Error::MissingInput { quantity: quantity.name().to_string(), name: input.name() })
+}
+
+fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Evaluation> {
+    let need = |input: Input| required(quantity, inputs, input);
     let heap = || heap::Heap::new(params, need(Input::Theta)?);
     let plane = || plane::PlaneShear::new(params, need(Input::Phi0)?, need(Input::S)?);
     let closed = Evaluation::closed_form;
@@ -349,18 +439,106 @@ pub fn evaluate(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<
                 .velocity_fit(need(Input::Z)?)?,
             "paper's fit (eq. eq:fit)",
         ),
-        Quantity::HeapVelocity
-        | Quantity::PlateFlux
-        | Quantity::PlateSlidingAngle
-        | Quantity::GravityPhiTop
+        _ => return numeric(quantity, &PaperClosure::new(*params)?, inputs),
+    })
+}
+
+/// The general numeric path for any closure.
+fn numeric<C: Closure>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Result<Evaluation> {
+    let need = |input: Input| required(quantity, inputs, input);
+    let surface = || FreeSurface::new(closure, need(Input::Theta)?);
+    let gravity =
+        || GravityShear::new(closure, need(Input::H)?, need(Input::Phi0)?, need(Input::S)?)?.solve();
+    let chute = || ChuteSolver::new(closure, need(Input::P)?);
+    let integral = |i: Integral, method: &'static str| {
+        let mut warnings = Vec::new();
+        if !i.converged {
+            warnings
+                .push(format!("quadrature did not reach its tolerance after {} evaluations", i.evaluations));
+        }
+        Evaluation { value: Some(i.value), method, error_estimate: Some(i.error_estimate), warnings }
+    };
+    let solved = |value: Option<f64>, error: Option<f64>, method: &'static str, warnings: Vec<String>| {
+        Evaluation { value, method, error_estimate: error, warnings }
+    };
+    let rooted = |value: f64, method: &'static str| Evaluation::closed_form(value, method);
+    Ok(match quantity {
+        Quantity::ThetaMin => rooted(closure.free_surface_tan_range().0.atan(), "closure bounds: sup mu"),
+        Quantity::ThetaMax => {
+            rooted(closure.free_surface_tan_range().1.atan(), "closure bounds: inf(mu + muT/muN)")
+        }
+        Quantity::HeapPhi => {
+            let (c, _) = surface()?.compactions(&[need(Input::Z)?])?;
+            rooted(c[0].phi, "numeric: DOP853 on eq. dens")
+        }
+        Quantity::HeapVelocity => {
+            let flow = surface()?;
+            let (c, _) = flow.compactions(&[need(Input::Z)?])?;
+            integral(flow.velocity_at_gap(c[0].gap), "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo")
+        }
+        Quantity::HeapSurfaceVelocity => {
+            integral(surface()?.surface_velocity(), "numeric: tanh-sinh on eq. vheap")
+        }
+        Quantity::HeapFlux => integral(surface()?.flux(), "numeric: tanh-sinh on eq. qheap"),
+        Quantity::PlateFlux => integral(
+            surface()?.plate_flux(need(Input::H)?, need(Input::Vs)?)?,
+            "numeric: DOP853 for phi(h), tanh-sinh on eq. qplate",
+        ),
+        Quantity::PlateSlidingAngle => {
+            let theta_max = closure.free_surface_tan_range().1.atan();
+            let flux = |t: f64| Ok(FreeSurface::new(closure, t)?.flux().value);
+            let root = sliding_angle(flux, need(Input::Theta)?, theta_max, need(Input::Q)?)?;
+            solved(
+                Some(root.value),
+                Some(root.error_estimate),
+                "numeric: Brent on Q_heap(theta + alpha) = Q",
+                vec![],
+            )
+        }
+        Quantity::GravityPhiStar => rooted(
+            general_gravity::phi_star(closure, need(Input::S)?)?.map_or(closure.phi_max(), |c| c.phi),
+            "numeric: Brent on S = mu F(phi*)",
+        ),
+        Quantity::GravityPhiTop
         | Quantity::GravityPhiBottom
         | Quantity::GravityLocalizationDepth
-        | Quantity::GravityVelocityDrop
-        | Quantity::ChuteVelocityJump => {
+        | Quantity::GravityVelocityDrop => {
+            let solution = gravity()?;
+            let mut warnings = solution.warnings.clone();
+            if solution.state == ShearState::Static {
+                warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
+            }
+            let method = "numeric: Brent on mass conservation, DOP853 on the moving and static laws";
+            match quantity {
+                Quantity::GravityPhiTop => {
+                    solved(Some(solution.phi_top.phi), Some(solution.phi_top_error), method, warnings)
+                }
+                // The bottom and the depth inherit φ(0)'s error through the profile; no
+                // separate estimate is made, so none is claimed.
+                Quantity::GravityPhiBottom => solved(Some(solution.phi_bottom.phi), None, method, warnings),
+                Quantity::GravityLocalizationDepth => {
+                    solved(solution.localization_depth, None, method, warnings)
+                }
+                _ => {
+                    solved(Some(solution.velocity_drop), Some(solution.velocity_drop_error), method, warnings)
+                }
+            }
+        }
+        Quantity::ChutePhiStar => rooted(chute()?.plug().phi, "numeric: Brent on P = F(phi*)"),
+        Quantity::ChutePlugHalfWidth => rooted(chute()?.plug_half_width(), "numeric: z* = mu P/phi*"),
+        Quantity::ChuteLayerWidth => {
+            integral(chute()?.layer_width(need(Input::PhiW)?)?, "numeric: tanh-sinh on eq. denschute")
+        }
+        Quantity::ChuteVelocityJump => {
+            integral(chute()?.velocity_jump(need(Input::PhiW)?)?, "numeric: tanh-sinh on eq. velochute")
+        }
+        _ => {
             return Err(Error::Unavailable {
                 quantity: quantity.name().to_string(),
-                reason: "it needs the general numeric solvers (issue: numeric layer), not yet built"
-                    .to_string(),
+                reason:
+                    "it is a closed form or fit of the paper's closure, with no general-closure counterpart; \
+                         use the default method and the paper's closure"
+                        .to_string(),
             })
         }
     })

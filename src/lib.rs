@@ -27,6 +27,7 @@
 //!
 //! - [`model`]: [`Params`], the [`model::Closure`] trait and the paper's closure.
 //! - [`numeric`]: quadrature, roots, ODE integration.
+//! - [`report`]: flow profiles for `granshear profile`.
 //! - [`special`]: polylogarithm, ζ and double-double arithmetic behind the exact forms.
 //! - [`eval`]: every quantity by name, as the CLI's `granshear eval` computes it.
 //! - [`error`]: the one error type, [`Error`].
@@ -43,6 +44,7 @@ pub mod error;
 pub mod eval;
 pub mod model;
 pub mod numeric;
+pub mod report;
 pub mod special;
 
 pub use error::Error;

@@ -3,7 +3,8 @@
 //! Every library error becomes one line on stderr and exit code 2, with nothing on stdout.
 
 use clap::{Args, Parser, Subcommand};
-use granshear::eval::{evaluate, Inputs, Quantity};
+use granshear::eval::{evaluate_with, Inputs, Method, Options, Quantity};
+use granshear::report::profile::{flow_profile, Flow, ProfileFormat};
 use granshear::{Error, Params};
 use serde_json::json;
 use std::process::ExitCode;
@@ -23,6 +24,8 @@ struct Cli {
 enum Command {
     /// Evaluate one quantity (`granshear quantities` lists them).
     Eval(Box<EvalArgs>),
+    /// Print a profile z, φ, u = φM − φ, V, τxz, τzz of one flow.
+    Profile(Box<ProfileArgs>),
     /// List every quantity with the inputs it needs.
     Quantities {
         /// Print the README's Markdown table instead.
@@ -52,6 +55,28 @@ struct ParamArgs {
     /// μN/μT, dilatancy ratio.
     #[arg(long, default_value_t = 4.7, allow_negative_numbers = true)]
     dilatancy: f64,
+    /// μ(φm): use the linear-friction closure from μ(φm) to μ(φM) = --mu (general path).
+    #[arg(long, allow_negative_numbers = true)]
+    mu_loose: Option<f64>,
+    /// analytic (closed forms where they exist) or numeric (the general path).
+    #[arg(long, value_enum, default_value_t = MethodArg::Analytic)]
+    method: MethodArg,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum MethodArg {
+    Analytic,
+    Numeric,
+}
+
+impl ParamArgs {
+    fn options(&self) -> Options {
+        let method = match self.method {
+            MethodArg::Analytic => Method::Analytic,
+            MethodArg::Numeric => Method::Numeric,
+        };
+        Options { method, mu_loose: self.mu_loose }
+    }
 }
 
 impl ParamArgs {
@@ -126,10 +151,31 @@ struct EvalArgs {
     json: bool,
 }
 
+#[derive(Args)]
+struct ProfileArgs {
+    /// The flow.
+    #[arg(value_enum)]
+    flow: Flow,
+    #[command(flatten)]
+    params: ParamArgs,
+    #[command(flatten)]
+    inputs: InputArgs,
+    /// Number of grid points.
+    #[arg(long, default_value_t = 101)]
+    points: usize,
+    /// Depth of the heap profile in units of L(θ) (heap only; the heap has no bottom).
+    #[arg(long, default_value_t = 5.0)]
+    depth: f64,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = ProfileFormat::Csv)]
+    format: ProfileFormat,
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Eval(args) => run_eval(&args),
+        Command::Profile(args) => run_profile(&args),
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
     };
     match result {
@@ -147,7 +193,7 @@ fn main() -> ExitCode {
 fn run_eval(args: &EvalArgs) -> Result<String, Error> {
     let quantity = Quantity::from_name(&args.quantity)?;
     let params = args.params.params()?;
-    let evaluation = evaluate(quantity, &params, &args.inputs.inputs())?;
+    let evaluation = evaluate_with(quantity, &params, &args.inputs.inputs(), &args.params.options())?;
     let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };
     let value = evaluation.value.map(to_cli_units);
     if !args.json {
@@ -169,11 +215,25 @@ fn run_eval(args: &EvalArgs) -> Result<String, Error> {
         "unit": if quantity.is_angle() { "degree" } else { "dimensionless" },
         "inputs": inputs,
         "params": params,
+        "closure": match args.params.mu_loose {
+            None => json!("paper"),
+            Some(mu_loose) => json!({"linear_friction": {"mu_loose": mu_loose, "mu_dense": params.mu}}),
+        },
         "method": evaluation.method,
         "error_estimate": evaluation.error_estimate.map(to_cli_units),
         "warnings": evaluation.warnings,
     });
     Ok(object.to_string())
+}
+
+fn run_profile(args: &ProfileArgs) -> Result<String, Error> {
+    let params = args.params.params()?;
+    let options = args.params.options();
+    let profile = flow_profile(args.flow, &params, &options, &args.inputs.inputs(), args.points, args.depth)?;
+    for warning in &profile.warnings {
+        eprintln!("granshear: warning: {warning}");
+    }
+    Ok(args.format.render(&profile).trim_end().to_string())
 }
 
 fn list_quantities(markdown: bool) -> String {

@@ -177,10 +177,34 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     /// # Ok::<(), granshear::Error>(())
     /// ```
     pub fn profile(&self, depths: &[f64]) -> Result<Profile> {
+        self.profile_above(depths, None)
+    }
+
+    /// The core layer of a plate: the heap's law above the deepest depth h, where the
+    /// velocity is the slip velocity Vs, V(z) = Vs + ∫ from z to h of |V′|.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// let flow = FreeSurface::new(&closure, 0.45)?;
+    /// let core = flow.plate_profile(&[0.0, 1.0, 2.0], 0.3)?;
+    /// assert_eq!(core.velocity[2], 0.3);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn plate_profile(&self, depths: &[f64], vs: f64) -> Result<Profile> {
+        check("vs", vs, Range::at_least(0.0), "")?;
+        self.profile_above(depths, Some(vs))
+    }
+
+    /// V from the deepest point up: from the heap's tail (base `None`) or from a slip
+    /// velocity at the deepest depth.
+    fn profile_above(&self, depths: &[f64], base: Option<f64>) -> Result<Profile> {
         let (compactions, mut evaluations) = self.compactions(depths)?;
         let mut velocity = vec![0.0; depths.len()];
         let mut error = 0.0;
-        let mut below = (0.0, 0.0); // (gap, velocity) of the point below
+        let deepest_gap = compactions.last().map_or(0.0, |c| c.gap);
+        // (gap, velocity) of the point below: the heap's V → 0 as u → 0.
+        let mut below = base.map_or((0.0, 0.0), |vs| (deepest_gap, vs));
         for i in (0..depths.len()).rev() {
             let gap = compactions[i].gap;
             let piece = self.integrate_gap(|c| self.velocity_density(c), below.0, gap);
@@ -202,6 +226,14 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
             evaluations,
             warnings: Vec::new(),
         })
+    }
+
+    /// The natural depth scale ℓ = F′(φm) Δ/(φM K(φm)), L(θ) of eq. (ltetha) for the
+    /// paper's closure, over which φ approaches φM.
+    pub fn depth_scale(&self) -> f64 {
+        let surface = self.closure.at_gap(self.delta());
+        self.closure.contact_stress_slope(surface) * self.delta()
+            / (self.closure.phi_max() * self.dilatancy_factor(surface))
     }
 
     /// The flux through a core layer of thickness h above a slip velocity Vs (eq. qplate

@@ -29,6 +29,32 @@ use super::roots::{expand_bracket, Brent};
 use crate::error::{check, Error, Range, Result};
 use crate::model::{Closure, Compaction};
 
+/// φ* with S = μ(φ*)F(φ*) for a closure (Brent on ln u), the compaction below which a
+/// layer under shear stress S can move; None when μ(φM) = 0 (the layer always moves).
+///
+/// ```
+/// use granshear::{Params, model::PaperClosure, numeric::gravity::phi_star};
+/// let p = Params::default();
+/// let star = phi_star(&PaperClosure::new(p)?, 0.9)?.unwrap();
+/// let exact = p.gap_at_contact_stress(0.9 / p.mu);
+/// assert!(((star.gap - exact) / exact).abs() < 1e-14);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn phi_star<C: Closure>(closure: &C, s: f64) -> Result<Option<Compaction>> {
+    check("s", s, Range::positive_from(0.0), "")?;
+    let delta = closure.phi_max() - closure.phi_m();
+    if closure.friction(closure.at_gap(0.0)) <= 0.0 {
+        return Ok(None);
+    }
+    let threshold = |log_gap: f64| {
+        let c = closure.at_gap(log_gap.exp());
+        closure.friction(c) * closure.contact_stress(c) - s
+    };
+    let (a, b) = expand_bracket(threshold, delta.ln(), -1.0, 2.0, 64)?;
+    let root = Brent::default().find(threshold, a, b)?;
+    Ok(Some(closure.at_gap(root.value.exp())))
+}
+
 /// How the layer responds to the shear stress.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -133,20 +159,9 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         (numerator_slope * lambda - numerator * lambda_slope) / (lambda * lambda)
     }
 
-    /// φ* with S = μ(φ*)F(φ*), or None without friction (then the layer always moves).
+    /// φ* with S = μ(φ*)F(φ*), or None without friction (see [`phi_star`]).
     pub fn phi_star(&self) -> Result<Option<Compaction>> {
-        let cl = self.closure;
-        let delta = cl.phi_max() - cl.phi_m();
-        let threshold = |log_gap: f64| {
-            let c = cl.at_gap(log_gap.exp());
-            cl.friction(c) * cl.contact_stress(c) - self.s
-        };
-        if cl.friction(cl.at_gap(0.0)) <= 0.0 {
-            return Ok(None);
-        }
-        let (a, b) = expand_bracket(threshold, delta.ln(), -1.0, 2.0, 64)?;
-        let root = Brent::default().find(threshold, a, b)?;
-        Ok(Some(cl.at_gap(root.value.exp())))
+        phi_star(self.closure, self.s)
     }
 
     /// Integrates d ln u/dz = −φ/(u·slope(φ)) from `start` over `depth`, optionally
