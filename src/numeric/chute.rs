@@ -174,4 +174,32 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
             warnings: Vec::new(),
         })
     }
+
+    /// The largest error of the paper's fit (eq. eq:fit) against the exact relative
+    /// velocity, max over z of |fit − (V − Vw)/(Vplug − Vw)|, sampled at `points` equally
+    /// spaced z across the shear layer; returns (error, z where it occurs). The fit uses the
+    /// profile's own φ(z), so only the velocity law is compared.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::chute::ChuteSolver};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// let (error, _z) = ChuteSolver::new(&closure, 3.0)?.fit_error(0.55, 401)?;
+    /// assert!(error > 0.01 && error < 0.1);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn fit_error(&self, phi_w: f64, points: usize) -> Result<(f64, f64)> {
+        let profile = self.profile(phi_w, points)?;
+        let span = self.plug.phi - phi_w;
+        let mut worst = (0.0, 0.0);
+        for i in 0..points {
+            let below_plug = (profile.gap[i] - self.plug.gap) / span;
+            // The ODE's last gap may pass u_w by its own error; the fit is defined on [0, 1].
+            let fit = 1.0 - below_plug.clamp(0.0, 1.0).powf(1.5);
+            let error = (fit - profile.velocity[i]).abs();
+            if error > worst.0 {
+                worst = (error, profile.z[i]);
+            }
+        }
+        Ok(worst)
+    }
 }

@@ -261,6 +261,23 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     }
 }
 
+/// The relative error of the small-h flux (eq. qsimp) against the exact plate flux
+/// (eq. qplate) for the paper's closure: (Q_qsimp − Q_plate)/Q_plate.
+///
+/// ```
+/// use granshear::{Params, numeric::free_surface::small_h_error};
+/// let p = Params::default();
+/// let (thin, thick) = (small_h_error(&p, 0.45, 0.01, 0.0)?, small_h_error(&p, 0.45, 1.0, 0.0)?);
+/// assert!(thin.abs() < thick.abs());
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn small_h_error(params: &crate::Params, theta: f64, h: f64, vs: f64) -> Result<f64> {
+    let small_h = crate::analytic::plate::Plate::new(params, theta, h, vs)?.flux_small_h();
+    let closure = crate::model::PaperClosure::new(*params)?;
+    let exact = FreeSurface::new(&closure, theta)?.plate_flux(h, vs)?.value;
+    Ok((small_h - exact) / exact)
+}
+
 /// The "immature sliding" angle α of section 2.2: for a flux Q imposed on a plate at θ
 /// that exceeds Q_heap(θ), the grains build a heap at θ + α with Q_heap(θ + α) = Q.
 /// `heap_flux` gives Q_heap at an angle (analytic or numeric), increasing up to θmax.

@@ -16,10 +16,9 @@
 //! **Our reading of the localized case** (the paper leaves it loose): given the top
 //! compaction φ(0) < φ*, the layer moves from the upper plate down to the depth z_loc where
 //! the moving profile reaches φ*, and below z_loc it is at rest and follows the static law
-//! from φ* down to the lower plate. Since the weight above any depth is τzz − P(0), the
-//! mass of this composite layer is F(φ(h)) − H(φ(0)) (or H(φ(h)) − H(φ(0)) without
-//! localization), and mass conservation sets it equal to the static mass
-//! F(φ0(h)) − F(φ0(0)); φ(0) is the root of that equation. When S ≤ μ(φ0(0))F(φ0(0)) the
+//! from φ* down to the lower plate. Mass conservation sets the mass ∫₀ʰ φ dz of this
+//! composite layer (integrated with the profile) equal to the mass of the layer at rest;
+//! φ(0) is the root of that equation. When S ≤ μ(φ0(0))F(φ0(0)) the
 //! whole layer stays at rest and nothing is solved.
 
 use super::ode::{Dop853, State};
@@ -164,37 +163,37 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         phi_star(self.closure, self.s)
     }
 
-    /// Integrates d ln u/dz = −φ/(u·slope(φ)) from `start` over `depth`, optionally
-    /// stopping where u falls to `stop_gap`. Returns the end, the depth reached, evaluations.
+    /// Integrates d ln u/dz = −φ/(u·slope(φ)) and the mass dm/dz = φ from `start` over
+    /// `depth`, optionally stopping where u falls to `stop_gap`. Returns the end, the depth
+    /// reached, the mass ∫φ dz over it, and the evaluations. The mass is integrated, not
+    /// taken as a difference of pressures, so a thin layer keeps its relative precision.
     fn descend(
         &self,
+        ode: &Dop853,
         slope: impl Fn(Compaction) -> f64,
         start: Compaction,
         depth: f64,
         stop_gap: Option<f64>,
-    ) -> Result<(Compaction, f64, u32)> {
+    ) -> Result<(Compaction, f64, f64, u32)> {
         let phi_max = self.closure.phi_max();
-        let rate = |_z: f64, y: &State<1>| {
+        let rate = |_z: f64, y: &State<2>| {
             let c = Compaction::from_gap(phi_max, y[0].exp());
-            State::<1>::new(-c.phi / (c.gap * slope(c)))
+            State::<2>::new(-c.phi / (c.gap * slope(c)), c.phi)
         };
-        let y0 = State::<1>::new(start.gap.ln());
+        let y0 = State::<2>::new(start.gap.ln(), 0.0);
         let solution = match stop_gap {
             Some(stop) => {
                 let log_stop = stop.ln();
-                self.ode.solve_until(rate, |_z, y: &State<1>| y[0] - log_stop, 0.0, y0, &[depth])?
+                ode.solve_until(rate, |_z, y: &State<2>| y[0] - log_stop, 0.0, y0, &[depth])?
             }
-            None => self.ode.solve(rate, 0.0, y0, &[depth])?,
+            None => ode.solve(rate, 0.0, y0, &[depth])?,
         };
         if let Some(event) = &solution.event {
-            return Ok((
-                Compaction::from_gap(phi_max, stop_gap.unwrap_or(event.y[0].exp())),
-                event.x,
-                solution.evaluations,
-            ));
+            let end = Compaction::from_gap(phi_max, stop_gap.unwrap_or(event.y[0].exp()));
+            return Ok((end, event.x, event.y[1], solution.evaluations));
         }
-        let end = solution.y.last().map_or(y0[0], |y| y[0]);
-        Ok((Compaction::from_gap(phi_max, end.exp()), depth, solution.evaluations))
+        let end = solution.y.last().copied().unwrap_or(y0);
+        Ok((Compaction::from_gap(phi_max, end[0].exp()), depth, end[1], solution.evaluations))
     }
 
     fn static_slope(&self, c: Compaction) -> f64 {
@@ -204,27 +203,62 @@ impl<'c, C: Closure> GravityShear<'c, C> {
     /// The composite layer below a top compaction: (bottom, localization depth, mass, evals).
     fn layer_below(
         &self,
+        ode: &Dop853,
         top: Compaction,
         star: Option<Compaction>,
     ) -> Result<(Compaction, Option<f64>, f64, u32)> {
-        let (end, reached, mut evals) =
-            self.descend(|c| self.moving_pressure_slope(c), top, self.h, star.map(|s| s.gap))?;
+        let (end, reached, mass, evals) =
+            self.descend(ode, |c| self.moving_pressure_slope(c), top, self.h, star.map(|s| s.gap))?;
         if reached < self.h {
-            let (bottom, _, more) = self.descend(|c| self.static_slope(c), end, self.h - reached, None)?;
-            evals += more;
-            let mass = self.closure.contact_stress(bottom) - self.moving_pressure(top);
-            return Ok((bottom, Some(reached), mass, evals));
+            let (bottom, _, rest, more) =
+                self.descend(ode, |c| self.static_slope(c), end, self.h - reached, None)?;
+            return Ok((bottom, Some(reached), mass + rest, evals + more));
         }
-        Ok((end, None, self.moving_pressure(end) - self.moving_pressure(top), evals))
+        Ok((end, None, mass, evals))
+    }
+
+    /// |V′| dz/dφ = ((S − μH)/μT)^{1/2} H′/φ, the velocity gained per unit compaction in
+    /// the moving part; S − μH ≥ 0 there up to rounding at φ*.
+    fn velocity_density(&self, c: Compaction) -> f64 {
+        let cl = self.closure;
+        let excess_stress = (self.s - cl.friction(c) * self.moving_pressure(c)).max(0.0);
+        (excess_stress / cl.shear_coefficient(c)).sqrt() * self.moving_pressure_slope(c) / c.phi
+    }
+
+    /// The top compaction that conserves mass, with the root and the evaluations spent,
+    /// for one ODE tolerance.
+    fn conserving_top(&self, ode: &Dop853, star: Option<Compaction>) -> Result<(Compaction, f64, u32)> {
+        let cl = self.closure;
+        let (_, _, static_mass, mut evaluations) =
+            self.descend(ode, |c| self.static_slope(c), self.rest_top, self.h, None)?;
+        // Search φ(0) in ln u between φ* (or φM) and looser packings; mass conservation may
+        // put it below φm, which is returned with a warning, never clamped.
+        let upper_gap = star.map_or(0.0, |s| s.gap);
+        let spent = std::cell::Cell::new(0u32);
+        let excess = |log_gap: f64| match self.layer_below(ode, cl.at_gap(log_gap.exp()), star) {
+            Ok((_, _, mass, evals)) => {
+                spent.set(spent.get() + evals);
+                mass - static_mass
+            }
+            Err(_) => f64::NAN,
+        };
+        let start = self.rest_top.gap.ln();
+        let (a, b) = expand_bracket(excess, start, 0.25, 1.5, 60)
+            .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
+        let (a, b) = (a.max(upper_gap.ln()), b.min(cl.phi_max().ln()));
+        let root = Brent { rel_tol: 1e-15, ..Brent::default() }.find(excess, a.min(b), a.max(b))?;
+        evaluations += spent.get();
+        let top = cl.at_gap(root.value.exp());
+        // The root's bracket is in ln u: δφ = u δ(ln u).
+        Ok((top, top.gap * root.error_estimate.abs(), evaluations))
     }
 
     /// Solves for φ(0) by mass conservation, with localization, and the velocity drop.
     pub fn solve(&self) -> Result<GravityShearSolution> {
         let cl = self.closure;
-        let rest_pressure = cl.contact_stress(self.rest_top);
-        let (rest_bottom, _, mut evaluations) =
-            self.descend(|c| self.static_slope(c), self.rest_top, self.h, None)?;
-        if self.s <= cl.friction(self.rest_top) * rest_pressure {
+        if self.s <= cl.friction(self.rest_top) * cl.contact_stress(self.rest_top) {
+            let (rest_bottom, _, _, evaluations) =
+                self.descend(&self.ode, |c| self.static_slope(c), self.rest_top, self.h, None)?;
             return Ok(GravityShearSolution {
                 state: ShearState::Static,
                 phi_top: self.rest_top,
@@ -237,37 +271,17 @@ impl<'c, C: Closure> GravityShear<'c, C> {
                 warnings: Vec::new(),
             });
         }
-        let static_mass = cl.contact_stress(rest_bottom) - rest_pressure;
         let star = self.phi_star()?;
-        // Search φ(0) in ln u between φ* (or φM) and looser packings; mass conservation may
-        // put it below φm, which is returned with a warning, never clamped.
-        let upper_gap = star.map_or(0.0, |s| s.gap);
-        let spent = std::cell::Cell::new(0u32);
-        let excess = |log_gap: f64| match self.layer_below(cl.at_gap(log_gap.exp()), star) {
-            Ok((_, _, mass, evals)) => {
-                spent.set(spent.get() + evals);
-                mass - static_mass
-            }
-            Err(_) => f64::NAN,
-        };
-        let start = self.rest_top.gap.ln();
-        let (a, b) = expand_bracket(excess, start, 0.25, 1.5, 60)
-            .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
-        let (a, b) = (a.max(upper_gap.ln()), b.min(cl.phi_max().ln()));
-        let root = Brent { rel_tol: 1e-15, ..Brent::default() }.find(excess, a.min(b), a.max(b))?;
-        let top = cl.at_gap(root.value.exp());
-        let (bottom, localization_depth, _, evals) = self.layer_below(top, star)?;
-        evaluations += evals + spent.get();
+        let (top, bracket_error, mut evaluations) = self.conserving_top(&self.ode, star)?;
+        // The ODE's share of the error: the same solve with tolerances 16 times looser,
+        // whose difference over-estimates the error of the tighter one.
+        let coarse = Dop853 { rtol: 16.0 * self.ode.rtol, atol: 16.0 * self.ode.atol, ..self.ode };
+        let (coarse_top, _, coarse_evaluations) = self.conserving_top(&coarse, star)?;
+        evaluations += coarse_evaluations;
+        let (bottom, localization_depth, _, evals) = self.layer_below(&self.ode, top, star)?;
+        evaluations += evals;
         let end = if localization_depth.is_some() { star.unwrap_or(bottom) } else { bottom };
-        let drop = self.quadrature.integrate(
-            |u, _, _| {
-                let c = cl.at_gap(u);
-                let excess_stress = (self.s - cl.friction(c) * self.moving_pressure(c)).max(0.0);
-                (excess_stress / cl.shear_coefficient(c)).sqrt() * self.moving_pressure_slope(c) / c.phi
-            },
-            end.gap,
-            top.gap,
-        );
+        let drop = self.quadrature.integrate(|u, _, _| self.velocity_density(cl.at_gap(u)), end.gap, top.gap);
         evaluations += drop.evaluations;
         let mut warnings = Vec::new();
         if top.phi < cl.phi_m() {
@@ -283,7 +297,8 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             phi_bottom: bottom,
             localization_depth,
             velocity_drop: drop.value,
-            phi_top_error: top.phi * root.error_estimate.abs() + top.phi * 1e-13,
+            // Plus a floor for the rounding of the mass integrand and the root, 8 ulps of φ.
+            phi_top_error: (top.phi - coarse_top.phi).abs() + bracket_error + 8.0 * f64::EPSILON * top.phi,
             velocity_drop_error: drop.error_estimate,
             evaluations,
             warnings,

@@ -303,9 +303,12 @@ def heap_L(p, theta):
 
 def heap_u(p, theta, z):
     """u = phi_M - phi_heap(z) from eq. plog, without cancellation."""
-    a = (p["phi_max"] - p["phi_m"]) / p["phi_m"]     # phi_M/phi_m - 1
+    d = p["phi_max"] - p["phi_m"]
+    if z == 0:
+        return d                     # phi(0) = phi_m exactly
+    a = d / p["phi_m"]               # phi_M/phi_m - 1
     ae = a * mp.exp(-z / heap_L(p, theta))
-    return p["phi_max"] * ae / (1 + ae)
+    return min(p["phi_max"] * ae / (1 + ae), d)
 
 
 Y_PTS = [mpf(x) for x in (0, 0.25, 0.5, 1, 1.5, 2, 2.5, 3, 4, 5, 6, 7, 8, 10, 12)]
@@ -330,7 +333,7 @@ def paper_heap_integral(p, n, u_lo, u_hi, check, what):
     else:
         pts.update(geometric(u_lo, u_hi, 4))
     gap = d - u_hi       # distance of the upper end to the u = Delta singularity
-    if gap > 0:
+    if gap > d * mpf(10) ** -30:
         k = 1
         while u_hi - gap * k > (u_lo + u_hi) / 2:
             pts.add(u_hi - gap * k)
