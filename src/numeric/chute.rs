@@ -32,6 +32,9 @@ pub struct ChuteSolver<'c, C: Closure> {
     closure: &'c C,
     pressure: f64,
     plug: Compaction,
+    /// An estimate of the absolute error of u*: the root's bracket and the rounding of
+    /// F(u*) = P, δu* ≈ 4εP/F′(u*).
+    plug_gap_error: f64,
     /// The quadrature rule of the layer integrals.
     pub quadrature: TanhSinh,
     /// The integrator of eq. (denschute) across the layer.
@@ -59,9 +62,11 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         let (a, b) = expand_bracket(excess, delta.ln(), -1.0, 2.0, 64)?;
         let root = Brent::default().find(excess, a, b)?;
         let plug = closure.at_gap(root.value.exp());
+        let rounding = 4.0 * f64::EPSILON * pressure.max(1.0) / closure.contact_stress_slope(plug);
+        let plug_gap_error = plug.gap * root.error_estimate.abs() + rounding;
         let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
         let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
-        Ok(ChuteSolver { closure, pressure, plug, quadrature, ode })
+        Ok(ChuteSolver { closure, pressure, plug, plug_gap_error, quadrature, ode })
     }
 
     /// The plug compaction φ*.
@@ -99,20 +104,26 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
     }
 
     fn integrate_gap(&self, f: impl Fn(Compaction) -> f64, u_low: f64, u_high: f64) -> Integral {
-        let phi_max = self.closure.phi_max();
-        self.quadrature.integrate(|u, _, _| f(Compaction::from_gap(phi_max, u)), u_low, u_high)
+        super::integrate_over_gap(&self.quadrature, self.closure.phi_max(), f, u_low, u_high)
     }
 
     /// zw − z* = ∫_{φw}^{φ*} −J′ dφ/φ, the shear-layer width. φm < φw < φ*.
     pub fn layer_width(&self, phi_w: f64) -> Result<Integral> {
-        let wall = self.check_wall(phi_w)?;
-        Ok(self.integrate_gap(|c| self.layer_slope(c) / c.phi, self.plug.gap, wall.gap))
+        self.layer_integral(phi_w, |c| self.layer_slope(c) / c.phi)
     }
 
     /// Vplug − Vw = ∫_{φw}^{φ*} ((P − F)/μN)^{1/2} (−J′) dφ/φ. φm < φw < φ*.
     pub fn velocity_jump(&self, phi_w: f64) -> Result<Integral> {
+        self.layer_integral(phi_w, |c| self.shear_rate(c) * self.layer_slope(c) / c.phi)
+    }
+
+    /// ∫ from the plug edge u* to the wall u_w. The estimate adds the integrand at u*
+    /// times u*'s own error: for φw close to φ* that sensitivity, not the rule, dominates.
+    fn layer_integral(&self, phi_w: f64, f: impl Fn(Compaction) -> f64) -> Result<Integral> {
         let wall = self.check_wall(phi_w)?;
-        Ok(self.integrate_gap(|c| self.shear_rate(c) * self.layer_slope(c) / c.phi, self.plug.gap, wall.gap))
+        let edge = f(self.plug).abs() * self.plug_gap_error;
+        let integral = self.integrate_gap(f, self.plug.gap, wall.gap);
+        Ok(Integral { error_estimate: integral.error_estimate + edge, ..integral })
     }
 
     /// The profile from the mid-plane to the wall at `points` (≥ 2) equally spaced z, with

@@ -83,9 +83,12 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         (self.tan_theta - DoubleDouble::from(self.closure.friction(c))).to_f64()
     }
 
-    /// K(φ) = 1 − (μN/μT)(tanθ − μ).
+    /// K(φ) = 1 − (μN/μT)(tanθ − μ) = (μN/μT)(μ + μT/μN − tanθ), the bracket in
+    /// double-double so that K keeps its digits as θ → θmax.
     pub fn dilatancy_factor(&self, c: Compaction) -> f64 {
-        1.0 - self.closure.dilatancy(c) * self.tan_excess(c)
+        let ratio = self.closure.dilatancy(c);
+        let tan_max = DoubleDouble::from(self.closure.friction(c)) + DoubleDouble::from(ratio).recip();
+        ratio * (tan_max - self.tan_theta).to_f64()
     }
 
     /// s(φ) = sinθ − μ cosθ = cosθ (tanθ − μ).
@@ -122,8 +125,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
 
     /// ∫ f(φ) dφ over the gaps [u_low, u_high], each node's compaction built from its gap.
     fn integrate_gap(&self, f: impl Fn(Compaction) -> f64, u_low: f64, u_high: f64) -> Integral {
-        let phi_max = self.closure.phi_max();
-        self.quadrature.integrate(|u, _, _| f(Compaction::from_gap(phi_max, u)), u_low, u_high)
+        super::integrate_over_gap(&self.quadrature, self.closure.phi_max(), f, u_low, u_high)
     }
 
     fn delta(&self) -> f64 {

@@ -281,7 +281,13 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let (bottom, localization_depth, _, evals) = self.layer_below(&self.ode, top, star)?;
         evaluations += evals;
         let end = if localization_depth.is_some() { star.unwrap_or(bottom) } else { bottom };
-        let drop = self.quadrature.integrate(|u, _, _| self.velocity_density(cl.at_gap(u)), end.gap, top.gap);
+        let drop = super::integrate_over_gap(
+            &self.quadrature,
+            cl.phi_max(),
+            |c| self.velocity_density(c),
+            end.gap,
+            top.gap,
+        );
         evaluations += drop.evaluations;
         let mut warnings = Vec::new();
         if top.phi < cl.phi_m() {

@@ -25,3 +25,24 @@ pub mod ode;
 pub mod profile;
 pub mod quad;
 pub mod roots;
+
+use crate::model::Compaction;
+use quad::{Integral, TanhSinh};
+
+/// ∫ f(φ) dφ over the gaps [u_low, u_high], each node's compaction built from its exact
+/// gap, as every flow integral is taken. The error estimate adds to the rule's own a floor
+/// of 8 ulps of the value for the rounding inside the integrand (logarithms, square roots,
+/// quotients), which no refinement of the rule can see.
+pub(crate) fn integrate_over_gap(
+    rule: &TanhSinh,
+    phi_max: f64,
+    f: impl Fn(Compaction) -> f64,
+    u_low: f64,
+    u_high: f64,
+) -> Integral {
+    let integral = rule.integrate(|u, _, _| f(Compaction::from_gap(phi_max, u)), u_low, u_high);
+    Integral {
+        error_estimate: integral.error_estimate + 8.0 * f64::EPSILON * integral.value.abs(),
+        ..integral
+    }
+}

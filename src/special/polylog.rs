@@ -4,7 +4,7 @@
 //!
 //! # Method
 //!
-//! Two branches, chosen by the cost of the first:
+//! Two branches, chosen by cost:
 //!
 //! * **Direct series** `Li_s(x)/x = Σ_{k=1}^{K} x^{k−1} k^{−s}`, summed by
 //!   Horner's rule with fused multiply-adds from the smallest term up, `K`
@@ -36,10 +36,11 @@
 //! # Accuracy
 //!
 //! Measured against 50-digit `mpmath` (`tests/special_functions.rs` asserts
-//! 1e-15 and prints the maxima): relative error ≤ 2.3e-16 on the direct
-//! series, ≤ 3.9e-16 on the expansion about 1 (worst at `s = 1.0000001`,
-//! `x = 0.99`, and `s = 1/2`, `x → 1`), for `polylog` and `polylog_over_x`;
-//! ≤ 2.9e-16 for `log_power_integral`.
+//! 1e-15 and prints the maxima, over ≈ 3000 grid and random cases): relative
+//! error ≤ 2.3e-16 on the direct series and ≤ 3.9e-16 on the expansion about 1
+//! (worst near integer `s`, e.g. `s = 1.0000001`, `x = 0.99`, and at
+//! `s = 1/2`, `x → 1`), for `polylog` and `polylog_over_x`; ≤ 3.9e-16 for
+//! `log_power_integral`.
 //!
 //! # Domain
 //!
@@ -294,6 +295,25 @@ pub fn polylog(s: f64, x: f64) -> f64 {
     }
 }
 
+/// `Li_{1+a}(x)/x` from the exact `a = s − 1`, shared by [`polylog_over_x`] and
+/// [`log_power_integral`].
+fn over_x(a: f64, x: f64) -> f64 {
+    if a == 0.0 {
+        return if x == 0.0 {
+            1.0
+        } else if (-0.5..1.0).contains(&x) {
+            -(-x).ln_1p() / x
+        } else {
+            f64::NAN
+        };
+    }
+    match evaluate(a, x) {
+        Some(Evaluation::OverX(v)) => v,
+        Some(Evaluation::Value(v)) => v / x,
+        None => f64::NAN,
+    }
+}
+
 /// `Li_s(x)/x = Σ_{k≥1} x^{k−1} / k^s`, with its limit `1` at `x = 0`.
 ///
 /// Same domain and method as [`polylog`]; on the direct-series branch this is
@@ -308,20 +328,7 @@ pub fn polylog(s: f64, x: f64) -> f64 {
 /// assert_eq!(polylog_over_x(2.5, x), 1.0 + x / 2f64.powf(2.5));
 /// ```
 pub fn polylog_over_x(s: f64, x: f64) -> f64 {
-    if s == 1.0 {
-        return if x == 0.0 {
-            1.0
-        } else if (-0.5..1.0).contains(&x) {
-            -(-x).ln_1p() / x
-        } else {
-            f64::NAN
-        };
-    }
-    match evaluate(s - 1.0, x) {
-        Some(Evaluation::OverX(v)) => v,
-        Some(Evaluation::Value(v)) => v / x,
-        None => f64::NAN,
-    }
+    over_x(s - 1.0, x)
 }
 
 /// The log-power integral of the heap closure,
@@ -332,9 +339,10 @@ pub fn polylog_over_x(s: f64, x: f64) -> f64 {
 /// `∫₀¹ t^n (−ln t)^a dt = Γ(a+1)/(n+1)^{a+1}`, so
 /// `I_a(x) = Γ(a+1) Σ_{n≥0} x^n/(n+1)^{a+1} = Γ(a+1) Li_{a+1}(x)/x`.
 ///
-/// `Γ(a+1)` to 1–2 ulp by recurrence onto `Γ(1+z)`, `|z| ≤ 1/2`, and
-/// [`polylog_over_x`]. Returns NaN outside the domain (`Γ` overflows above
-/// `a ≈ 170.6`).
+/// `Γ(a+1)` to 1–2 ulp by exact recurrence onto `Γ(1+z)`, `|z| ≤ 1/2` (and
+/// `√π`, `1` exactly at half-integer and integer `a`), times `Li_{a+1}(x)/x`
+/// as in [`polylog_over_x`] but taking `a` exactly. Returns NaN outside the
+/// domain (`Γ` overflows above `a ≈ 170.6`).
 ///
 /// ```
 /// use granshear::special::polylog::log_power_integral;
@@ -349,14 +357,6 @@ pub fn log_power_integral(a: f64, x: f64) -> f64 {
     if !(-0.5..=170.0).contains(&a) {
         return f64::NAN;
     }
-    let over_x = if a == 0.0 {
-        polylog_over_x(1.0, x)
-    } else {
-        match evaluate(a, x) {
-            Some(Evaluation::OverX(v)) => v,
-            Some(Evaluation::Value(v)) => v / x,
-            None => f64::NAN,
-        }
-    };
-    gamma_1p(a) * over_x
+    // a itself, not s = a + 1, goes down: see `evaluate`.
+    gamma_1p(a) * over_x(a, x)
 }

@@ -9,6 +9,12 @@ use std::path::PathBuf;
 /// One reference case: a parameter set, inputs (radians for angles), and the value.
 #[derive(Debug, Deserialize)]
 pub struct Case {
+    #[serde(default)]
+    pub closure: Option<String>,
+    #[serde(default)]
+    pub mu_dense: Option<f64>,
+    #[serde(default)]
+    pub state: Option<String>,
     pub set: String,
     pub params: Params,
     pub inputs: CaseInputs,
@@ -19,6 +25,9 @@ pub struct Case {
     /// the error that rounding the inputs alone would cause is about `condition`·ε.
     #[serde(default, alias = "cond")]
     pub condition: Option<f64>,
+    /// μ(φm) of the linear-friction closure, for cases of that closure.
+    #[serde(default)]
+    pub mu_loose: Option<f64>,
 }
 
 #[derive(Debug, Default, Deserialize)]

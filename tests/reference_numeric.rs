@@ -1,0 +1,82 @@
+//! The general numeric path against the independent mpmath references: the closed-form
+//! files (`tools/reference/closed_forms.py`) through `--method numeric`, and the files of
+//! quantities without closed forms (`tools/reference/numeric_flows.py`). Each numeric value
+//! must agree to 1e-12 relative (or 8κε where the case is ill-conditioned), and where the
+//! method reports an error estimate, the estimate must bound the true error.
+
+mod common;
+
+use common::{load, relative_error, Case, ReferenceFile};
+use granshear::eval::{evaluate_with, Method, Options, Quantity};
+
+const TOLERANCE: f64 = 1e-12;
+
+struct Tally {
+    cases: usize,
+    worst: f64,
+    estimated: usize,
+    failures: Vec<String>,
+}
+
+fn check(name: &str, file: &ReferenceFile, options_of: impl Fn(&Case) -> Options, tally: &mut Tally) {
+    let quantity = Quantity::from_name(name).unwrap();
+    for case in &file.cases {
+        let label = format!("{name}: set {} {:?} {}", case.set, case.inputs, case.note);
+        let result = match evaluate_with(quantity, &case.params, &case.inputs.to_inputs(), &options_of(case))
+        {
+            Ok(r) => r,
+            Err(e) => {
+                tally.failures.push(format!("{label}: error {e}"));
+                continue;
+            }
+        };
+        let Some(got) = result.value else {
+            tally.failures.push(format!("{label}: no value"));
+            continue;
+        };
+        let err = relative_error(got, case.value);
+        let bound = TOLERANCE.max(8.0 * case.condition.unwrap_or(0.0) * f64::EPSILON);
+        let within = err <= bound;
+        if !within {
+            tally
+                .failures
+                .push(format!("{label}: got {got:e}, want {:e} ({err:.2e} > {bound:.1e})", case.value));
+        }
+        if let Some(estimate) = result.error_estimate {
+            tally.estimated += 1;
+            let bounded = (got - case.value).abs() <= estimate;
+            if !bounded {
+                tally.failures.push(format!(
+                    "{label}: error estimate {estimate:e} below the true error {:e}",
+                    (got - case.value).abs()
+                ));
+            }
+        }
+        tally.cases += 1;
+        tally.worst = tally.worst.max(err);
+    }
+}
+
+#[test]
+fn closed_form_references_through_the_numeric_path() {
+    let numeric = |_: &Case| Options { method: Method::Numeric, ..Options::default() };
+    let mut all_failures = Vec::new();
+    println!("{:<24} {:>6} {:>10} {:>9}", "quantity", "cases", "max err", "estimated");
+    for name in [
+        "theta-min",
+        "theta-max",
+        "heap-phi",
+        "heap-surface-velocity",
+        "heap-flux",
+        "gravity-phi-star",
+        "chute-phi-star",
+        "chute-plug-half-width",
+        "chute-layer-width",
+    ] {
+        let mut tally = Tally { cases: 0, worst: 0.0, estimated: 0, failures: vec![] };
+        check(name, &load(name), numeric, &mut tally);
+        println!("{name:<24} {:>6} {:>10.2e} {:>9}", tally.cases, tally.worst, tally.estimated);
+        all_failures.extend(tally.failures);
+    }
+    assert!(all_failures.is_empty(), "{} failures:\n{}", all_failures.len(), all_failures.join("\n"));
+}
