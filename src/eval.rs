@@ -76,7 +76,8 @@ impl Input {
 /// let inputs = granshear::eval::Inputs { z: Some(2.0), ..Default::default() };
 /// assert_eq!(inputs.get(granshear::eval::Input::Z), Some(2.0));
 /// ```
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Inputs {
     /// θ (radians).
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -43,7 +43,7 @@ const CLOSED_FORMS: &[&str] = &[
 
 /// The plane shear rate at an excess stress S − μP0 = 8εS, the most a double evaluation
 /// of the threshold can misjudge: (u0/Δ)(8εS/(μT0(1 + μ μN/μT)))^{1/2}.
-fn branch_ambiguity(p: &granshear::Params, inputs: &common::CaseInputs) -> f64 {
+fn branch_ambiguity(p: &granshear::Params, inputs: &granshear::eval::Inputs) -> f64 {
     let (phi0, s) = (inputs.phi0.unwrap(), inputs.s.unwrap());
     (p.phi_max - phi0) / p.delta() * (8.0 * f64::EPSILON * s / (p.mu_t0 * (1.0 + p.mu * p.dilatancy))).sqrt()
 }
@@ -61,7 +61,7 @@ fn every_closed_form_matches_the_mpmath_reference() {
         let mut conditioned = (0usize, 0.0f64); // cases beyond 1e-13 that conditioning allows
         for case in &reference.cases {
             let label = format!("set {} inputs {:?} {}", case.set, case.inputs, case.note);
-            let got = match evaluate(quantity, &case.params, &case.inputs.to_inputs()) {
+            let got = match evaluate(quantity, &case.params, &case.inputs) {
                 Ok(e) => e.value.expect("closed forms always have a value"),
                 Err(e) => {
                     failures.push(format!("{name}: {label}: error {e}"));

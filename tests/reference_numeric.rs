@@ -22,8 +22,7 @@ fn check(name: &str, file: &ReferenceFile, options_of: impl Fn(&Case) -> Options
     let quantity = Quantity::from_name(name).unwrap();
     for case in &file.cases {
         let label = format!("{name}: set {} {:?} {}", case.set, case.inputs, case.note);
-        let result = match evaluate_with(quantity, &case.params, &case.inputs.to_inputs(), &options_of(case))
-        {
+        let result = match evaluate_with(quantity, &case.params, &case.inputs, &options_of(case)) {
             Ok(r) => r,
             Err(e) => {
                 tally.failures.push(format!("{label}: error {e}"));

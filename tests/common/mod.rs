@@ -17,7 +17,7 @@ pub struct Case {
     pub state: Option<String>,
     pub set: String,
     pub params: Params,
-    pub inputs: CaseInputs,
+    pub inputs: Inputs,
     pub value: f64,
     #[serde(default)]
     pub note: String,
@@ -28,38 +28,6 @@ pub struct Case {
     /// μ(φm) of the linear-friction closure, for cases of that closure.
     #[serde(default)]
     pub mu_loose: Option<f64>,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CaseInputs {
-    pub theta: Option<f64>,
-    pub z: Option<f64>,
-    pub h: Option<f64>,
-    pub vs: Option<f64>,
-    pub phi0: Option<f64>,
-    pub s: Option<f64>,
-    pub p: Option<f64>,
-    pub phi_w: Option<f64>,
-    pub q: Option<f64>,
-    pub phi_top: Option<f64>,
-}
-
-impl CaseInputs {
-    pub fn to_inputs(&self) -> Inputs {
-        Inputs {
-            theta: self.theta,
-            z: self.z,
-            h: self.h,
-            vs: self.vs,
-            phi0: self.phi0,
-            s: self.s,
-            p: self.p,
-            phi_w: self.phi_w,
-            q: self.q,
-            phi_top: self.phi_top,
-        }
-    }
 }
 
 #[derive(Debug, Deserialize)]

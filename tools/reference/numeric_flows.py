@@ -175,7 +175,9 @@ def quad2(what, fa, pts_a, fb, pts_b, check, method_b="gauss-legendre"):
     vb, eb = mp.quad(fb, pts_b, method=method_b, error=True)
     require_close(va, vb, what + ": quad variant a vs b")
     for e, n in ((ea, "a"), (eb, "b")):
-        if e > CHECK_REL * abs(va):
+        # mpmath floors its estimate near 10^-dps absolute: ignore estimates below
+        # mp.eps (the a/b agreement above is the relative check for tiny values)
+        if e > CHECK_REL * abs(va) and e > mp.eps:
             abort("%s: quad error estimate of variant %s = %s (value %s)"
                   % (what, n, mpmath.nstr(e, 3), mpmath.nstr(va, 10)))
     return va
