@@ -59,6 +59,7 @@ fn every_closed_form_matches_the_mpmath_reference() {
         let quantity = Quantity::from_name(name).unwrap();
         let mut worst = (0.0f64, String::new());
         let mut conditioned = (0usize, 0.0f64); // cases beyond 1e-13 that conditioning allows
+        let mut well_conditioned_worst = 0.0f64; // over cases whose 8κε is below 1e-13
         for case in &reference.cases {
             let label = format!("set {} inputs {:?} {}", case.set, case.inputs, case.note);
             let got = match evaluate(quantity, &case.params, &case.inputs) {
@@ -81,6 +82,9 @@ fn every_closed_form_matches_the_mpmath_reference() {
                 }
                 continue;
             }
+            if 8.0 * case.condition.unwrap_or(0.0) * f64::EPSILON <= TOLERANCE {
+                well_conditioned_worst = well_conditioned_worst.max(err);
+            }
             if err > TOLERANCE && err <= bound {
                 conditioned = (conditioned.0 + 1, conditioned.1.max(case.condition.unwrap_or(0.0)));
             }
@@ -97,8 +101,8 @@ fn every_closed_form_matches_the_mpmath_reference() {
         }
         let label = if conditioned.0 > 0 {
             format!(
-                "{} cases past 1e-13 within 8κε (κ ≤ {:.1e}); worst: {}",
-                conditioned.0, conditioned.1, worst.1
+                "{} cases past 1e-13 within 8κε (κ ≤ {:.1e}); well-conditioned max {:.2e}",
+                conditioned.0, conditioned.1, well_conditioned_worst
             )
         } else {
             worst.1
