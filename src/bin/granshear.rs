@@ -26,6 +26,23 @@ enum Command {
     Eval(Box<EvalArgs>),
     /// Print a profile z, φ, u = φM − φ, V, τxz, τzz of one flow.
     Profile(Box<ProfileArgs>),
+    /// Compute one scene (TOML) and write its SVG and CSV into --out.
+    Scene {
+        /// The scene file.
+        file: std::path::PathBuf,
+        /// The output folder.
+        #[arg(long, default_value = ".")]
+        out: std::path::PathBuf,
+    },
+    /// Run every scene of reports/scenes and write the figures and reports/REPORT.md.
+    Reproduce {
+        /// The scenes folder.
+        #[arg(long, default_value = "reports/scenes")]
+        scenes: std::path::PathBuf,
+        /// The output folder.
+        #[arg(long, default_value = "reports")]
+        out: std::path::PathBuf,
+    },
     /// List every quantity with the inputs it needs.
     Quantities {
         /// Print the README's Markdown table instead.
@@ -176,6 +193,10 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Eval(args) => run_eval(&args),
         Command::Profile(args) => run_profile(&args),
+        Command::Scene { file, out } => run_scene(&file, &out),
+        Command::Reproduce { scenes, out } => {
+            granshear::report::reproduce::reproduce(&scenes, &out, None).map(|w| listing(&w.files))
+        }
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
     };
     match result {
@@ -234,6 +255,16 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Error> {
         eprintln!("granshear: warning: {warning}");
     }
     Ok(args.format.render(&profile).trim_end().to_string())
+}
+
+fn run_scene(file: &std::path::Path, out: &std::path::Path) -> Result<String, Error> {
+    let scene = granshear::report::reproduce::load_scene(file)?;
+    let (_, written) = granshear::report::reproduce::write_scenes(std::slice::from_ref(&scene), out)?;
+    Ok(listing(&written.files))
+}
+
+fn listing(files: &[std::path::PathBuf]) -> String {
+    files.iter().map(|f| format!("wrote {}", f.display())).collect::<Vec<_>>().join("\n")
 }
 
 fn list_quantities(markdown: bool) -> String {

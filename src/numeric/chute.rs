@@ -135,7 +135,7 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         let z_star = self.plug_half_width();
         let width = self.layer_width(phi_w)?;
         let z_wall = z_star + width.value;
-        let z: Vec<f64> = (0..points).map(|i| z_wall * i as f64 / (points - 1) as f64).collect();
+        let z = super::profile::uniform_grid(0.0, z_wall, points);
         let in_layer: Vec<f64> = z.iter().copied().filter(|&x| x > z_star).collect();
         let phi_max = self.closure.phi_max();
         let rate = |_z: f64, y: &State<1>| {

@@ -318,7 +318,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         check("points", points as f64, Range::at_least(2.0), "")?;
         let solution = self.solve()?;
         let cl = self.closure;
-        let z: Vec<f64> = (0..points).map(|i| self.h * i as f64 / (points - 1) as f64).collect();
+        let z = super::profile::uniform_grid(0.0, self.h, points);
         let moving_end = match solution.state {
             ShearState::Static => 0.0,
             ShearState::Moving => self.h,

@@ -1,4 +1,7 @@
-//! What users run: flow profiles for `granshear profile` (scenes, figures and the
-//! verification report build on these).
+//! What users run: flow profiles (`granshear profile`), scenes and their figures
+//! (`granshear scene`), and the reproduction of the paper (`granshear reproduce`).
 
+pub mod figure;
 pub mod profile;
+pub mod reproduce;
+pub mod scene;

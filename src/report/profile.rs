@@ -7,7 +7,7 @@ use crate::model::{Closure, LinearFrictionClosure, PaperClosure, Params};
 use crate::numeric::chute::ChuteSolver;
 use crate::numeric::free_surface::FreeSurface;
 use crate::numeric::gravity::GravityShear;
-use crate::numeric::profile::Profile;
+use crate::numeric::profile::{uniform_grid, Profile};
 
 /// The flows that have a profile.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -100,7 +100,7 @@ fn profile_for<C: Closure>(
             .get(input)
             .ok_or_else(|| Error::MissingInput { quantity: format!("profile {flow:?}"), name: input.name() })
     };
-    let grid = |end: f64| -> Vec<f64> { (0..points).map(|i| end * i as f64 / (points - 1) as f64).collect() };
+    let grid = |end: f64| uniform_grid(0.0, end, points);
     match flow {
         Flow::Heap => {
             let surface = FreeSurface::new(closure, need(Input::Theta)?)?;

@@ -569,9 +569,10 @@ def chute_width_quad(c, P, u_s, u_w, check):
 
 
 def sqrt_pos(x, scale, what):
-    """sqrt of a quantity that is >= 0 up to rounding."""
+    """sqrt of a quantity that is >= 0 up to rounding (of the 40-digit end point;
+    mp.quad works at a raised precision, so the bound is fixed, not mp.dps based)."""
     if x < 0:
-        if -x > scale * mpf(10) ** -(mp.dps - 5):
+        if -x > scale * mpf(10) ** -32:
             abort("%s: negative radicand %s" % (what, mpmath.nstr(x, 5)))
         return mpf(0)
     return mp.sqrt(x)
@@ -833,7 +834,7 @@ class Gravity:
 def sqrt_pos_arg(x):
     """Clamp a value that is >= 0 up to rounding (ln(u/u*) at z_loc)."""
     if x < 0:
-        if -x > mpf(10) ** -(mp.dps - 5):
+        if -x > mpf(10) ** -32:
             abort("negative ln(u/u*) %s" % mpmath.nstr(x, 5))
         return mpf(0)
     return x
