@@ -195,7 +195,7 @@ impl Scene {
         if scene.outputs.is_empty() {
             return Err(fail("outputs", "outputs: ask for at least one output".to_string()));
         }
-        if !(scene.points >= 2 && scene.points <= 100_000) {
+        if !(2..=100_000).contains(&scene.points) {
             return Err(fail("points", format!("points = {} is outside [2, 100000]", scene.points)));
         }
         if let Some(extent) = scene.extent {
@@ -526,7 +526,7 @@ impl Sweep {
     fn values(&self) -> std::result::Result<Vec<f64>, String> {
         match (&self.values, self.from, self.to, self.count) {
             (Some(v), None, None, None) => Ok(v.clone()),
-            (None, Some(a), Some(b), Some(n)) if n >= 2 && n <= 100_000 => Ok(uniform_grid(a, b, n)),
+            (None, Some(a), Some(b), Some(n)) if (2..=100_000).contains(&n) => Ok(uniform_grid(a, b, n)),
             _ => Err("sweep: give either `values` or `from`, `to` and `count` (2 to 100000)".to_string()),
         }
     }
