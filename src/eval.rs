@@ -469,14 +469,15 @@ fn numeric<C: Closure>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Resu
             rooted(closure.free_surface_tan_range().1.atan(), "closure bounds: inf(mu + muT/muN)")
         }
         Quantity::HeapPhi => {
-            let (c, _) = surface()?.compactions(&[need(Input::Z)?])?;
-            rooted(c[0].phi, "numeric: DOP853 on eq. dens")
+            let found = surface()?.compactions(&[need(Input::Z)?])?;
+            // The ODE's error in u, plus the rounding of φ = φM − u itself (an ulp of φM).
+            let estimate = Some(found.gap_errors[0] + 2.0 * f64::EPSILON * closure.phi_max());
+            solved(Some(found.points[0].phi), estimate, "numeric: DOP853 on eq. dens", vec![])
         }
-        Quantity::HeapVelocity => {
-            let flow = surface()?;
-            let (c, _) = flow.compactions(&[need(Input::Z)?])?;
-            integral(flow.velocity_at_gap(c[0].gap), "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo")
-        }
+        Quantity::HeapVelocity => integral(
+            surface()?.velocity_at_depth(need(Input::Z)?)?,
+            "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo",
+        ),
         Quantity::HeapSurfaceVelocity => {
             integral(surface()?.surface_velocity(), "numeric: tanh-sinh on eq. vheap")
         }
@@ -488,13 +489,11 @@ fn numeric<C: Closure>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Resu
         Quantity::PlateSlidingAngle => {
             let theta_max = closure.free_surface_tan_range().1.atan();
             let flux = |t: f64| Ok(FreeSurface::new(closure, t)?.flux().value);
-            let root = sliding_angle(flux, need(Input::Theta)?, theta_max, need(Input::Q)?)?;
-            solved(
-                Some(root.value),
-                Some(root.error_estimate),
-                "numeric: Brent on Q_heap(theta + alpha) = Q",
-                vec![],
-            )
+            let theta = need(Input::Theta)?;
+            let root = sliding_angle(flux, theta, theta_max, need(Input::Q)?)?;
+            // α = θ′ − θ carries the rounding of θ′ as well as the root's bracket.
+            let estimate = root.error_estimate + 4.0 * f64::EPSILON * (theta + root.value);
+            solved(Some(root.value), Some(estimate), "numeric: Brent on Q_heap(theta + alpha) = Q", vec![])
         }
         Quantity::GravityPhiStar => rooted(
             general_gravity::phi_star(closure, need(Input::S)?)?.map_or(closure.phi_max(), |c| c.phi),

@@ -47,7 +47,7 @@ fn compaction_profile_agrees_with_eq_plog_to_1e_10() {
             let l = exact.thickness();
             let depths: Vec<f64> = (0..200).map(|i| l * 0.05 * f64::from(i)).collect();
             let flow = FreeSurface::new(&closure, theta).unwrap();
-            let (got, _) = flow.compactions(&depths).unwrap();
+            let got = flow.compactions(&depths).unwrap().points;
             for (z, c) in depths.iter().zip(&got) {
                 let want = exact.compaction(*z).unwrap();
                 let e = ((c.gap - want.gap) / want.gap).abs();

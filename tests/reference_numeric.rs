@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{load, relative_error, Case, ReferenceFile};
+use common::{data_dir, load, relative_error, Case, ReferenceFile};
 use granshear::eval::{evaluate_with, Method, Options, Quantity};
 
 const TOLERANCE: f64 = 1e-12;
@@ -75,6 +75,31 @@ fn closed_form_references_through_the_numeric_path() {
         let mut tally = Tally { cases: 0, worst: 0.0, estimated: 0, failures: vec![] };
         check(name, &load(name), numeric, &mut tally);
         println!("{name:<24} {:>6} {:>10.2e} {:>9}", tally.cases, tally.worst, tally.estimated);
+        all_failures.extend(tally.failures);
+    }
+    assert!(all_failures.is_empty(), "{} failures:\n{}", all_failures.len(), all_failures.join("\n"));
+}
+#[test]
+fn numeric_flow_references() {
+    let mut all_failures = Vec::new();
+    let mut files: Vec<_> = std::fs::read_dir(data_dir())
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().to_string()))
+        .filter(|f| f.starts_with("numeric-") && f.ends_with(".json"))
+        .collect();
+    files.sort();
+    assert!(!files.is_empty(), "no numeric-*.json reference files");
+    for file in files {
+        let stem = file.trim_end_matches(".json");
+        let reference = load(stem);
+        let name = stem.trim_start_matches("numeric-");
+        let options = |case: &Case| Options { method: Method::Numeric, mu_loose: case.mu_loose };
+        let mut tally = Tally { cases: 0, worst: 0.0, estimated: 0, failures: vec![] };
+        check(name, &reference, options, &mut tally);
+        println!(
+            "{stem:<40} {:>6} cases, max err {:.2e}, {} with estimates",
+            tally.cases, tally.worst, tally.estimated
+        );
         all_failures.extend(tally.failures);
     }
     assert!(all_failures.is_empty(), "{} failures:\n{}", all_failures.len(), all_failures.join("\n"));

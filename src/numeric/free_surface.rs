@@ -25,6 +25,17 @@ use crate::error::{check, Error, Range, Result};
 use crate::model::{Closure, Compaction};
 use crate::special::double_double::{tan as tan_dd, DoubleDouble};
 
+/// Compactions found at requested depths, with the ODE's error estimate of each gap.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Compactions {
+    /// φ and u at each depth.
+    pub points: Vec<Compaction>,
+    /// An estimate of the absolute error of each u.
+    pub gap_errors: Vec<f64>,
+    /// Closure evaluations spent.
+    pub evaluations: u32,
+}
+
 /// A free-surface flow at angle θ for a closure.
 ///
 /// ```
@@ -149,7 +160,16 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
 
     /// The compaction at each depth of `depths` (sorted, ≥ 0), by DOP853 on eq. (dens)
     /// written for ln u, d ln u/dz = −φ/(u G′), which stays smooth as u → 0.
-    pub fn compactions(&self, depths: &[f64]) -> Result<(Vec<Compaction>, u32)> {
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// let found = FreeSurface::new(&closure, 0.45)?.compactions(&[0.0, 3.0])?;
+    /// assert_eq!(found.points[0].phi, 0.5);
+    /// assert!(found.gap_errors[1] < 1e-12 * found.points[1].gap);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn compactions(&self, depths: &[f64]) -> Result<Compactions> {
         for &z in depths {
             check("z", z, Range::closed_open(0.0, f64::INFINITY), "")?;
         }
@@ -162,8 +182,39 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
             State::<1>::new(-c.phi / (c.gap * self.weight_slope(c)))
         };
         let solution = self.ode.solve(rate, 0.0, State::<1>::new(self.delta().ln()), depths)?;
-        let compactions = solution.y.iter().map(|y| Compaction::from_gap(phi_max, y[0].exp())).collect();
-        Ok((compactions, solution.evaluations))
+        let points: Vec<Compaction> =
+            solution.y.iter().map(|y| Compaction::from_gap(phi_max, y[0].exp())).collect();
+        // The ODE's error in ln u is the relative error of u; to it add the rounding of the
+        // state ln u itself, which dominates near the surface where F = F0 (ln Δ − ln u) is small.
+        let gap_errors = points
+            .iter()
+            .zip(solution.y.iter().zip(&solution.y_error))
+            .map(|(c, (y, e))| c.gap * (e[0].abs() + f64::EPSILON * y[0].abs()))
+            .collect();
+        Ok(Compactions { points, gap_errors, evaluations: solution.evaluations })
+    }
+
+    /// V_heap at depth z: the compaction by [`FreeSurface::compactions`], then the tail
+    /// integral; the estimate adds the integrand at u(z) times u(z)'s error.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// let flow = FreeSurface::new(&closure, 0.45)?;
+    /// let v = flow.velocity_at_depth(0.0)?;
+    /// assert!((v.value - flow.surface_velocity().value).abs() < 1e-14);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn velocity_at_depth(&self, z: f64) -> Result<Integral> {
+        let found = self.compactions(&[z])?;
+        let (c, gap_error) = (found.points[0], found.gap_errors[0]);
+        let tail = self.velocity_at_gap(c.gap);
+        let edge = self.velocity_density(c).abs() * gap_error;
+        Ok(Integral {
+            error_estimate: tail.error_estimate + edge,
+            evaluations: tail.evaluations + found.evaluations,
+            ..tail
+        })
     }
 
     /// The heap profile at the given depths: φ by ODE, V by cumulative quadrature from the
@@ -201,7 +252,8 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     /// V from the deepest point up: from the heap's tail (base `None`) or from a slip
     /// velocity at the deepest depth.
     fn profile_above(&self, depths: &[f64], base: Option<f64>) -> Result<Profile> {
-        let (compactions, mut evaluations) = self.compactions(depths)?;
+        let found = self.compactions(depths)?;
+        let (compactions, mut evaluations) = (found.points, found.evaluations);
         let mut velocity = vec![0.0; depths.len()];
         let mut error = 0.0;
         let deepest_gap = compactions.last().map_or(0.0, |c| c.gap);
@@ -251,13 +303,20 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     pub fn plate_flux(&self, h: f64, vs: f64) -> Result<Integral> {
         check("h", h, Range::positive_from(0.0), "")?;
         check("vs", vs, Range::at_least(0.0), "")?;
-        let (bottom, evaluations) = self.compactions(&[h])?;
-        let bottom = bottom[0];
+        let found = self.compactions(&[h])?;
+        let (bottom, gap_error) = (found.points[0], found.gap_errors[0]);
         let core =
             self.integrate_gap(|c| self.weight_above(c) * self.velocity_density(c), bottom.gap, self.delta());
+        // u(h)'s error moves the core's lower end and the slip term G(φ(h)) Vs, dG/du = −G′.
+        let slip = self.weight_above(bottom) * vs;
+        let edge = (self.weight_above(bottom) * self.velocity_density(bottom)
+            + self.weight_slope(bottom) * vs)
+            .abs()
+            * gap_error;
         Ok(Integral {
-            value: self.weight_above(bottom) * vs + core.value,
-            evaluations: core.evaluations + evaluations,
+            value: slip + core.value,
+            error_estimate: core.error_estimate + edge + 8.0 * f64::EPSILON * (slip + core.value),
+            evaluations: core.evaluations + found.evaluations,
             ..core
         })
     }
