@@ -50,3 +50,12 @@ fn bad_usage_exits_2() {
         assert!(out.stdout.is_empty(), "{args:?}");
     }
 }
+
+#[test]
+fn verify_prints_the_table_and_succeeds() {
+    let out = granshear(&["verify"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.starts_with("| statement | we computed | status |"));
+    assert!(text.contains("disagrees: paper says 1.4"));
+}

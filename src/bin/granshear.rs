@@ -5,6 +5,7 @@
 use clap::{Args, Parser, Subcommand};
 use granshear::eval::{evaluate_with, Inputs, Method, Options, Quantity};
 use granshear::report::profile::{flow_profile, Flow, ProfileFormat};
+use granshear::report::verify;
 use granshear::{Error, Params};
 use serde_json::json;
 use std::process::ExitCode;
@@ -32,6 +33,8 @@ enum Command {
         #[arg(long)]
         markdown: bool,
     },
+    /// Check every equation and printed number of the paper; exit 1 if one expected to hold does not.
+    Verify,
 }
 
 /// The model parameters, defaults from MODEL.md (3D set).
@@ -177,11 +180,34 @@ fn main() -> ExitCode {
         Command::Eval(args) => run_eval(&args),
         Command::Profile(args) => run_profile(&args),
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
+        Command::Verify => return run_verify(),
     };
     match result {
         Ok(text) => {
             println!("{text}");
             ExitCode::SUCCESS
+        }
+        Err(error) => {
+            eprintln!("granshear: {error}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Prints the verification table; exit 1 if a check expected to hold fails, 2 on error.
+fn run_verify() -> ExitCode {
+    match verify::run() {
+        Ok(checks) => {
+            print!("{}", verify::render_table(&checks));
+            let failed = verify::failures(&checks);
+            for check in &failed {
+                eprintln!("granshear: verify: {} failed: {}", check.label, check.status.text());
+            }
+            if failed.is_empty() {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            }
         }
         Err(error) => {
             eprintln!("granshear: {error}");

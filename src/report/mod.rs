@@ -2,3 +2,4 @@
 //! verification report build on these).
 
 pub mod profile;
+pub mod verify;
