@@ -27,7 +27,8 @@
 //!
 //! - [`model`]: [`Params`], the [`model::Closure`] trait and the paper's closure.
 //! - [`numeric`]: quadrature, roots, ODE integration.
-//! - [`report`]: flow profiles for `granshear profile`.
+//! - [`report`]: flow profiles for `granshear profile` and the verification report of
+//!   `granshear verify`.
 //! - [`special`]: polylogarithm, ζ and double-double arithmetic behind the exact forms.
 //! - [`eval`]: every quantity by name, as the CLI's `granshear eval` computes it.
 //! - [`error`]: the one error type, [`Error`].

@@ -1,5 +1,5 @@
-//! What users run: flow profiles for `granshear profile` (scenes, figures and the
-//! verification report build on these).
+//! What users run: flow profiles for `granshear profile` (scenes and figures build on
+//! these) and the verification report of `granshear verify` ([`verify`]).
 
 pub mod profile;
 pub mod verify;

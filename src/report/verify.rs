@@ -382,31 +382,19 @@ fn heap_balance(p: &Params) -> Result<Vec<Check>> {
     }
     let route = "the general solver's heap profile (DOP853 φ, quadrature V, τzz = cosθ F/K, τxz = tanθ τzz) \
                  at z/L = 0.25…4, derivatives by Richardson differences";
+    let residual_row = |label: &'static str, statement: &str, (error, depth): (f64, f64)| {
+        let computed = format!("largest relative residual {error:.1e} (at z/L = {depth})");
+        let status = verdict(error, 1e-7, statement, &format!("residual {error:.1e}"));
+        row(label, statement, route, computed, status, true)
+    };
     Ok(vec![
-        row(
+        residual_row(
             "eq. stress",
             "dτxz/dz = φ sinθ and dτzz/dz = φ cosθ (with τ = 0 at the free surface, τxz = tanθ τzz)",
-            route,
-            format!("largest relative residual {:.1e} (at z/L = {})", stress.0, stress.1),
-            verdict(stress.0, 1e-7, "momentum balance", &format!("residual {:.1e}", stress.0)),
-            true,
+            stress,
         ),
-        row(
-            "eq. tzz",
-            "τzz = μN V′² + F cosθ",
-            route,
-            format!("largest relative residual {:.1e} (at z/L = {})", tzz.0, tzz.1),
-            verdict(tzz.0, 1e-7, "eq. tzz", &format!("residual {:.1e}", tzz.0)),
-            true,
-        ),
-        row(
-            "eq. txz",
-            "τxz = μT V′² + μ τzz",
-            route,
-            format!("largest relative residual {:.1e} (at z/L = {})", txz.0, txz.1),
-            verdict(txz.0, 1e-7, "eq. txz", &format!("residual {:.1e}", txz.0)),
-            true,
-        ),
+        residual_row("eq. tzz", "τzz = μN V′² + F cosθ", tzz),
+        residual_row("eq. txz", "τxz = μT V′² + μ τzz", txz),
     ])
 }
 
