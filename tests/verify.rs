@@ -105,7 +105,7 @@ fn known_approximations_and_disagreements_are_reported_as_such() {
     }
     // The L ~ Q^{2/5} exponent reaches 2/5 only near θmax, 0 near θmin.
     let scaling = &find(&checks, "L ~ Q^(2/5)").computed;
-    assert!(scaling.contains("1%: 0.0") && scaling.contains("0.400"), "{scaling}");
+    assert!(scaling.contains("1.0%: 0.0") && scaling.contains("0.400"), "{scaling}");
 }
 
 #[test]

@@ -1108,7 +1108,7 @@ fn thickness_flux_scaling(p: &Params) -> Result<Check> {
         let ln_l = |t: f64| Ok(Heap::new(p, t)?.thickness().ln());
         let ln_q = |t: f64| Ok(Heap::new(p, t)?.flux().ln());
         let exponent = derivative(ln_l, theta, step)? / derivative(ln_q, theta, step)?;
-        report.push(format!("{:.0}%: {exponent:.3}", 100.0 * fraction));
+        report.push(format!("{:.1}%: {exponent:.3}", 100.0 * fraction));
         if fraction >= 0.25 && (exponent - 0.4).abs() > largest.0 {
             largest = ((exponent - 0.4).abs(), theta);
         }
