@@ -106,12 +106,14 @@ pub fn report_markdown(scenes: &[SceneFile], computed: &[Computed], verification
     md
 }
 
-/// Runs every scene of `scenes_dir` into `out` and writes `out/REPORT.md`.
-pub fn reproduce(scenes_dir: &Path, out: &Path, verification: Option<&str>) -> Result<Written> {
+/// Runs every scene of `scenes_dir` into `out` and writes `out/REPORT.md` with the
+/// verification table of [`super::verify`]; the table is computed before anything is written.
+pub fn reproduce(scenes_dir: &Path, out: &Path) -> Result<Written> {
     let scenes = load_scenes(scenes_dir)?;
+    let table = super::verify::render_table(&super::verify::run()?);
     let (computed, mut written) = write_scenes(&scenes, out)?;
     let path = out.join("REPORT.md");
-    std::fs::write(&path, report_markdown(&scenes, &computed, verification))
+    std::fs::write(&path, report_markdown(&scenes, &computed, Some(&table)))
         .map_err(|e| io_error(&path, e))?;
     written.files.push(path);
     Ok(written)
