@@ -62,6 +62,7 @@ fn every_closed_form_matches_the_mpmath_reference() {
         let mut well_conditioned_worst = 0.0f64; // over cases whose 8κε is below 1e-13
         for case in &reference.cases {
             let label = format!("set {} inputs {:?} {}", case.set, case.inputs, case.note);
+            let want = case.value.expect("closed forms always have a value");
             let got = match evaluate(quantity, &case.params, &case.inputs) {
                 Ok(e) => e.value.expect("closed forms always have a value"),
                 Err(e) => {
@@ -69,16 +70,16 @@ fn every_closed_form_matches_the_mpmath_reference() {
                     continue;
                 }
             };
-            let err = relative_error(got, case.value);
+            let err = relative_error(got, want);
             let bound = TOLERANCE.max(8.0 * case.condition.unwrap_or(0.0) * f64::EPSILON);
             if *name == "plane-shear-rate" && case.note.contains("either branch") {
                 // S within rounding of μP0: an input one ulp away flips static/moving, so
                 // the answer may be either 0 or the rate at an excess stress of a few ulps.
                 let ambiguous = branch_ambiguity(&case.params, &case.inputs);
-                let within = (got - case.value).abs() <= ambiguous; // false for NaN
+                let within = (got - want).abs() <= ambiguous; // false for NaN
                 if !within {
                     failures
-                        .push(format!("{name}: {label}: got {got:e}, want {:e} ± {ambiguous:e}", case.value));
+                        .push(format!("{name}: {label}: got {got:e}, want {:e} ± {ambiguous:e}", want));
                 }
                 continue;
             }
@@ -92,7 +93,7 @@ fn every_closed_form_matches_the_mpmath_reference() {
             if !within {
                 failures.push(format!(
                     "{name}: {label}: got {got:e}, want {:e}, rel err {err:.2e} > {bound:.1e}",
-                    case.value
+                    want
                 ));
             }
             if err > worst.0 {

@@ -29,25 +29,32 @@ fn check(name: &str, file: &ReferenceFile, options_of: impl Fn(&Case) -> Options
                 continue;
             }
         };
-        let Some(got) = result.value else {
-            tally.failures.push(format!("{label}: no value"));
-            continue;
+        let (got, want) = match (result.value, case.value) {
+            (Some(got), Some(want)) => (got, want),
+            (None, None) => {
+                tally.cases += 1;
+                continue;
+            }
+            (got, want) => {
+                tally.failures.push(format!("{label}: got {got:?}, want {want:?}"));
+                continue;
+            }
         };
-        let err = relative_error(got, case.value);
+        let err = relative_error(got, want);
         let bound = TOLERANCE.max(8.0 * case.condition.unwrap_or(0.0) * f64::EPSILON);
         let within = err <= bound;
         if !within {
             tally
                 .failures
-                .push(format!("{label}: got {got:e}, want {:e} ({err:.2e} > {bound:.1e})", case.value));
+                .push(format!("{label}: got {got:e}, want {:e} ({err:.2e} > {bound:.1e})", want));
         }
         if let Some(estimate) = result.error_estimate {
             tally.estimated += 1;
-            let bounded = (got - case.value).abs() <= estimate;
+            let bounded = (got - want).abs() <= estimate;
             if !bounded {
                 tally.failures.push(format!(
                     "{label}: error estimate {estimate:e} below the true error {:e}",
-                    (got - case.value).abs()
+                    (got - want).abs()
                 ));
             }
         }

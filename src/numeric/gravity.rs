@@ -17,8 +17,8 @@
 //! compaction φ(0) < φ*, the layer moves from the upper plate down to the depth z_loc where
 //! the moving profile reaches φ*, and below z_loc it is at rest and follows the static law
 //! from φ* down to the lower plate. Mass conservation sets the mass ∫₀ʰ φ dz of this
-//! composite layer (integrated with the profile) equal to the mass of the layer at rest;
-//! φ(0) is the root of that equation. When S ≤ μ(φ0(0))F(φ0(0)) the
+//! composite layer equal to the mass of the layer at rest — compared as deficits
+//! ∫₀ʰ (φM − φ) dz, integrated with the profile — and φ(0) is the root of that equation. When S ≤ μ(φ0(0))F(φ0(0)) the
 //! whole layer stays at rest and nothing is solved.
 
 use super::ode::{Dop853, State};
@@ -163,10 +163,11 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         phi_star(self.closure, self.s)
     }
 
-    /// Integrates d ln u/dz = −φ/(u·slope(φ)) and the mass dm/dz = φ from `start` over
-    /// `depth`, optionally stopping where u falls to `stop_gap`. Returns the end, the depth
-    /// reached, the mass ∫φ dz over it, and the evaluations. The mass is integrated, not
-    /// taken as a difference of pressures, so a thin layer keeps its relative precision.
+    /// Integrates d ln u/dz = −φ/(u·slope(φ)) and the mass deficit dm/dz = u = φM − φ from
+    /// `start` over `depth`, optionally stopping where u falls to `stop_gap`. Returns the
+    /// end, the depth reached, the deficit ∫(φM − φ) dz over it, and the evaluations.
+    /// Mass conservation compares deficits: the φM h of two deep layers cancels exactly, and
+    /// what is left is of the order of the profile length, integrated to full precision.
     fn descend(
         &self,
         ode: &Dop853,
@@ -178,7 +179,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let phi_max = self.closure.phi_max();
         let rate = |_z: f64, y: &State<2>| {
             let c = Compaction::from_gap(phi_max, y[0].exp());
-            State::<2>::new(-c.phi / (c.gap * slope(c)), c.phi)
+            State::<2>::new(-c.phi / (c.gap * slope(c)), c.gap)
         };
         let y0 = State::<2>::new(start.gap.ln(), 0.0);
         let solution = match stop_gap {
@@ -229,16 +230,16 @@ impl<'c, C: Closure> GravityShear<'c, C> {
     /// for one ODE tolerance.
     fn conserving_top(&self, ode: &Dop853, star: Option<Compaction>) -> Result<(Compaction, f64, u32)> {
         let cl = self.closure;
-        let (_, _, static_mass, mut evaluations) =
+        let (_, _, static_deficit, mut evaluations) =
             self.descend(ode, |c| self.static_slope(c), self.rest_top, self.h, None)?;
         // Search φ(0) in ln u between φ* (or φM) and looser packings; mass conservation may
         // put it below φm, which is returned with a warning, never clamped.
         let upper_gap = star.map_or(0.0, |s| s.gap);
         let spent = std::cell::Cell::new(0u32);
         let excess = |log_gap: f64| match self.layer_below(ode, cl.at_gap(log_gap.exp()), star) {
-            Ok((_, _, mass, evals)) => {
+            Ok((_, _, deficit, evals)) => {
                 spent.set(spent.get() + evals);
-                mass - static_mass
+                deficit - static_deficit
             }
             Err(_) => f64::NAN,
         };

@@ -18,7 +18,8 @@ pub struct Case {
     pub set: String,
     pub params: Params,
     pub inputs: Inputs,
-    pub value: f64,
+    /// The exact value; null where the quantity does not exist (no localization).
+    pub value: Option<f64>,
     #[serde(default)]
     pub note: String,
     /// Relative condition number Σ|x ∂ln f/∂x| over the inputs, where the generator gives it:
