@@ -25,6 +25,7 @@
 //! | plane shear with gravity | [`analytic::gravity`] | h, φ0(0), S |
 //! | vertical chute | [`analytic::chute`] | P, φw |
 //!
+//! - [`asymptotics`]: the limits the paper states or implies, leading law and first correction.
 //! - [`model`]: [`Params`], the [`model::Closure`] trait and the paper's closure.
 //! - [`numeric`]: quadrature, roots, ODE integration.
 //! - [`report`]: flow profiles for `granshear profile`.
@@ -40,6 +41,7 @@
 //! ```
 
 pub mod analytic;
+pub mod asymptotics;
 pub mod error;
 pub mod eval;
 pub mod model;

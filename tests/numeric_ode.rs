@@ -538,3 +538,15 @@ fn accuracy_table() {
         println!("default (rtol 1e-12, atol 1e-18) {name:<20} rel {:.1e} evals {}", m.rel, m.evaluations);
     }
 }
+
+#[test]
+fn an_interval_of_one_ulp_is_crossed_in_one_step() {
+    // y' = y from x0 = 21.468288217738 to the next double: before the fix this was a
+    // "step size underflow" (the gravity-shear profile met it at a localization depth).
+    let x0 = 21.468288217738f64;
+    let x1 = f64::from_bits(x0.to_bits() + 1);
+    let d = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
+    let sol = d.solve(|_x, y: &State<1>| State::<1>::new(y[0]), x0, State::<1>::new(1.0), &[x1]).unwrap();
+    let want = (x1 - x0).exp();
+    assert!((sol.y[0][0] - want).abs() <= 2.0 * f64::EPSILON, "{} vs {want}", sol.y[0][0]);
+}

@@ -62,7 +62,10 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         let (a, b) = expand_bracket(excess, delta.ln(), -1.0, 2.0, 64)?;
         let root = Brent::default().find(excess, a, b)?;
         let plug = closure.at_gap(root.value.exp());
-        let rounding = 4.0 * f64::EPSILON * pressure.max(1.0) / closure.contact_stress_slope(plug);
+        // F evaluated near φm goes through φ − φm, which carries φ's rounding, an ulp of
+        // φM: in a narrow dense range (Δ ≪ φM) that, not F's own rounding, limits u*.
+        let rounding = 4.0 * f64::EPSILON * pressure.max(1.0) / closure.contact_stress_slope(plug)
+            + 2.0 * f64::EPSILON * closure.phi_max();
         let plug_gap_error = plug.gap * root.error_estimate.abs() + rounding;
         let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
         let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };

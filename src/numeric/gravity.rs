@@ -235,7 +235,11 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         // put it below φm, which is returned with a warning, never clamped.
         let upper_gap = star.map_or(0.0, |s| s.gap);
         let spent = std::cell::Cell::new(0u32);
+        let log_max = cl.phi_max().ln();
         let excess = |log_gap: f64| match self.layer_below(ode, cl.at_gap(log_gap.exp()), star) {
+            // u ≥ φM is φ(0) ≤ 0: the limit of an empty layer, whose mass is 0. The bracket
+            // may step there when mass conservation wants a very loose top.
+            _ if log_gap >= log_max => -static_mass,
             Ok((_, _, mass, evals)) => {
                 spent.set(spent.get() + evals);
                 mass - static_mass
@@ -245,7 +249,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let start = self.rest_top.gap.ln();
         let (a, b) = expand_bracket(excess, start, 0.25, 1.5, 60)
             .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
-        let (a, b) = (a.max(upper_gap.ln()), b.min(cl.phi_max().ln()));
+        let (a, b) = (a.max(upper_gap.ln()), b.min(log_max));
         let root = Brent { rel_tol: 1e-15, ..Brent::default() }.find(excess, a.min(b), a.max(b))?;
         evaluations += spent.get();
         let top = cl.at_gap(root.value.exp());
@@ -303,8 +307,12 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             phi_bottom: bottom,
             localization_depth,
             velocity_drop: drop.value,
-            // Plus a floor for the rounding of the mass integrand and the root, 8 ulps of φ.
-            phi_top_error: (top.phi - coarse_top.phi).abs() + bracket_error + 8.0 * f64::EPSILON * top.phi,
+            // Plus a floor for the rounding of the mass integrand and the root: φ = φM − u
+            // is carried through its gap, so the floor is 16 ulps of φM, not of φ (which
+            // mass conservation may make much smaller than φM).
+            phi_top_error: (top.phi - coarse_top.phi).abs()
+                + bracket_error
+                + 16.0 * f64::EPSILON * cl.phi_max(),
             velocity_drop_error: drop.error_estimate,
             evaluations,
             warnings,

@@ -941,7 +941,10 @@ where
                 ),
             });
         }
-        if h.is_nan() || h.abs() <= h_min {
+        // An interval shorter than h_min (x_end a few ulps from x, as when an output
+        // point sits next to a localization depth) is crossed in one step.
+        let remaining = (x_end - x).abs();
+        if h.is_nan() || (h.abs() <= h_min && remaining > h_min) {
             let why = match last_non_finite {
                 Some(xn) if reject => {
                     format!(" (the right-hand side was not finite in the step from x = {xn})")
@@ -954,7 +957,7 @@ where
             });
         }
         let mut last = false;
-        if (x + 1.01 * h - x_end) * dir > 0.0 {
+        if remaining <= h_min || (x + 1.01 * h - x_end) * dir > 0.0 {
             h = x_end - x;
             last = true;
         }

@@ -1,0 +1,72 @@
+//! Every closed form against the general numeric path, within the tolerance its docs state.
+
+use crate::strategies::{angle_at, config, decades, fraction, frictional_params, params};
+use granshear::analytic::chute::VerticalChute;
+use granshear::analytic::gravity;
+use granshear::analytic::heap::Heap;
+use granshear::model::PaperClosure;
+use granshear::numeric::chute::ChuteSolver;
+use granshear::numeric::free_surface::FreeSurface;
+use granshear::numeric::gravity::{GravityShear, ShearState};
+use proptest::prelude::*;
+
+fn relative(got: f64, want: f64) -> f64 {
+    ((got - want) / want).abs()
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn heap_surface_velocity_and_flux(p in params(), f in fraction()) {
+        let theta = angle_at(&p, f);
+        let exact = Heap::new(&p, theta).unwrap();
+        let closure = PaperClosure::new(p).unwrap();
+        let flow = FreeSurface::new(&closure, theta).unwrap();
+        let (v, q) = (flow.surface_velocity(), flow.flux());
+        prop_assert!(v.converged && q.converged);
+        prop_assert!(relative(v.value, exact.surface_velocity()) <= 1e-12, "V(0) {} vs {}", v.value, exact.surface_velocity());
+        prop_assert!(relative(q.value, exact.flux()) <= 1e-12, "Q {} vs {}", q.value, exact.flux());
+    }
+
+    #[test]
+    fn heap_compaction_profile(p in params(), f in fraction(), depth in decades(-3.0, 1.5)) {
+        let theta = angle_at(&p, f);
+        let exact = Heap::new(&p, theta).unwrap();
+        let closure = PaperClosure::new(p).unwrap();
+        let flow = FreeSurface::new(&closure, theta).unwrap();
+        let z = depth * exact.thickness();
+        let (got, _) = flow.compactions(&[z]).unwrap();
+        let want = exact.compaction(z).unwrap();
+        prop_assert!(relative(got[0].gap, want.gap) <= 1e-10, "gap {} vs {}", got[0].gap, want.gap);
+    }
+
+    #[test]
+    fn gravity_top_compaction_of_a_moving_layer(p in params(), reduced in 0.0..0.99f64, h in decades(-2.0, 1.0)) {
+        let phi0 = p.phi_m + reduced * p.delta();
+        let h = h * gravity::static_length(&p).unwrap();
+        // φ* far beyond φ(h): the whole layer moves.
+        let s = (p.mu * p.contact_stress_at_gap(1e-12 * p.delta())).max(1e-300);
+        let closure = PaperClosure::new(p).unwrap();
+        let solution = GravityShear::new(&closure, h, phi0, s).unwrap().solve().unwrap();
+        prop_assume!(solution.state == ShearState::Moving);
+        let exact = gravity::phi_top_uniform(&p, h, phi0).unwrap().phi;
+        let error = (solution.phi_top.phi - exact).abs();
+        // φ(0) is carried as φM − u: its absolute floor is a few ulps of φM. The estimate
+        // bounds the solver's error; the closed form adds its own few ulps.
+        prop_assert!((exact < p.phi_m || error <= 1e-12 * exact) && error <= solution.phi_top_error + 32.0 * f64::EPSILON * (1.0 + p.mu * p.dilatancy) * exact, "{} vs {exact}, estimate {:e}", solution.phi_top.phi, solution.phi_top_error);
+    }
+
+    #[test]
+    fn chute_layer_width(p in frictional_params(), pressure in decades(-1.0, 1.3), reduced in 0.01..0.99f64) {
+        let pressure = pressure * p.f0;
+        let closure = PaperClosure::new(p).unwrap();
+        let solver = ChuteSolver::new(&closure, pressure).unwrap();
+        let star = solver.plug();
+        let phi_w = p.phi_m + reduced * (star.phi - p.phi_m);
+        let exact = VerticalChute::new(&p, pressure, phi_w).unwrap();
+        let width = solver.layer_width(phi_w).unwrap();
+        prop_assert!(relative(width.value, exact.layer_width()) <= 1e-11, "{} vs {}", width.value, exact.layer_width());
+        prop_assert!(relative(solver.plug_half_width(), exact.plug_half_width()) <= 1e-13);
+    }
+}
