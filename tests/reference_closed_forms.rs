@@ -78,8 +78,7 @@ fn every_closed_form_matches_the_mpmath_reference() {
                 let ambiguous = branch_ambiguity(&case.params, &case.inputs);
                 let within = (got - want).abs() <= ambiguous; // false for NaN
                 if !within {
-                    failures
-                        .push(format!("{name}: {label}: got {got:e}, want {:e} ± {ambiguous:e}", want));
+                    failures.push(format!("{name}: {label}: got {got:e}, want {:e} ± {ambiguous:e}", want));
                 }
                 continue;
             }

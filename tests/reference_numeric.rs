@@ -44,9 +44,7 @@ fn check(name: &str, file: &ReferenceFile, options_of: impl Fn(&Case) -> Options
         let bound = TOLERANCE.max(8.0 * case.condition.unwrap_or(0.0) * f64::EPSILON);
         let within = err <= bound;
         if !within {
-            tally
-                .failures
-                .push(format!("{label}: got {got:e}, want {:e} ({err:.2e} > {bound:.1e})", want));
+            tally.failures.push(format!("{label}: got {got:e}, want {:e} ({err:.2e} > {bound:.1e})", want));
         }
         if let Some(estimate) = result.error_estimate {
             tally.estimated += 1;

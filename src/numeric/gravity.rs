@@ -125,7 +125,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let dense = Range::closed_open(closure.phi_m(), closure.phi_max());
         check("phi0", phi0, dense, "[phi_m, phi_max)")?;
         check("s", s, Range::at_least(0.0), "")?;
-        let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
+        let ode = Dop853 { rtol: 3e-14, atol: 1e-16, ..Dop853::default() };
         let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
         Ok(GravityShear {
             closure,
@@ -236,7 +236,11 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         // put it below φm, which is returned with a warning, never clamped.
         let upper_gap = star.map_or(0.0, |s| s.gap);
         let spent = std::cell::Cell::new(0u32);
+        let log_max = cl.phi_max().ln();
         let excess = |log_gap: f64| match self.layer_below(ode, cl.at_gap(log_gap.exp()), star) {
+            // u ≥ φM is φ(0) ≤ 0: the limit of an empty layer, whose deficit is φM h. The
+            // bracket may step there when mass conservation wants a very loose top.
+            _ if log_gap >= log_max => cl.phi_max() * self.h - static_deficit,
             Ok((_, _, deficit, evals)) => {
                 spent.set(spent.get() + evals);
                 deficit - static_deficit
@@ -246,7 +250,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let start = self.rest_top.gap.ln();
         let (a, b) = expand_bracket(excess, start, 0.25, 1.5, 60)
             .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
-        let (a, b) = (a.max(upper_gap.ln()), b.min(cl.phi_max().ln()));
+        let (a, b) = (a.max(upper_gap.ln()), b.min(log_max));
         let root = Brent { rel_tol: 1e-15, ..Brent::default() }.find(excess, a.min(b), a.max(b))?;
         evaluations += spent.get();
         let top = cl.at_gap(root.value.exp());
@@ -290,6 +294,11 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             top.gap,
         );
         evaluations += drop.evaluations;
+        // Plus a floor for the rounding of the mass integrand and the root: φ = φM − u is
+        // carried through its gap, so the floor is 16 ulps of φM, not of φ (which mass
+        // conservation may make much smaller than φM).
+        let phi_top_error =
+            (top.phi - coarse_top.phi).abs() + bracket_error + 16.0 * f64::EPSILON * cl.phi_max();
         let mut warnings = Vec::new();
         if top.phi < cl.phi_m() {
             warnings.push(format!(
@@ -304,9 +313,9 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             phi_bottom: bottom,
             localization_depth,
             velocity_drop: drop.value,
-            // Plus a floor for the rounding of the mass integrand and the root, 8 ulps of φ.
-            phi_top_error: (top.phi - coarse_top.phi).abs() + bracket_error + 8.0 * f64::EPSILON * top.phi,
-            velocity_drop_error: drop.error_estimate,
+            phi_top_error,
+            // The drop's upper end is φ(0), known to phi_top_error.
+            velocity_drop_error: drop.error_estimate + self.velocity_density(top).abs() * phi_top_error,
             evaluations,
             warnings,
         })
