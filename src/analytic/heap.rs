@@ -87,6 +87,87 @@ pub fn flux_coefficient(p: &Params) -> Result<f64> {
     Ok(heap_integral(p, 1.5))
 }
 
+/// The fast path of [`tan_differences`] is taken when tanθ is at most this many times the
+/// smaller of tanθ − μ and tanθmax − tanθ. libm's tan is within 1 ulp, so each difference
+/// is then within 1.5 ulp·8 = 12ε relative, and Q ∝ s^{1/2} K^{−5/2} within about 3.5 × 12ε
+/// ≈ 9·10⁻¹⁵ at worst (measured: ≤ 2.3·10⁻¹⁵ against the mpmath references).
+const FAST_TAN_MARGIN: f64 = 8.0;
+
+/// (tanθ − μ, tanθmax − tanθ), each to full relative precision: from the double tanθ
+/// when θ is well inside (θmin, θmax) (≈ 20 ns), else from the double-double tanθ
+/// (≈ 500 ns), which keeps the digits of both differences as θ → θmin or θmax.
+fn tan_differences(p: &Params, theta: f64) -> (f64, f64) {
+    let tan_max = tan_theta_max(p);
+    let t = theta.tan();
+    // tan_max.hi − t is exact (Sterbenz) when the two are within a factor 2.
+    let (excess, deficit) = (t - p.mu, (tan_max.hi - t) + tan_max.lo);
+    if t.is_finite() && t <= FAST_TAN_MARGIN * excess.min(deficit) {
+        return (excess, deficit);
+    }
+    let tan_theta = tan_dd(theta);
+    ((tan_theta - DoubleDouble::from(p.mu)).to_f64(), (tan_max - tan_theta).to_f64())
+}
+
+/// r^{3/2} = r √r and r^{5/2} = r² √r: two to three roundings, a third of `powf`'s cost.
+fn three_halves(r: f64) -> f64 {
+    r * r.sqrt()
+}
+
+fn five_halves(r: f64) -> f64 {
+    r * r * r.sqrt()
+}
+
+/// One angle of [`angle_sweep`]: the curves of the paper's Fig. 4 and V(0).
+///
+/// ```
+/// use granshear::{Params, analytic::heap};
+/// let row = heap::angle_sweep(&Params::default(), &[0.45])?[0];
+/// assert_eq!(row.theta, 0.45);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct AngleSample {
+    /// θ (radians).
+    pub theta: f64,
+    /// L(θ) (eq. ltetha); the paper's Fig. 4 plots l = φM L.
+    pub thickness: f64,
+    /// V_heap(0) (eq. vheap).
+    pub surface_velocity: f64,
+    /// Q_heap (eq. qheap).
+    pub flux: f64,
+}
+
+/// L(θ), V_heap(0) and Q_heap over a list of angles (the paper's Fig. 4), each exactly as
+/// [`Heap`] gives it. The angle enters eqs. (vheap), (qheap) only through the prefactors
+/// s^{1/2}/K^{3/2} and s^{1/2}/K^{5/2}; the integrals c_V, c_Q depend on φm, φM alone, so
+/// they are computed once for the whole sweep.
+///
+/// ```
+/// use granshear::{Params, analytic::heap::{self, Heap}};
+/// let p = Params::default();
+/// let thetas = [0.36, 0.40, 0.45, 0.50];
+/// let rows = heap::angle_sweep(&p, &thetas)?;
+/// assert_eq!(rows[2].flux, Heap::new(&p, 0.45)?.flux());
+/// assert!(rows.windows(2).all(|w| w[1].flux > w[0].flux));
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn angle_sweep(p: &Params, thetas: &[f64]) -> Result<Vec<AngleSample>> {
+    p.validate()?;
+    let (c_v, c_q) = (heap_integral(p, 0.5), heap_integral(p, 1.5));
+    thetas
+        .iter()
+        .map(|&theta| {
+            let heap = Heap::new(p, theta)?;
+            Ok(AngleSample {
+                theta,
+                thickness: heap.thickness(),
+                surface_velocity: heap.surface_velocity_from(c_v),
+                flux: heap.flux_from(c_q),
+            })
+        })
+        .collect()
+}
+
 /// ∫₀¹ (−ln t)^a/(φM − Δt) dt = I_a(Δ/φM)/φM.
 fn heap_integral(p: &Params, a: f64) -> f64 {
     log_power_integral(a, p.delta() / p.phi_max) / p.phi_max
@@ -128,9 +209,7 @@ impl Heap {
         // decide membership, even where atan has rounded the printed bounds.
         check("theta", theta, Range::open(0.0, std::f64::consts::FRAC_PI_2).as_angle(), "")
             .map_err(|_| out())?;
-        let tan_theta = tan_dd(theta);
-        let tan_excess = (tan_theta - DoubleDouble::from(params.mu)).to_f64();
-        let tan_deficit = (tan_theta_max(&params) - tan_theta).to_f64();
+        let (tan_excess, tan_deficit) = tan_differences(&params, theta);
         if !(tan_excess > 0.0 && tan_deficit > 0.0) {
             return Err(out());
         }
@@ -264,9 +343,13 @@ impl Heap {
     /// # Ok::<(), granshear::Error>(())
     /// ```
     pub fn surface_velocity(&self) -> f64 {
+        self.surface_velocity_from(heap_integral(&self.params, 0.5))
+    }
+
+    /// V(0) from the velocity coefficient c_V.
+    fn surface_velocity_from(&self, c_v: f64) -> f64 {
         let p = &self.params;
-        let k = self.dilatancy_factor();
-        (self.driving_factor() / p.mu_t0).sqrt() * (p.f0 / k).powf(1.5) * heap_integral(p, 0.5)
+        (self.driving_factor() / p.mu_t0).sqrt() * three_halves(p.f0 / self.dilatancy_factor()) * c_v
     }
 
     /// The grain volume flux in units of D√(gD) (eq. qheap) for the paper's closure:
@@ -283,9 +366,13 @@ impl Heap {
     /// # Ok::<(), granshear::Error>(())
     /// ```
     pub fn flux(&self) -> f64 {
+        self.flux_from(heap_integral(&self.params, 1.5))
+    }
+
+    /// Q from the flux coefficient c_Q.
+    fn flux_from(&self, c_q: f64) -> f64 {
         let p = &self.params;
-        let k = self.dilatancy_factor();
-        (self.driving_factor() / p.mu_t0).sqrt() * (p.f0 / k).powf(2.5) * heap_integral(p, 1.5)
+        (self.driving_factor() / p.mu_t0).sqrt() * five_halves(p.f0 / self.dilatancy_factor()) * c_q
     }
 
     fn surface(&self) -> Compaction {

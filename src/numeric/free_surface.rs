@@ -40,6 +40,7 @@ pub struct FreeSurface<'c, C: Closure> {
     closure: &'c C,
     theta: f64,
     tan_theta: DoubleDouble,
+    cos_theta: f64,
     /// The quadrature rule for every integral over the dense range.
     pub quadrature: TanhSinh,
     /// The integrator of eq. (dens) in depth.
@@ -70,7 +71,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
         // ln u is integrated over many thicknesses; its absolute error is u's relative one.
         let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
-        Ok(FreeSurface { closure, theta, tan_theta, quadrature, ode })
+        Ok(FreeSurface { closure, theta, tan_theta, cos_theta: theta.cos(), quadrature, ode })
     }
 
     /// The closure.
@@ -79,6 +80,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     }
 
     /// tanθ − μ(φ), exact to full relative precision for constant μ.
+    #[inline]
     fn tan_excess(&self, c: Compaction) -> f64 {
         (self.tan_theta - DoubleDouble::from(self.closure.friction(c))).to_f64()
     }
@@ -86,41 +88,53 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     /// K(φ) = 1 − (μN/μT)(tanθ − μ) = (μN/μT)(μ + μT/μN − tanθ), the bracket in
     /// double-double so that K keeps its digits as θ → θmax.
     pub fn dilatancy_factor(&self, c: Compaction) -> f64 {
-        let ratio = self.closure.dilatancy(c);
-        let tan_max = DoubleDouble::from(self.closure.friction(c)) + DoubleDouble::from(ratio).recip();
-        ratio * (tan_max - self.tan_theta).to_f64()
+        self.node(c).k
     }
 
     /// s(φ) = sinθ − μ cosθ = cosθ (tanθ − μ).
     pub fn driving_factor(&self, c: Compaction) -> f64 {
-        self.theta.cos() * self.tan_excess(c)
+        self.cos_theta * self.tan_excess(c)
     }
 
     /// G = F/K = τzz/cosθ, the weight of grains above the depth where φ is reached.
     pub fn weight_above(&self, c: Compaction) -> f64 {
-        self.closure.contact_stress(c) / self.dilatancy_factor(c)
+        let n = self.node(c);
+        n.f / n.k
     }
 
     /// G′(φ) = F′/K − F K′/K², with K′ = −(μN/μT)′(tanθ − μ) + (μN/μT) μ′.
     pub fn weight_slope(&self, c: Compaction) -> f64 {
-        let k = self.dilatancy_factor(c);
-        let cl = self.closure;
-        let k_slope = -cl.dilatancy_slope(c) * self.tan_excess(c) + cl.dilatancy(c) * cl.friction_slope(c);
-        cl.contact_stress_slope(c) / k - cl.contact_stress(c) * k_slope / (k * k)
+        self.node(c).weight_slope()
     }
 
     /// |dV/dz| = (s F/(μT K))^{1/2} (eq. velo).
     pub fn shear_rate(&self, c: Compaction) -> f64 {
+        self.node(c).shear_rate(self.cos_theta)
+    }
+
+    /// Every closure factor at one compaction, each evaluated once: the integrands call
+    /// them at every quadrature node.
+    fn node(&self, c: Compaction) -> Node {
         let cl = self.closure;
-        // At φm, F = 0 up to rounding, which may leave it a few ulps negative.
-        (self.driving_factor(c) * cl.contact_stress(c) / (cl.shear_coefficient(c) * self.dilatancy_factor(c)))
-            .max(0.0)
-            .sqrt()
+        let (mu, ratio) = (cl.friction(c), cl.dilatancy(c));
+        let excess = (self.tan_theta - DoubleDouble::from(mu)).to_f64();
+        // 1/ratio to double-double: q + (1 − q ratio)/ratio, the remainder exact by fma.
+        let q = 1.0 / ratio;
+        let tan_max = DoubleDouble::two_sum(mu, q) + (-q).mul_add(ratio, 1.0) / ratio;
+        Node {
+            phi: c.phi,
+            f: cl.contact_stress(c),
+            f_slope: cl.contact_stress_slope(c),
+            mu_t: cl.shear_coefficient(c),
+            excess,
+            k: ratio * (tan_max - self.tan_theta).to_f64(),
+            k_slope: -cl.dilatancy_slope(c) * excess + ratio * cl.friction_slope(c),
+        }
     }
 
     /// |V′| dz/dφ = |V′| G′/φ, the velocity gained per unit compaction.
     fn velocity_density(&self, c: Compaction) -> f64 {
-        self.shear_rate(c) * self.weight_slope(c) / c.phi
+        self.node(c).velocity_density(self.cos_theta)
     }
 
     /// ∫ f(φ) dφ over the gaps [u_low, u_high], each node's compaction built from its gap.
@@ -139,7 +153,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
 
     /// Q_heap = ∫_{φm}^{φM} G |V′| G′ dφ/φ (eq. qheap for any closure).
     pub fn flux(&self) -> Integral {
-        self.integrate_gap(|c| self.weight_above(c) * self.velocity_density(c), 0.0, self.delta())
+        self.integrate_gap(|c| self.node(c).flux_density(self.cos_theta), 0.0, self.delta())
     }
 
     /// V_heap where the gap is u: ∫₀ᵘ |V′| G′ du/φ, the velocity left to lose below.
@@ -254,12 +268,50 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         let (bottom, evaluations) = self.compactions(&[h])?;
         let bottom = bottom[0];
         let core =
-            self.integrate_gap(|c| self.weight_above(c) * self.velocity_density(c), bottom.gap, self.delta());
+            self.integrate_gap(|c| self.node(c).flux_density(self.cos_theta), bottom.gap, self.delta());
         Ok(Integral {
             value: self.weight_above(bottom) * vs + core.value,
             evaluations: core.evaluations + evaluations,
             ..core
         })
+    }
+}
+
+/// The closure factors at one node of a free-surface integral.
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    phi: f64,
+    f: f64,
+    f_slope: f64,
+    mu_t: f64,
+    /// tanθ − μ(φ).
+    excess: f64,
+    /// K(φ).
+    k: f64,
+    /// K′(φ).
+    k_slope: f64,
+}
+
+impl Node {
+    /// G′ = F′/K − F K′/K².
+    fn weight_slope(&self) -> f64 {
+        self.f_slope / self.k - self.f * self.k_slope / (self.k * self.k)
+    }
+
+    /// |V′| = (s F/(μT K))^{1/2}; at φm, F = 0 up to rounding, which may leave it a few
+    /// ulps negative.
+    fn shear_rate(&self, cos_theta: f64) -> f64 {
+        (cos_theta * self.excess * self.f / (self.mu_t * self.k)).max(0.0).sqrt()
+    }
+
+    /// |V′| G′/φ (eq. vheap's integrand).
+    fn velocity_density(&self, cos_theta: f64) -> f64 {
+        self.shear_rate(cos_theta) * self.weight_slope() / self.phi
+    }
+
+    /// G |V′| G′/φ (eq. qheap's integrand).
+    fn flux_density(&self, cos_theta: f64) -> f64 {
+        self.f / self.k * self.velocity_density(cos_theta)
     }
 }
 
