@@ -6,12 +6,15 @@
 //! and the profile is the logistic of length L = L0/(1 + μ μN/μT) through a new top
 //! compaction φ(0), fixed by mass conservation ∫₀ʰ (φ − φ0) dz = 0. Motion needs
 //! φ < φ*, where S = μF(φ*); when the moving profile would pass φ* above the lower plate
-//! the shear localizes, a case solved in `numeric`. Here: the lengths, φ*, the two
-//! profiles and the mass-conserving φ(0) of a layer that moves all the way down.
+//! the shear localizes. Here: the lengths, φ*, the two profiles, the mass-conserving φ(0)
+//! of a layer that moves all the way down ([`phi_top_uniform`]) and of a localized layer
+//! ([`layer`], the reading of `numeric::gravity` in closed-form pieces).
 
 use super::{check_depth, logistic};
-use crate::error::{check, Range, Result};
+use crate::error::{check, Error, Range, Result};
 use crate::model::{Compaction, Params};
+use crate::numeric::gravity::ShearState;
+use crate::numeric::roots::Brent;
 
 /// L0 = F0/φM, the length of the static compaction profile.
 ///
@@ -129,6 +132,115 @@ pub fn phi_top_uniform(p: &Params, h: f64, phi0: f64) -> Result<Compaction> {
     let static_mass = big_h + log_mean;
     let ratio = (lambda * log_mean).exp() * ((-lambda * static_mass).exp_m1() / (-lambda * big_h).exp_m1());
     Ok(Compaction::from_phi(p.phi_max, p.phi_max * ratio))
+}
+
+/// The layer under shear with gravity, as [`layer`] solves it for the paper's closure.
+///
+/// ```
+/// use granshear::{Params, analytic::gravity, numeric::gravity::ShearState};
+/// let layer = gravity::layer(&Params::default(), 60.0, 0.55, 0.9)?;
+/// assert_eq!(layer.state, ShearState::Localized);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct GravityLayer {
+    /// Static, moving all the way down, or localized.
+    pub state: ShearState,
+    /// φ(0), the compaction at the upper plate.
+    pub phi_top: Compaction,
+    /// φ(h), the compaction at the lower plate.
+    pub phi_bottom: Compaction,
+    /// The depth where the shear stops (0 at rest, None when the whole layer moves).
+    pub localization_depth: Option<f64>,
+    /// Evaluations of the mass balance spent by the root search (0 for closed forms).
+    pub evaluations: u32,
+}
+
+/// φ(0), φ(h) and the localization depth of a layer of height h at rest with φ0(0) =
+/// `phi0`, under shear stress S, for the paper's closure: the reading of
+/// [`crate::numeric::gravity`] (the layer moves down to where its profile reaches φ*,
+/// rests below and follows the static law from φ*; the mass of the composite layer equals
+/// the mass at rest), with every piece in closed form.
+///
+/// At rest if S ≤ μF(φ0(0)). Otherwise [`phi_top_uniform`], if its moving profile is still
+/// looser than φ* at z = h (or if μ = 0). Otherwise the shear localizes: with a = u/φ,
+/// the moving profile from φ(0) reaches φ* at z_loc = L ln(a(0)/a*); over it the mass is
+/// φM L ln((e^{z_loc/L} + a(0))/(1 + a(0))) = φM (z_loc + L ln(φ(0)/φ*)), and the static
+/// part below, of height D = h − z_loc, has φM (D + L0 ln(1 − u*(1 − e^{−D/L0})/φM)). Mass
+/// conservation against the layer at rest, after the terms in h cancel exactly,
+///
+/// $$ L \ln\frac{\phi(0)}{\phi^*}
+///    + L_0 \ln\!\left(1 - \frac{u^*(1 - e^{-D/L_0})}{\phi_M}\right)
+///    - L_0 \ln\!\left(1 - \frac{u_0(1 - e^{-h/L_0})}{\phi_M}\right) = 0, $$
+///
+/// is solved for ln u(0) by Brent between u* (z_loc = 0, the mass too large) and the top
+/// whose profile reaches φ* at h (too small): 10–15 evaluations of closed forms.
+///
+/// ```
+/// use granshear::{Params, analytic::gravity, numeric::gravity::ShearState};
+/// let p = Params::default();
+/// let layer = gravity::layer(&p, 60.0, 0.55, 0.9)?;
+/// let z = layer.localization_depth.unwrap();
+/// assert!(z > 0.0 && z < 60.0);
+/// // The moving profile from φ(0) reaches φ* at the localization depth.
+/// let at_loc = gravity::moving_profile(&p, layer.phi_top.phi, z)?;
+/// assert!((at_loc.phi / gravity::phi_star(&p, 0.9)?.phi - 1.0).abs() < 1e-14);
+/// assert_eq!(gravity::layer(&p, 60.0, 0.55, 0.1)?.state, ShearState::Static);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
+    let rest_top = check_rest_compaction(p, phi0)?;
+    check("h", h, Range::positive_from(0.0), "")?;
+    check("s", s, Range::at_least(0.0), "")?;
+    let (l0, l) = (static_length(p)?, moving_length(p)?);
+    if s <= p.mu * p.contact_stress(rest_top) {
+        let bottom = logistic::profile(p.phi_max, rest_top, h / l0);
+        let state = ShearState::Static;
+        return Ok(GravityLayer {
+            state,
+            phi_top: rest_top,
+            phi_bottom: bottom,
+            localization_depth: Some(0.0),
+            evaluations: 0,
+        });
+    }
+    let uniform = phi_top_uniform(p, h, phi0)?;
+    let uniform_bottom = logistic::profile(p.phi_max, uniform, h / l);
+    if p.mu == 0.0 || uniform_bottom.gap > phi_star(p, s)?.gap {
+        let state = ShearState::Moving;
+        return Ok(GravityLayer {
+            state,
+            phi_top: uniform,
+            phi_bottom: uniform_bottom,
+            localization_depth: None,
+            evaluations: 0,
+        });
+    }
+    let star = phi_star(p, s)?;
+    let a_star = star.gap / star.phi;
+    // ln(1 − u0(1 − e^{−H})/φM), the rest mass deficit per φM L0.
+    let rest_deficit = (rest_top.gap * (-h / l0).exp_m1() / p.phi_max).ln_1p();
+    let depth_of = |top: Compaction| l * (top.gap / top.phi / a_star).ln();
+    let excess = |log_gap: f64| {
+        let top = Compaction::from_gap(p.phi_max, log_gap.exp());
+        let rest = (h - depth_of(top)).max(0.0);
+        let static_deficit = (star.gap * (-rest / l0).exp_m1() / p.phi_max).ln_1p();
+        l * (top.phi / star.phi).ln() + l0 * (static_deficit - rest_deficit)
+    };
+    // The top whose moving profile reaches φ* exactly at h: a(0) = a* e^{h/L}.
+    let deepest = p.phi_max / (1.0 + (-h / l).exp() / a_star);
+    let root = Brent::default()
+        .find(excess, star.gap.ln(), deepest.ln())
+        .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
+    let top = Compaction::from_gap(p.phi_max, root.value.exp());
+    let depth = depth_of(top).clamp(0.0, h);
+    Ok(GravityLayer {
+        state: ShearState::Localized,
+        phi_top: top,
+        phi_bottom: logistic::profile(p.phi_max, star, (h - depth) / l0),
+        localization_depth: Some(depth),
+        evaluations: root.evaluations,
+    })
 }
 
 /// The rest compaction at the upper plate must lie in [φm, φM).
