@@ -50,3 +50,18 @@ fn bad_usage_exits_2() {
         assert!(out.stdout.is_empty(), "{args:?}");
     }
 }
+
+#[test]
+fn eval_repeat_adds_seconds_per_call_and_keeps_the_value() {
+    let once = granshear(&["eval", "heap-flux", "--theta", "25", "--json"]);
+    let out = granshear(&["eval", "heap-flux", "--theta", "25", "--json", "--repeat", "1000"]);
+    assert!(out.status.success());
+    let (a, b): (serde_json::Value, serde_json::Value) =
+        (serde_json::from_slice(&once.stdout).unwrap(), serde_json::from_slice(&out.stdout).unwrap());
+    assert_eq!(a["value"], b["value"]);
+    assert!(a.get("seconds_per_call").is_none());
+    assert_eq!(b["repeat"], 1000);
+    let t = b["seconds_per_call"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 1.0, "{t}");
+    assert_eq!(granshear(&["eval", "heap-flux", "--theta", "25", "--repeat", "0"]).status.code(), Some(2));
+}

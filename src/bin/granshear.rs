@@ -149,6 +149,30 @@ struct EvalArgs {
     /// Print one JSON object instead of the bare value.
     #[arg(long)]
     json: bool,
+    /// Evaluate N times in-process and add `seconds_per_call` (median over batches) to the
+    /// JSON; a rough timing for scripts, not a benchmark (those are `cargo bench`).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    repeat: Option<u32>,
+}
+
+/// The number of timed batches of `--repeat N` (fewer when N is smaller).
+const BATCHES: u32 = 11;
+
+/// Seconds per call of `f`, the median over up to [`BATCHES`] batches of `repeat` calls
+/// in all (each batch timed as a whole, so the clock's resolution does not dominate).
+fn seconds_per_call(repeat: u32, mut f: impl FnMut() -> Result<(), Error>) -> Result<f64, Error> {
+    let batches = BATCHES.min(repeat);
+    let per_batch = repeat / batches;
+    let mut times = Vec::with_capacity(batches as usize);
+    for _ in 0..batches {
+        let start = std::time::Instant::now();
+        for _ in 0..per_batch {
+            f()?;
+        }
+        times.push(start.elapsed().as_secs_f64() / f64::from(per_batch));
+    }
+    times.sort_by(f64::total_cmp);
+    Ok(times[times.len() / 2])
 }
 
 #[derive(Args)]
@@ -193,7 +217,15 @@ fn main() -> ExitCode {
 fn run_eval(args: &EvalArgs) -> Result<String, Error> {
     let quantity = Quantity::from_name(&args.quantity)?;
     let params = args.params.params()?;
-    let evaluation = evaluate_with(quantity, &params, &args.inputs.inputs(), &args.params.options())?;
+    let (inputs, options) = (args.inputs.inputs(), args.params.options());
+    let evaluation = evaluate_with(quantity, &params, &inputs, &options)?;
+    let timing = match args.repeat {
+        Some(n) => Some(seconds_per_call(n, || {
+            std::hint::black_box(evaluate_with(quantity, &params, std::hint::black_box(&inputs), &options)?);
+            Ok(())
+        })?),
+        None => None,
+    };
     let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };
     let value = evaluation.value.map(to_cli_units);
     if !args.json {
@@ -209,7 +241,7 @@ fn run_eval(args: &EvalArgs) -> Result<String, Error> {
     if let Some(map) = inputs.as_object_mut() {
         map.retain(|name, _| quantity.inputs().iter().any(|i| i.name() == name));
     }
-    let object = json!({
+    let mut object = json!({
         "quantity": quantity.name(),
         "value": value,
         "unit": if quantity.is_angle() { "degree" } else { "dimensionless" },
@@ -223,6 +255,10 @@ fn run_eval(args: &EvalArgs) -> Result<String, Error> {
         "error_estimate": evaluation.error_estimate.map(to_cli_units),
         "warnings": evaluation.warnings,
     });
+    if let (Some(map), Some(seconds)) = (object.as_object_mut(), timing) {
+        map.insert("repeat".to_string(), json!(args.repeat));
+        map.insert("seconds_per_call".to_string(), json!(seconds));
+    }
     Ok(object.to_string())
 }
 
