@@ -1,0 +1,248 @@
+//! Run time against error (issue 6): every integrator and tolerance on the same scalars,
+//! timed by criterion, its error measured against the mpmath references of `tests/data/`.
+//! Writes `reports/accuracy-work.md` (the table) and `reports/accuracy-work.svg` (error
+//! against time per call, log–log, one curve per method).
+//!
+//! Run with `cargo bench --bench accuracy_work` (about one minute).
+
+use criterion::{black_box, BenchmarkId, Criterion};
+use granshear::model::PaperClosure;
+use granshear::numeric::free_surface::FreeSurface;
+use granshear::numeric::gravity::GravityShear;
+use granshear::numeric::ode::Dop853;
+use granshear::numeric::quad::{
+    quadrature_crate_clenshaw_curtis, quadrature_crate_double_exponential, TanhSinh,
+};
+use granshear::special::polylog::log_power_integral;
+use granshear::Params;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+/// One point of the plot: a method at one setting.
+struct Point {
+    method: &'static str,
+    setting: String,
+    error: f64,
+    seconds: f64,
+}
+
+fn reference(quantity: &str, pick: impl Fn(&serde_json::Value) -> bool) -> serde_json::Value {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(format!("{quantity}.json"));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    v["cases"].as_array().unwrap().iter().find(|c| pick(c)).cloned().unwrap()
+}
+
+fn rel(got: f64, want: f64) -> f64 {
+    // An exact result is drawn at the rounding floor, not at 0 (log axis).
+    ((got - want) / want).abs().max(1e-17)
+}
+
+/// Criterion's median time of one benchmark, from its estimates file.
+fn median_seconds(target: &Path, group: &str, function: &str, setting: &str) -> f64 {
+    let path = target.join("criterion").join(group).join(function).join(setting).join("new/estimates.json");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["median"]["point_estimate"].as_f64().unwrap() * 1e-9
+}
+
+fn main() {
+    let mut c = Criterion::default()
+        .warm_up_time(Duration::from_millis(200))
+        .measurement_time(Duration::from_millis(600))
+        .sample_size(10)
+        .configure_from_args();
+    let p = Params::default();
+    let closure = PaperClosure::new(p).unwrap();
+    let x = p.delta() / p.phi_max;
+    let c_q = reference("heap-flux-coefficient", |c| c["set"] == "3d")["value"].as_f64().unwrap();
+    let flux_case = reference("heap-flux", |c| c["set"] == "3d" && c["note"] == "f=0.5");
+    let theta = flux_case["inputs"]["theta"].as_f64().unwrap();
+    let flux = flux_case["value"].as_f64().unwrap();
+    let phi_case = reference("heap-phi", |c| {
+        c["set"] == "3d" && c["inputs"]["theta"].as_f64() == Some(theta) && c["inputs"]["z"] == 2.0
+    });
+    let phi_z2 = phi_case["value"].as_f64().unwrap();
+    let loc = reference("gravity-layer-localized", |c| c["set"] == "3d" && c["inputs"]["h"] == 60.0);
+    let (h, phi0, s) = (
+        loc["inputs"]["h"].as_f64().unwrap(),
+        loc["inputs"]["phi0"].as_f64().unwrap(),
+        loc["inputs"]["s"].as_f64().unwrap(),
+    );
+    let phi_top = loc["value"].as_f64().unwrap();
+
+    // The flux coefficient c_Q = ∫₀¹ (−ln t)^{3/2}/(φM − Δt) dt (eq. qheap), every rule on it.
+    let (phi_max, delta) = (p.phi_max, p.delta());
+    let integrand = move |t: f64, ta: f64, tb: f64| {
+        let minus_ln = if ta <= 0.5 { -ta.ln() } else { -(-tb).ln_1p() };
+        minus_ln * minus_ln.sqrt() / (phi_max - delta * t)
+    };
+    let plain = move |t: f64| integrand(t, t, 1.0 - t);
+    let mut points = Vec::new();
+    let mut group = c.benchmark_group("accuracy_work");
+    let mut record = |group: &mut criterion::BenchmarkGroup<_>,
+                      method: &'static str,
+                      setting: String,
+                      error: f64,
+                      f: &mut dyn FnMut() -> f64| {
+        group.bench_with_input(BenchmarkId::new(method, &setting), &(), |b, _| b.iter(&mut *f));
+        points.push(Point { method, setting, error, seconds: 0.0 });
+    };
+    for tol in [1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14, 1e-15] {
+        let rule = TanhSinh { rel_tol: tol, ..TanhSinh::default() };
+        let e = rel(rule.integrate(integrand, 0.0, 1.0).value, c_q);
+        record(&mut group, "c_Q tanh-sinh", format!("{tol:e}"), e, &mut || {
+            rule.integrate(integrand, black_box(0.0), 1.0).value
+        });
+    }
+    for tol in [1e-6, 1e-8, 1e-10, 1e-12, 1e-14] {
+        let e = rel(quadrature_crate_double_exponential(plain, 0.0, 1.0, tol).value, c_q);
+        record(&mut group, "c_Q quadrature-crate DE", format!("{tol:e}"), e, &mut || {
+            quadrature_crate_double_exponential(plain, black_box(0.0), 1.0, tol).value
+        });
+        let e = rel(quadrature_crate_clenshaw_curtis(plain, 0.0, 1.0, tol).value, c_q);
+        record(&mut group, "c_Q quadrature-crate CC", format!("{tol:e}"), e, &mut || {
+            quadrature_crate_clenshaw_curtis(plain, black_box(0.0), 1.0, tol).value
+        });
+    }
+    // The exact series Γ(5/2) Σ xⁿ/(n+1)^{5/2} / φM truncated after N terms, and the
+    // library's (accelerated) evaluation of the same series.
+    let gamma = log_power_integral(1.5, 0.0);
+    for terms in [5usize, 10, 20, 40, 80, 160] {
+        let series = move |x: f64| {
+            let (mut sum, mut power) = (0.0, 1.0);
+            for n in 0..terms {
+                sum += power / ((n + 1) as f64).powf(2.5);
+                power *= x;
+            }
+            gamma * sum / phi_max
+        };
+        let e = rel(series(x), c_q);
+        record(&mut group, "c_Q series, N terms", terms.to_string(), e, &mut || series(black_box(x)));
+    }
+    let e = rel(log_power_integral(1.5, x) / phi_max, c_q);
+    record(&mut group, "c_Q library series", "default".to_string(), e, &mut || {
+        log_power_integral(1.5, black_box(x)) / phi_max
+    });
+    // The general free-surface flux Q (eq. qheap) by tanh-sinh at each tolerance.
+    for tol in [1e-6, 1e-8, 1e-10, 1e-12, 1e-14] {
+        let mut flow = FreeSurface::new(&closure, theta).unwrap();
+        flow.quadrature.rel_tol = tol;
+        let e = rel(flow.flux().value, flux);
+        record(&mut group, "Q general path, tanh-sinh", format!("{tol:e}"), e, &mut || {
+            let mut fresh = FreeSurface::new(&closure, black_box(theta)).unwrap();
+            fresh.quadrature = flow.quadrature;
+            fresh.flux().value
+        });
+    }
+    // The heap compaction φ(z = 2) by DOP853 on eq. (dens) at each tolerance.
+    for rtol in [1e-6, 1e-8, 1e-10, 1e-12, 1e-13] {
+        let mut flow = FreeSurface::new(&closure, theta).unwrap();
+        flow.ode = Dop853 { rtol, atol: rtol * 1e-2, ..Dop853::default() };
+        let e = rel(flow.compactions(&[2.0]).unwrap().0[0].phi, phi_z2);
+        record(&mut group, "heap phi(z) DOP853", format!("{rtol:e}"), e, &mut || {
+            flow.compactions(black_box(&[2.0])).unwrap().0[0].phi
+        });
+    }
+    // The localized gravity φ(0): numeric path at each ODE tolerance, and the closed form.
+    for rtol in [1e-8, 1e-10, 1e-12, 1e-13] {
+        let mut solver = GravityShear::new(&closure, h, phi0, s).unwrap();
+        solver.ode = Dop853 { rtol, atol: rtol * 1e-2, ..Dop853::default() };
+        let e = rel(solver.solve().unwrap().phi_top.phi, phi_top);
+        record(&mut group, "gravity phi(0) DOP853+Brent", format!("{rtol:e}"), e, &mut || {
+            solver.solve().unwrap().phi_top.phi
+        });
+    }
+    let e = rel(granshear::analytic::gravity::layer(&p, h, phi0, s).unwrap().phi_top.phi, phi_top);
+    record(&mut group, "gravity phi(0) closed form", "default".to_string(), e, &mut || {
+        granshear::analytic::gravity::layer(&p, black_box(h), phi0, s).unwrap().phi_top.phi
+    });
+    group.finish();
+    c.final_summary();
+
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
+    for point in &mut points {
+        let dir = point.method;
+        point.seconds = median_seconds(&target, "accuracy_work", dir, &point.setting);
+    }
+    let reports = Path::new(env!("CARGO_MANIFEST_DIR")).join("reports");
+    std::fs::create_dir_all(&reports).unwrap();
+    std::fs::write(reports.join("accuracy-work.md"), table(&points)).unwrap();
+    std::fs::write(reports.join("accuracy-work.svg"), svg(&points)).unwrap();
+    println!("wrote reports/accuracy-work.md and reports/accuracy-work.svg");
+}
+
+fn table(points: &[Point]) -> String {
+    let mut s = String::from(
+        "# Run time against error\n\nWritten by `cargo bench --bench accuracy_work`: criterion median time per \
+         call (release build, this machine, one run) and relative error against the mpmath references of \
+         `tests/data/` (c_Q: heap-flux-coefficient; Q: heap-flux at f = 0.5, 3D set; φ(z = 2): heap-phi; \
+         gravity φ(0): gravity-layer-localized, h = 60). Errors below 1e-17 are drawn at 1e-17.\n\n\
+         | method | setting | relative error | time per call |\n|---|---|---|---|\n",
+    );
+    for p in points {
+        let _ = writeln!(s, "| {} | {} | {:.1e} | {} |", p.method, p.setting, p.error, human(p.seconds));
+    }
+    s
+}
+
+fn human(seconds: f64) -> String {
+    match seconds {
+        t if t < 1e-6 => format!("{:.0} ns", t * 1e9),
+        t if t < 1e-3 => format!("{:.2} µs", t * 1e6),
+        t => format!("{:.2} ms", t * 1e3),
+    }
+}
+
+/// A log–log plot written as SVG text (no font files needed: the viewer renders the text).
+fn svg(points: &[Point]) -> String {
+    let (w, hgt, left, right, top, bottom) = (900.0, 600.0, 80.0, 300.0, 30.0, 60.0);
+    let (tmin, tmax) = (-8.0f64, -2.0f64); // log10 seconds
+    let (emin, emax) = (-17.0f64, 0.0f64); // log10 relative error
+    let px = |t: f64| left + (t.log10().clamp(tmin, tmax) - tmin) / (tmax - tmin) * (w - left - right);
+    let py = |e: f64| top + (emax - e.log10().clamp(emin, emax)) / (emax - emin) * (hgt - top - bottom);
+    let colors = [
+        "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22",
+        "#17becf",
+    ];
+    let mut s = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{hgt}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+    );
+    for k in (tmin as i32)..=(tmax as i32) {
+        let x = px(10f64.powi(k));
+        let _ = writeln!(s, "<line x1=\"{x}\" y1=\"{top}\" x2=\"{x}\" y2=\"{}\" stroke=\"#ddd\"/><text x=\"{x}\" y=\"{}\" text-anchor=\"middle\">1e{k}</text>", hgt - bottom, hgt - bottom + 18.0);
+    }
+    for k in ((emin as i32)..=(emax as i32)).step_by(2) {
+        let y = py(10f64.powi(k));
+        let _ = writeln!(s, "<line x1=\"{left}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"end\">1e{k}</text>", w - right, left - 6.0, y + 4.0);
+    }
+    let _ = writeln!(
+        s,
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">time per call (s)</text>",
+        (left + w - right) / 2.0,
+        hgt - 15.0
+    );
+    let _ = writeln!(s, "<text x=\"18\" y=\"{}\" transform=\"rotate(-90 18 {})\" text-anchor=\"middle\">relative error vs mpmath</text>", (top + hgt - bottom) / 2.0, (top + hgt - bottom) / 2.0);
+    let mut methods: Vec<&str> = points.iter().map(|p| p.method).collect();
+    methods.dedup();
+    for (i, m) in methods.iter().enumerate() {
+        let color = colors[i % colors.len()];
+        let curve: Vec<&Point> = points.iter().filter(|p| p.method == *m).collect();
+        let path: Vec<String> =
+            curve.iter().map(|p| format!("{:.1},{:.1}", px(p.seconds), py(p.error))).collect();
+        let _ = writeln!(
+            s,
+            "<polyline fill=\"none\" stroke=\"{color}\" stroke-width=\"1.5\" points=\"{}\"/>",
+            path.join(" ")
+        );
+        for p in &curve {
+            let _ = writeln!(s, "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3.5\" fill=\"{color}\"><title>{} {}: {:.1e} in {}</title></circle>", px(p.seconds), py(p.error), p.method, p.setting, p.error, human(p.seconds));
+        }
+        let y = top + 10.0 + 20.0 * i as f64;
+        let _ = writeln!(s, "<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"4\" fill=\"{color}\"/><text x=\"{}\" y=\"{}\">{}</text>", w - right + 12.0, y - 4.0, w - right + 32.0, y + 2.0, m);
+    }
+    s.push_str("</svg>\n");
+    s
+}
