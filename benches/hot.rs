@@ -31,6 +31,25 @@ fn heap_scalars(c: &mut Criterion) {
     g.bench_function("profile_10k", |b| {
         b.iter(|| FreeSurface::new(&closure, theta).unwrap().profile(black_box(&depths)).unwrap())
     });
+    let (low, high) = (
+        granshear::analytic::heap::theta_min(&p).unwrap(),
+        granshear::analytic::heap::theta_max(&p).unwrap(),
+    );
+    let thetas: Vec<f64> = (1..=1000).map(|i| low + (high - low) * i as f64 / 1001.0).collect();
+    g.bench_function("fig4_sweep_1000/angle_sweep", |b| {
+        b.iter(|| granshear::analytic::heap::angle_sweep(&p, black_box(&thetas)).unwrap())
+    });
+    g.bench_function("fig4_sweep_1000/one_heap_per_angle", |b| {
+        b.iter(|| {
+            black_box(&thetas)
+                .iter()
+                .map(|&t| {
+                    let heap = Heap::new(&p, t).unwrap();
+                    (heap.thickness(), heap.flux())
+                })
+                .collect::<Vec<_>>()
+        })
+    });
     g.bench_function("plate_flux", |b| {
         b.iter(|| FreeSurface::new(&closure, theta).unwrap().plate_flux(black_box(3.0), 0.2).unwrap())
     });
@@ -41,6 +60,9 @@ fn gravity(c: &mut Criterion) {
     let p = Params::default();
     let closure = PaperClosure::new(p).unwrap();
     let mut g = c.benchmark_group("gravity");
+    g.bench_function("phi_top_localized/closed_form", |b| {
+        b.iter(|| granshear::analytic::gravity::layer(&p, black_box(60.0), 0.55, 0.9).unwrap())
+    });
     g.bench_function("phi_top_localized/numeric", |b| {
         b.iter(|| GravityShear::new(&closure, black_box(60.0), 0.55, 0.9).unwrap().solve().unwrap())
     });

@@ -1,0 +1,96 @@
+//! granshear's side of the scipy peer comparison (`benches/peers/scipy_peer.py` runs this
+//! bench and writes `reports/peer.md`). Writes `reports/peer-ours.json`: per scalar and
+//! method, the relative error against the mpmath reference and criterion's median time.
+
+use criterion::{black_box, Criterion};
+use granshear::analytic::{gravity, heap::Heap};
+use granshear::model::PaperClosure;
+use granshear::numeric::free_surface::FreeSurface;
+use granshear::Params;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+fn reference(quantity: &str, pick: impl Fn(&serde_json::Value) -> bool) -> serde_json::Value {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(format!("{quantity}.json"));
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    v["cases"].as_array().unwrap().iter().find(|c| pick(c)).cloned().unwrap()
+}
+
+fn main() {
+    let mut c = Criterion::default()
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1))
+        .sample_size(20)
+        .configure_from_args();
+    let p = Params::default();
+    let closure = PaperClosure::new(p).unwrap();
+    let flux = reference("heap-flux", |c| c["set"] == "3d" && c["note"] == "f=0.5");
+    let theta = flux["inputs"]["theta"].as_f64().unwrap();
+    let v0 = reference("heap-surface-velocity", |c| c["set"] == "3d" && c["inputs"] == flux["inputs"]);
+    let loc = reference("gravity-layer-localized", |c| c["set"] == "3d" && c["inputs"]["h"] == 60.0);
+    let input = |k: &str| loc["inputs"][k].as_f64().unwrap();
+    let (h, phi0, s) = (input("h"), input("phi0"), input("s"));
+    let want = |v: &serde_json::Value| v["value"].as_f64().unwrap();
+    let rows: Vec<(&str, &str, f64, f64, Box<dyn Fn() -> f64>)> = vec![
+        (
+            "heap V(0)",
+            "closed form (series)",
+            Heap::new(&p, theta).unwrap().surface_velocity(),
+            want(&v0),
+            Box::new(|| Heap::new(&p, black_box(theta)).unwrap().surface_velocity()),
+        ),
+        (
+            "heap V(0)",
+            "general path, tanh-sinh",
+            FreeSurface::new(&closure, theta).unwrap().surface_velocity().value,
+            want(&v0),
+            Box::new(|| FreeSurface::new(&closure, black_box(theta)).unwrap().surface_velocity().value),
+        ),
+        (
+            "heap Q",
+            "closed form (series)",
+            Heap::new(&p, theta).unwrap().flux(),
+            want(&flux),
+            Box::new(|| Heap::new(&p, black_box(theta)).unwrap().flux()),
+        ),
+        (
+            "heap Q",
+            "general path, tanh-sinh",
+            FreeSurface::new(&closure, theta).unwrap().flux().value,
+            want(&flux),
+            Box::new(|| FreeSurface::new(&closure, black_box(theta)).unwrap().flux().value),
+        ),
+        (
+            "gravity phi(0), localized",
+            "closed-form masses, Brent",
+            gravity::layer(&p, h, phi0, s).unwrap().phi_top.phi,
+            want(&loc),
+            Box::new(|| gravity::layer(&p, black_box(h), phi0, s).unwrap().phi_top.phi),
+        ),
+    ];
+    let mut group = c.benchmark_group("peer");
+    for (i, (scalar, method, _, _, f)) in rows.iter().enumerate() {
+        group.bench_function(format!("{i}"), |b| b.iter(f));
+        let _ = (scalar, method);
+    }
+    group.finish();
+    c.final_summary();
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
+    let out: Vec<serde_json::Value> = rows
+        .iter()
+        .enumerate()
+        .map(|(i, (scalar, method, got, want, _))| {
+            let path = target.join(format!("criterion/peer/{i}/new/estimates.json"));
+            let est: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+            let seconds = est["median"]["point_estimate"].as_f64().unwrap() * 1e-9;
+            serde_json::json!({"scalar": scalar, "method": method,
+                "error": ((got - want) / want).abs(), "seconds": seconds})
+        })
+        .collect();
+    let reports = Path::new(env!("CARGO_MANIFEST_DIR")).join("reports");
+    std::fs::create_dir_all(&reports).unwrap();
+    std::fs::write(reports.join("peer-ours.json"), serde_json::to_string_pretty(&out).unwrap()).unwrap();
+}
