@@ -16,6 +16,9 @@ fn reference(quantity: &str, pick: impl Fn(&serde_json::Value) -> bool) -> serde
     v["cases"].as_array().unwrap().iter().find(|c| pick(c)).cloned().unwrap()
 }
 
+/// (scalar, method, our value, the mpmath reference, the timed call).
+type Row<'a> = (&'static str, &'static str, f64, f64, Box<dyn Fn() -> f64 + 'a>);
+
 fn main() {
     let mut c = Criterion::default()
         .warm_up_time(Duration::from_millis(300))
@@ -31,7 +34,7 @@ fn main() {
     let input = |k: &str| loc["inputs"][k].as_f64().unwrap();
     let (h, phi0, s) = (input("h"), input("phi0"), input("s"));
     let want = |v: &serde_json::Value| v["value"].as_f64().unwrap();
-    let rows: Vec<(&str, &str, f64, f64, Box<dyn Fn() -> f64>)> = vec![
+    let rows: Vec<Row> = vec![
         (
             "heap V(0)",
             "closed form (series)",
