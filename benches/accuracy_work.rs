@@ -16,8 +16,10 @@ use granshear::numeric::quad::{
 use granshear::special::polylog::log_power_integral;
 use granshear::Params;
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
 use std::time::Duration;
+
+mod common;
+use common::{median_seconds, reference, reports_dir};
 
 /// One point of the plot: a method at one setting.
 struct Point {
@@ -27,23 +29,9 @@ struct Point {
     seconds: f64,
 }
 
-fn reference(quantity: &str, pick: impl Fn(&serde_json::Value) -> bool) -> serde_json::Value {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(format!("{quantity}.json"));
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-    v["cases"].as_array().unwrap().iter().find(|c| pick(c)).cloned().unwrap()
-}
-
 fn rel(got: f64, want: f64) -> f64 {
     // An exact result is drawn at the rounding floor, not at 0 (log axis).
     ((got - want) / want).abs().max(1e-17)
-}
-
-/// Criterion's median time of one benchmark, from its estimates file.
-fn median_seconds(target: &Path, group: &str, function: &str, setting: &str) -> f64 {
-    let path = target.join("criterion").join(group).join(function).join(setting).join("new/estimates.json");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    v["median"]["point_estimate"].as_f64().unwrap() * 1e-9
 }
 
 fn main() {
@@ -160,15 +148,10 @@ fn main() {
     group.finish();
     c.final_summary();
 
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
     for point in &mut points {
-        let dir = point.method;
-        point.seconds = median_seconds(&target, "accuracy_work", dir, &point.setting);
+        point.seconds = median_seconds(&format!("accuracy_work/{}/{}", point.method, point.setting));
     }
-    let reports = Path::new(env!("CARGO_MANIFEST_DIR")).join("reports");
-    std::fs::create_dir_all(&reports).unwrap();
+    let reports = reports_dir();
     std::fs::write(reports.join("accuracy-work.md"), table(&points)).unwrap();
     std::fs::write(reports.join("accuracy-work.svg"), svg(&points)).unwrap();
     println!("wrote reports/accuracy-work.md and reports/accuracy-work.svg");

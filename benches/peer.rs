@@ -7,14 +7,10 @@ use granshear::analytic::{gravity, heap::Heap};
 use granshear::model::PaperClosure;
 use granshear::numeric::free_surface::FreeSurface;
 use granshear::Params;
-use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-fn reference(quantity: &str, pick: impl Fn(&serde_json::Value) -> bool) -> serde_json::Value {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(format!("{quantity}.json"));
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-    v["cases"].as_array().unwrap().iter().find(|c| pick(c)).cloned().unwrap()
-}
+mod common;
+use common::{median_seconds, reference, reports_dir};
 
 /// (scalar, method, our value, the mpmath reference, the timed call).
 type Row<'a> = (&'static str, &'static str, f64, f64, Box<dyn Fn() -> f64 + 'a>);
@@ -78,22 +74,15 @@ fn main() {
     }
     group.finish();
     c.final_summary();
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
     let out: Vec<serde_json::Value> = rows
         .iter()
         .enumerate()
         .map(|(i, (scalar, method, got, want, _))| {
-            let path = target.join(format!("criterion/peer/{i}/new/estimates.json"));
-            let est: serde_json::Value =
-                serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-            let seconds = est["median"]["point_estimate"].as_f64().unwrap() * 1e-9;
+            let seconds = median_seconds(&format!("peer/{i}"));
             serde_json::json!({"scalar": scalar, "method": method,
                 "error": ((got - want) / want).abs(), "seconds": seconds})
         })
         .collect();
-    let reports = Path::new(env!("CARGO_MANIFEST_DIR")).join("reports");
-    std::fs::create_dir_all(&reports).unwrap();
+    let reports = reports_dir();
     std::fs::write(reports.join("peer-ours.json"), serde_json::to_string_pretty(&out).unwrap()).unwrap();
 }
