@@ -98,7 +98,15 @@ fn numeric_flow_references() {
         let stem = file.trim_end_matches(".json");
         let reference = load(stem);
         let name = stem.trim_start_matches("numeric-");
-        let options = |case: &Case| Options { method: Method::Numeric, mu_loose: case.mu_loose };
+        let options = |case: &Case| {
+            // `--mu-loose` builds μ(φm) = mu_loose, μ(φM) = params.mu: the case must agree.
+            assert_eq!(
+                case.mu_dense.unwrap_or(case.params.mu),
+                case.params.mu,
+                "{stem}: mu_dense is not params.mu"
+            );
+            Options { method: Method::Numeric, mu_loose: case.mu_loose }
+        };
         let mut tally = Tally { cases: 0, worst: 0.0, estimated: 0, failures: vec![] };
         check(name, &reference, options, &mut tally);
         println!(
