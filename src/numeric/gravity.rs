@@ -278,6 +278,15 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         }
         let star = self.phi_star()?;
         let (top, bracket_error, mut evaluations) = self.conserving_top(&self.ode, star)?;
+        // A top compaction within rounding of 0 is no answer: the profile's depths then scale
+        // with ln(1/φ(0)), which has no digits left.
+        if top.phi <= 1e3 * f64::EPSILON * cl.phi_max() {
+            return Err(Error::NoSolution(format!(
+                "mass conservation drives phi(0) to 0 (found {:e}): no moving layer with phi(0) > 0 \
+                 conserves the mass at rest; the layer is far outside the dense range",
+                top.phi
+            )));
+        }
         // The ODE's share of the error: the same solve with tolerances 16 times looser,
         // whose difference over-estimates the error of the tighter one.
         let coarse = Dop853 { rtol: 16.0 * self.ode.rtol, atol: 16.0 * self.ode.atol, ..self.ode };

@@ -40,7 +40,7 @@ proptest! {
     #[test]
     fn gravity_shear_conserves_mass(p in frictional_params(), reduced in 0.0..0.95f64, k in 0.2..8.0f64, h in decades(-1.0, 1.5)) {
         // For λ = 1 + μ μN/μT ≳ 10 the localized solve misses mass conservation by up to
-        // ~1e-7 (found by this property; see `localized_mass_at_large_lambda` below).
+        // ~1e-9 (open; found by this property).
         prop_assume!(p.mu * p.dilatancy <= 9.0);
         let phi0 = p.phi_m + reduced * p.delta();
         let rest_gap = p.phi_max - phi0;
@@ -48,7 +48,10 @@ proptest! {
         let (l0, l) = (gravity::static_length(&p).unwrap(), gravity::moving_length(&p).unwrap());
         let h = h * l0;
         let closure = PaperClosure::new(p).unwrap();
-        let solution = GravityShear::new(&closure, h, phi0, s).unwrap().solve().unwrap();
+        let solved = GravityShear::new(&closure, h, phi0, s).unwrap().solve();
+        // Where mass conservation drives φ(0) to 0 the solver says so (see the test below).
+        prop_assume!(!matches!(&solved, Err(granshear::Error::NoSolution(m)) if m.contains("phi(0) to 0")));
+        let solution = solved.unwrap();
         prop_assert!(solution.state != ShearState::Static);
         let at_rest = logistic_mass(p.phi_max, rest_gap, l0, h);
         let moving = match solution.localization_depth {
@@ -58,7 +61,8 @@ proptest! {
             }
             None => logistic_mass(p.phi_max, solution.phi_top.gap, l, h),
         };
-        // The issue asks 1e-12; random cases have shown misses up to 7e-12 (open), so the
+        // The issue asks 1e-12. With the mass integrated as a deficit most cases reach it,
+        // but narrow dense ranges (φM = 0.1, φm = 0.005) have shown 1.9e-11 (open), so the
         // suite asserts 1e-10 and the README says so.
         prop_assert!(((moving - at_rest) / at_rest).abs() <= 1e-10, "mass {moving} vs {at_rest} ({:?})", solution.state);
         prop_assert!(solution.phi_top.phi < phi0, "dilatancy loosens the top");
@@ -73,7 +77,10 @@ proptest! {
         let phi0 = p.phi_m + reduced * p.delta();
         let s = p.mu * p.contact_stress_at_gap((p.phi_max - phi0) * 10f64.powf(-k));
         let closure = PaperClosure::new(p).unwrap();
-        let profile = GravityShear::new(&closure, h * gravity::static_length(&p).unwrap(), phi0, s).unwrap().profile(30).unwrap();
+        let profiled = GravityShear::new(&closure, h * gravity::static_length(&p).unwrap(), phi0, s).unwrap().profile(30);
+        // Where mass conservation drives φ(0) to 0 the solver says so with a typed error.
+        prop_assume!(!matches!(&profiled, Err(granshear::Error::NoSolution(m)) if m.contains("phi(0) to 0")));
+        let profile = profiled.unwrap();
         prop_assert!(profile.gap.windows(2).all(|w| w[1] <= w[0]), "φ not increasing downwards");
         prop_assert!(profile.velocity.windows(2).all(|w| w[1] <= w[0]), "V not decreasing downwards");
         prop_assert!(profile.gap.iter().all(|&u| u > 0.0));
@@ -123,8 +130,9 @@ proptest! {
 /// The shrunk counterexample of `gravity_shear_conserves_mass` at λ ≈ 35: the localized
 /// solution's mass is off by 1.3e-7 relative. Open; run with `--ignored`.
 #[test]
-#[ignore = "open: localized gravity shear misses mass conservation at large λ"]
-fn localized_mass_at_large_lambda() {
+fn mass_conservation_that_drives_the_top_to_zero_is_an_error() {
+    // Found by `gravity_shear_conserves_mass` at λ = 1 + μ μN/μT ≈ 35: mass conservation
+    // needs φ(0) ≈ 6e-16, within rounding of 0, where the localization depth has no digits.
     let p = Params {
         phi_m: 0.06900543739892659,
         phi_max: 0.37092380340518705,
@@ -136,12 +144,8 @@ fn localized_mass_at_large_lambda() {
     let (phi0, h) = (p.phi_m, 1.0);
     let s = p.mu * p.contact_stress_at_gap(p.delta() * 10f64.powf(-0.2));
     let closure = PaperClosure::new(p).unwrap();
-    let solution = GravityShear::new(&closure, h, phi0, s).unwrap().solve().unwrap();
-    let (l0, l) = (gravity::static_length(&p).unwrap(), gravity::moving_length(&p).unwrap());
-    let depth = solution.localization_depth.unwrap();
-    let star = gravity::phi_star(&p, s).unwrap();
-    let moving = logistic_mass(p.phi_max, solution.phi_top.gap, l, depth)
-        + logistic_mass(p.phi_max, star.gap, l0, h - depth);
-    let at_rest = logistic_mass(p.phi_max, p.delta(), l0, h);
-    assert!(((moving - at_rest) / at_rest).abs() <= 1e-12, "{moving} vs {at_rest}");
+    match GravityShear::new(&closure, h, phi0, s).unwrap().solve() {
+        Err(granshear::Error::NoSolution(message)) => assert!(message.contains("phi(0) to 0"), "{message}"),
+        other => panic!("expected a typed error, got {other:?}"),
+    }
 }

@@ -4,7 +4,7 @@
 use granshear::analytic::heap;
 use granshear::Params;
 use proptest::prelude::*;
-use proptest::test_runner::Config;
+use proptest::test_runner::{Config, RngSeed};
 
 /// Cases per property: `PROPTEST_CASES` (default 64), times 100 with `GRANSHEAR_LONG=1`.
 pub fn cases() -> u32 {
@@ -17,9 +17,15 @@ pub fn cases() -> u32 {
     }
 }
 
-/// The proptest configuration of every suite.
+/// The proptest configuration of every suite. The default run uses a fixed seed, so that
+/// CI tests the same cases every time; `GRANSHEAR_LONG=1` draws fresh ones, and
+/// `PROPTEST_RNG_SEED` chooses any other.
 pub fn config() -> Config {
-    Config { cases: cases(), failure_persistence: None, ..Config::default() }
+    let long = std::env::var("GRANSHEAR_LONG").is_ok_and(|v| v == "1");
+    let seeded = std::env::var("PROPTEST_RNG_SEED").is_ok();
+    let defaults = Config::default();
+    let rng_seed = if long || seeded { defaults.rng_seed } else { RngSeed::Fixed(0x6772_616e_7368_6561) };
+    Config { cases: cases(), failure_persistence: None, rng_seed, ..defaults }
 }
 
 /// A number log-uniform between 10^low and 10^high.
