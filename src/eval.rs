@@ -513,11 +513,12 @@ fn numeric<C: Closure>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Resu
                 Quantity::GravityPhiTop => {
                     solved(Some(solution.phi_top.phi), Some(solution.phi_top_error), method, warnings)
                 }
-                // The bottom and the depth inherit φ(0)'s error through the profile; no
-                // separate estimate is made, so none is claimed.
-                Quantity::GravityPhiBottom => solved(Some(solution.phi_bottom.phi), None, method, warnings),
+                Quantity::GravityPhiBottom => {
+                    solved(Some(solution.phi_bottom.phi), Some(solution.phi_bottom_error), method, warnings)
+                }
                 Quantity::GravityLocalizationDepth => {
-                    solved(solution.localization_depth, None, method, warnings)
+                    let estimate = solution.localization_depth.map(|_| solution.localization_depth_error);
+                    solved(solution.localization_depth, estimate, method, warnings)
                 }
                 _ => {
                     solved(Some(solution.velocity_drop), Some(solution.velocity_drop_error), method, warnings)

@@ -81,6 +81,10 @@ pub struct GravityShearSolution {
     pub velocity_drop: f64,
     /// An estimate of the absolute error of φ(0) (from the root bracket and the ODE).
     pub phi_top_error: f64,
+    /// An estimate of the absolute error of φ(h).
+    pub phi_bottom_error: f64,
+    /// An estimate of the absolute error of the localization depth (0 without one).
+    pub localization_depth_error: f64,
     /// An estimate of the absolute error of the velocity drop.
     pub velocity_drop_error: f64,
     /// Closure evaluations spent.
@@ -271,6 +275,8 @@ impl<'c, C: Closure> GravityShear<'c, C> {
                 localization_depth: Some(0.0),
                 velocity_drop: 0.0,
                 phi_top_error: 0.0,
+                phi_bottom_error: 16.0 * f64::EPSILON * cl.phi_max(),
+                localization_depth_error: 0.0,
                 velocity_drop_error: 0.0,
                 evaluations,
                 warnings: Vec::new(),
@@ -293,7 +299,25 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let (coarse_top, _, coarse_evaluations) = self.conserving_top(&coarse, star)?;
         evaluations += coarse_evaluations;
         let (bottom, localization_depth, _, evals) = self.layer_below(&self.ode, top, star)?;
-        evaluations += evals;
+        // The bottom and the depth carry the ODE's error (the coarse solve differs by more)
+        // and φ(0)'s: moving the top by δφ shifts the moving profile by δz = H′ δφ/φ.
+        let (coarse_bottom, coarse_depth, _, coarse_layer) = self.layer_below(&coarse, coarse_top, star)?;
+        evaluations += evals + coarse_layer;
+        let phi_top_error =
+            (top.phi - coarse_top.phi).abs() + bracket_error + 16.0 * f64::EPSILON * cl.phi_max();
+        let shift = self.moving_pressure_slope(top) / top.phi * phi_top_error;
+        let bottom_slope = if localization_depth.is_some() {
+            self.static_slope(bottom)
+        } else {
+            self.moving_pressure_slope(bottom)
+        };
+        let phi_bottom_error = (bottom.phi - coarse_bottom.phi).abs()
+            + bottom.phi / bottom_slope * shift
+            + 16.0 * f64::EPSILON * cl.phi_max();
+        let localization_depth_error = match (localization_depth, coarse_depth) {
+            (Some(a), Some(b)) => (a - b).abs() + shift + 16.0 * f64::EPSILON * a,
+            _ => 0.0,
+        };
         let end = if localization_depth.is_some() { star.unwrap_or(bottom) } else { bottom };
         let drop = super::integrate_over_gap(
             &self.quadrature,
@@ -303,11 +327,6 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             top.gap,
         );
         evaluations += drop.evaluations;
-        // Plus a floor for the rounding of the mass integrand and the root: φ = φM − u is
-        // carried through its gap, so the floor is 16 ulps of φM, not of φ (which mass
-        // conservation may make much smaller than φM).
-        let phi_top_error =
-            (top.phi - coarse_top.phi).abs() + bracket_error + 16.0 * f64::EPSILON * cl.phi_max();
         let mut warnings = Vec::new();
         if top.phi < cl.phi_m() {
             warnings.push(format!(
@@ -323,6 +342,8 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             localization_depth,
             velocity_drop: drop.value,
             phi_top_error,
+            phi_bottom_error,
+            localization_depth_error,
             // The drop's upper end is φ(0), known to phi_top_error.
             velocity_drop_error: drop.error_estimate + self.velocity_density(top).abs() * phi_top_error,
             evaluations,
