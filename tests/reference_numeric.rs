@@ -117,3 +117,37 @@ fn numeric_flow_references() {
     }
     assert!(all_failures.is_empty(), "{} failures:\n{}", all_failures.len(), all_failures.join("\n"));
 }
+
+#[test]
+fn heap_profiles_match_the_reference_at_every_point_to_1e_10() {
+    use granshear::model::PaperClosure;
+    use granshear::numeric::free_surface::FreeSurface;
+    use std::collections::BTreeMap;
+    let reference = load("numeric-heap-velocity");
+    // One profile per (set, θ): all its depths in one ODE pass and one cumulative sweep.
+    let mut groups: BTreeMap<(String, u64), Vec<&Case>> = BTreeMap::new();
+    for case in &reference.cases {
+        groups.entry((case.set.clone(), case.inputs.theta.unwrap().to_bits())).or_default().push(case);
+    }
+    let mut worst = 0.0f64;
+    for cases in groups.values() {
+        let mut cases = cases.clone();
+        cases.sort_by(|a, b| a.inputs.z.unwrap().total_cmp(&b.inputs.z.unwrap()));
+        let closure = PaperClosure::new(cases[0].params).unwrap();
+        let flow = FreeSurface::new(&closure, cases[0].inputs.theta.unwrap()).unwrap();
+        let depths: Vec<f64> = cases.iter().map(|c| c.inputs.z.unwrap()).collect();
+        let profile = flow.profile(&depths).unwrap();
+        for (case, v) in cases.iter().zip(&profile.velocity) {
+            let e = relative_error(*v, case.value.unwrap());
+            assert!(
+                e <= 1e-10,
+                "{} {:?}: V = {v:e} vs {:e} ({e:e})",
+                case.set,
+                case.inputs,
+                case.value.unwrap()
+            );
+            worst = worst.max(e);
+        }
+    }
+    println!("{} heap profiles, max relative error of V over every point: {worst:.2e}", groups.len());
+}
