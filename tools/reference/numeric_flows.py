@@ -30,7 +30,10 @@ heap-velocity [theta, z]      V_heap(z) = int_{phi(z)}^{phi_M} (s F/(mu_T K))^(1
 plate-flux [theta, h, vs]     eq. qplate.  Checked once against the direct double
                               integral int_0^h phi(z) [vs + int_z^h |V'| dz'] dz.
 plate-sliding-angle [theta, q]  alpha = theta' - theta with Q_heap(theta') = q,
-                              Q_heap from eq. qheap with the integral by quad.
+                              Q_heap from eq. qheap with the integral by quad. Cases
+                              with q <= Q_heap(theta) (alpha <= 0: no immature sliding
+                              flow, the paper defines alpha only for Q_plate > Q_heap)
+                              are skipped and listed by the script.
 gravity-phi-top, gravity-phi-bottom, gravity-localization-depth,
 gravity-velocity-drop [h, phi0, s]   plane shear with gravity; reading below.
 chute-velocity-jump, chute-layer-width [p, phi_w]   vertical chute, both closures.
@@ -1118,6 +1121,7 @@ def run_group(gname, fn, gen, outs):
     files = {fname: [] for fname in outs}
     skipped = []
     surprises = []
+    states = {}
     for set_name, pf in SETS:
         p0 = mp_params(pf)
         gen_cases = gen(pf, p0)
@@ -1169,13 +1173,20 @@ def run_group(gname, fn, gen, outs):
                     case["state"] = res["state"]
                     if res["phi_top"] < p["phi_m"]:
                         n += "; phi(0) < phi_m: the moving profile leaves the dense regime"
-                        surprises.append("%s %s: phi(0) = %s < phi_m"
-                                         % (set_name, note, mpmath.nstr(res["phi_top"], 8)))
                 case["note"] = n
                 files[fname].append(case)
+            if gname == "gravity":
+                states[res["state"]] = states.get(res["state"], 0) + 1
+                if res["phi_top"] < p["phi_m"]:
+                    surprises.append("%s %s [%s]: phi(0) = %s < phi_m = %r"
+                                     % (set_name, note, res["state"],
+                                        mpmath.nstr(res["phi_top"], 8), pf["phi_m"]))
             info("%s %s %s: %s (%.1fs)" % (gname, set_name, note,
                                           {k: (None if v is None else mpmath.nstr(v, 12))
                                            for k, v in vals.items()}, time.time() - t0))
+    if states:
+        surprises.insert(0, "gravity states: %s" % ", ".join(
+            "%s %d" % (k, states[k]) for k in sorted(states)))
     summary = []
     for fname, (key, definition) in outs.items():
         path, size = write_file(fname, definition, files[fname])
