@@ -150,10 +150,11 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         // At zw the ODE's gap may pass u_w by its own error; the velocity pieces stop at the wall.
         compactions
             .extend(solution.y.iter().map(|y| Compaction::from_gap(phi_max, y[0].exp().min(wall.gap))));
-        let jump = self.velocity_jump(phi_w)?;
-        let mut evaluations = width.evaluations + jump.evaluations + solution.evaluations;
-        let mut error = jump.error_estimate;
-        let mut velocity = vec![0.0; points];
+        let mut evaluations = width.evaluations + solution.evaluations;
+        let mut error = 0.0;
+        // V − Vw summed from the wall inwards; at the mid-plane it is the whole jump
+        // Vplug − Vw, so no separate quadrature of the jump is needed.
+        let mut above_wall = vec![0.0; points];
         let mut outer = (wall.gap, 0.0); // (gap, V − Vw) of the point nearer the wall
         for i in (0..points).rev() {
             let gap = compactions[i].gap;
@@ -162,8 +163,10 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
             evaluations += piece.evaluations;
             error += piece.error_estimate;
             outer = (gap, outer.1 + piece.value);
-            velocity[i] = outer.1 / jump.value;
+            above_wall[i] = outer.1;
         }
+        let jump = above_wall[0];
+        let velocity: Vec<f64> = above_wall.iter().map(|v| v / jump).collect();
         let cl = self.closure;
         let tau_xz = z
             .iter()
@@ -183,7 +186,7 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
             velocity,
             tau_xz,
             tau_zz: vec![self.pressure; points],
-            velocity_error: error / jump.value,
+            velocity_error: error / jump,
             evaluations,
             warnings: Vec::new(),
         })

@@ -77,6 +77,8 @@ pub struct GravityShearSolution {
     pub phi_bottom: Compaction,
     /// The depth where the shear stops, when it localizes.
     pub localization_depth: Option<f64>,
+    /// φ* with S = μ(φ*)F(φ*), where motion stops (None without friction or at rest).
+    pub phi_star: Option<Compaction>,
     /// V(0) − V(h), with V(h) = 0.
     pub velocity_drop: f64,
     /// An estimate of the absolute error of φ(0) (from the root bracket and the ODE).
@@ -273,6 +275,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
                 phi_top: self.rest_top,
                 phi_bottom: rest_bottom,
                 localization_depth: Some(0.0),
+                phi_star: None,
                 velocity_drop: 0.0,
                 phi_top_error: 0.0,
                 phi_bottom_error: 16.0 * f64::EPSILON * cl.phi_max(),
@@ -340,6 +343,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             phi_top: top,
             phi_bottom: bottom,
             localization_depth,
+            phi_star: star,
             velocity_drop: drop.value,
             phi_top_error,
             phi_bottom_error,
@@ -383,7 +387,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         }
         if !lower.is_empty() {
             let (start, z0) = if moving_end > 0.0 {
-                (self.phi_star()?.unwrap_or(solution.phi_bottom), moving_end)
+                (solution.phi_star.unwrap_or(solution.phi_bottom), moving_end)
             } else {
                 (solution.phi_top, 0.0)
             };
@@ -397,7 +401,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let mut error = 0.0;
         if moving_points > 0 {
             let end_gap = if solution.state == ShearState::Localized {
-                self.phi_star()?.map_or(solution.phi_bottom.gap, |s| s.gap)
+                solution.phi_star.map_or(solution.phi_bottom.gap, |s| s.gap)
             } else {
                 solution.phi_bottom.gap
             };

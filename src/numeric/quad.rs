@@ -631,13 +631,7 @@ pub fn quadrature_crate_double_exponential<F: Fn(f64) -> f64>(
     b: f64,
     target_abs_error: f64,
 ) -> Integral {
-    let o = quadrature::double_exponential::integrate(f, a, b, target_abs_error);
-    Integral {
-        value: o.integral,
-        error_estimate: o.error_estimate,
-        evaluations: o.num_function_evaluations,
-        converged: o.error_estimate <= target_abs_error,
-    }
+    from_crate(quadrature::double_exponential::integrate(f, a, b, target_abs_error), target_abs_error)
 }
 
 /// The `quadrature` crate's (0.1.2) Clenshaw–Curtis rule, as an [`Integral`].
@@ -656,7 +650,12 @@ pub fn quadrature_crate_clenshaw_curtis<F: Fn(f64) -> f64>(
     b: f64,
     target_abs_error: f64,
 ) -> Integral {
-    let o = quadrature::clenshaw_curtis::integrate(f, a, b, target_abs_error);
+    from_crate(quadrature::clenshaw_curtis::integrate(f, a, b, target_abs_error), target_abs_error)
+}
+
+/// The `quadrature` crate's output as an [`Integral`]; `converged` is its own estimate
+/// meeting the target.
+fn from_crate(o: quadrature::Output, target_abs_error: f64) -> Integral {
     Integral {
         value: o.integral,
         error_estimate: o.error_estimate,
