@@ -77,6 +77,9 @@ import sys
 import mpmath
 from mpmath import mp, mpf
 
+# The model's helpers shared by every generator (no precision set there).
+from reference_common import DomainError, K_of, case_line, check_theta, rel_diff, s_of, theta_max, theta_min  # noqa: E402
+
 DPS = 50
 mp.dps = DPS
 CHECK_REL = mpf("1e-32")
@@ -93,19 +96,9 @@ SETS = [
 ]
 
 
-class DomainError(Exception):
-    """The inputs are outside the model's domain: the case is skipped."""
-
-
 def abort(msg):
     sys.stderr.write("closed_forms.py: CHECK FAILED: %s\n" % msg)
     sys.exit(1)
-
-
-def rel_diff(a, b):
-    a, b = mpf(a), mpf(b)
-    scale = max(abs(a), abs(b))
-    return mpf(0) if scale == 0 else abs(a - b) / scale
 
 
 def require_close(a, b, what, tol=CHECK_REL):
@@ -158,27 +151,6 @@ def check_dense(p, phi, name):
 # --------------------------------------------------------------------------
 # Free surface: angles, K, s
 # --------------------------------------------------------------------------
-
-def theta_min(p):
-    return mp.atan(p["mu"])
-
-
-def theta_max(p):
-    return mp.atan(p["mu"] + 1 / p["dilatancy"])
-
-
-def K_of(p, theta):
-    return 1 - p["dilatancy"] * (mp.tan(theta) - p["mu"])
-
-
-def s_of(p, theta):
-    return mp.sin(theta) - p["mu"] * mp.cos(theta)
-
-
-def check_theta(p, theta):
-    if not (theta_min(p) < theta < theta_max(p)):
-        raise DomainError("theta outside (theta_min, theta_max)")
-
 
 def heap_L(p, theta):
     check_theta(p, theta)
@@ -866,10 +838,6 @@ def ode_checks():
 # --------------------------------------------------------------------------
 # Main
 # --------------------------------------------------------------------------
-
-def case_line(case):
-    return json.dumps(case, separators=(", ", ": "))
-
 
 def write_file(name, definition, cases):
     path = os.path.join(OUT_DIR, name + ".json")

@@ -110,6 +110,9 @@ import time
 import mpmath
 from mpmath import mp, mpf
 
+# The model's helpers shared by every generator (no precision set there).
+from reference_common import DomainError, K_of, case_line, check_theta, rel_diff, s_of, theta_max, theta_min  # noqa: E402
+
 assert mpmath.__version__ == "1.3.0", mpmath.__version__
 
 DPS = 40
@@ -132,10 +135,6 @@ VERBOSE = "-v" in sys.argv
 LOG = []  # consistency-check outcomes, printed at the end
 
 
-class DomainError(Exception):
-    """The inputs are outside the model's domain: the case is skipped."""
-
-
 def abort(msg):
     sys.stderr.write("numeric_flows.py: CHECK FAILED: %s\n" % msg)
     sys.exit(1)
@@ -144,12 +143,6 @@ def abort(msg):
 def info(msg):
     if VERBOSE:
         sys.stderr.write(msg + "\n")
-
-
-def rel_diff(a, b):
-    a, b = mpf(a), mpf(b)
-    scale = max(abs(a), abs(b))
-    return mpf(0) if scale == 0 else abs(a - b) / scale
 
 
 def require_close(a, b, what, tol=None):
@@ -281,27 +274,6 @@ def closure_of(p):
 # Free surface: angles, K, s (paper closure: constants)
 # --------------------------------------------------------------------------
 
-def theta_min(p):
-    return mp.atan(p["mu"])
-
-
-def theta_max(p):
-    return mp.atan(p["mu"] + 1 / p["dilatancy"])
-
-
-def K_of(p, theta):
-    return 1 - p["dilatancy"] * (mp.tan(theta) - p["mu"])
-
-
-def s_of(p, theta):
-    return mp.sin(theta) - p["mu"] * mp.cos(theta)
-
-
-def check_theta(p, theta):
-    if not (theta_min(p) < theta < theta_max(p)):
-        raise DomainError("theta outside (theta_min, theta_max)")
-
-
 def heap_L(p, theta):
     return p["f0"] / (p["phi_max"] * K_of(p, theta))
 
@@ -429,7 +401,7 @@ def q_plate_sliding_angle(p, x, check=True):
     Qth, I3 = heap_flux_paper(p, th, check)
     if q <= Qth:
         raise DomainError("q <= Q_heap(theta): no immature sliding flow (alpha <= 0)")
-    tmin, tmax = theta_min(p), theta_max(p)
+    tmax = theta_max(p)
     lnq = mp.log(q / I3)
 
     def eq(t):      # ln Q_heap(t) - ln q, monotonic in t on (theta_min, theta_max)
@@ -1096,10 +1068,6 @@ def general_multi(p, x, check=True):
 # --------------------------------------------------------------------------
 # Main
 # --------------------------------------------------------------------------
-
-def case_line(case):
-    return json.dumps(case, separators=(", ", ": "))
-
 
 def write_file(name, definition, cases):
     path = os.path.join(OUT_DIR, "numeric-" + name + ".json")
