@@ -68,3 +68,71 @@ fn velocity_profile_starts_at_the_surface_velocity() {
     assert!(profile.velocity.windows(2).all(|w| w[1] < w[0]));
     let _ = closure.phi_m();
 }
+
+/// The relative difference, at many points, between a 10⁴-point profile (one ODE pass,
+/// one running Chebyshev integral) and V found point by point (tanh-sinh from u = 0, the
+/// path checked against mpmath in `reference_numeric.rs`), both at the same compactions.
+fn worst_profile_difference<C: Closure>(flow: &FreeSurface<C>, depths: &[f64], vs: Option<f64>) -> f64 {
+    let profile = match vs {
+        Some(vs) => flow.plate_profile(depths, vs).unwrap(),
+        None => flow.profile(depths).unwrap(),
+    };
+    let bottom = flow.velocity_at_gap(*profile.gap.last().unwrap()).value;
+    let mut worst = 0.0f64;
+    // Every 9th point, and every one of the ten deepest, where V is smallest.
+    let n = profile.gap.len();
+    for (gap, v) in profile
+        .gap
+        .iter()
+        .zip(&profile.velocity)
+        .enumerate()
+        .filter(|(i, _)| i % 9 == 0 || *i + 10 >= n)
+        .map(|(_, p)| p)
+    {
+        let pointwise = match vs {
+            Some(vs) => vs + flow.velocity_at_gap(*gap).value - bottom,
+            None => flow.velocity_at_gap(*gap).value,
+        };
+        // Above a base, the pointwise V is a difference that loses the digits the profile
+        // keeps near the base; it is measured against the velocity the heap has there.
+        let scale = vs.map_or(pointwise, |vs| vs + flow.velocity_at_gap(*gap).value);
+        if scale > 0.0 {
+            worst = worst.max((v - pointwise).abs() / scale);
+        }
+    }
+    worst
+}
+
+#[test]
+fn ten_thousand_point_profiles_agree_with_pointwise_quadrature_to_1e_12() {
+    use granshear::model::LinearFrictionClosure;
+    let mut worst = 0.0f64;
+    for p in sets() {
+        let paper = PaperClosure::new(p).unwrap();
+        let linear = LinearFrictionClosure::new(p, p.mu, p.mu + 0.3 / p.dilatancy).unwrap();
+        for theta in angles(&p) {
+            let length = Heap::new(&p, theta).unwrap().thickness();
+            // 5 L evenly, 500 L evenly, and a grid crowded at the surface.
+            let grids: [Vec<f64>; 3] = [
+                (0..10_000).map(|i| 5.0 * length * i as f64 / 9_999.0).collect(),
+                (0..10_000).map(|i| 500.0 * length * i as f64 / 9_999.0).collect(),
+                (0..10_000).map(|i| 5.0 * length * (i as f64 / 9_999.0).powi(4)).collect(),
+            ];
+            let flow = FreeSurface::new(&paper, theta).unwrap();
+            for depths in &grids {
+                worst = worst.max(worst_profile_difference(&flow, depths, None));
+            }
+            // The plate's core layer above a still or a sliding base.
+            for vs in [0.0, 0.1] {
+                worst = worst.max(worst_profile_difference(&flow, &grids[0], Some(vs)));
+            }
+            let (low, high) = linear.free_surface_tan_range();
+            if theta.tan() > low && theta.tan() < high {
+                let flow = FreeSurface::new(&linear, theta).unwrap();
+                worst = worst.max(worst_profile_difference(&flow, &grids[0], None));
+            }
+            assert!(worst <= 1e-12, "{p:?} θ={theta}: {worst:e}");
+        }
+    }
+    println!("10⁴-point profiles against pointwise V: max relative difference {worst:.2e}");
+}

@@ -119,7 +119,7 @@ fn numeric_flow_references() {
 }
 
 #[test]
-fn heap_profiles_match_the_reference_at_every_point_to_1e_10() {
+fn heap_profiles_match_the_reference_at_every_point_to_1e_12() {
     use granshear::model::PaperClosure;
     use granshear::numeric::free_surface::FreeSurface;
     use std::collections::BTreeMap;
@@ -140,7 +140,7 @@ fn heap_profiles_match_the_reference_at_every_point_to_1e_10() {
         for (case, v) in cases.iter().zip(&profile.velocity) {
             let e = relative_error(*v, case.value.unwrap());
             assert!(
-                e <= 1e-10,
+                e <= 1e-12,
                 "{} {:?}: V = {v:e} vs {:e} ({e:e})",
                 case.set,
                 case.inputs,

@@ -37,6 +37,13 @@ pub trait Closure {
     fn friction_slope(&self, c: Compaction) -> f64;
     /// μT(φ), the Bagnold shear coefficient.
     fn shear_coefficient(&self, c: Compaction) -> f64;
+    /// μT^{−1/2}, the shear rate per root of the stress that drives it, |γ̇| = (σ/μT)^{1/2}.
+    /// Flows that reach deep into the dense range use it rather than μT: the paper's
+    /// μT = μT0 (Δ/u)² overflows below u ≈ 1e-154, its μT^{−1/2} = u/(Δ μT0^{1/2}) does not.
+    /// The default is 1/√μT; a closure with a singular μT should override it.
+    fn shear_mobility(&self, c: Compaction) -> f64 {
+        1.0 / self.shear_coefficient(c).sqrt()
+    }
     /// μN/μT(φ), the dilatancy ratio.
     fn dilatancy(&self, c: Compaction) -> f64;
     /// d(μN/μT)/dφ.
@@ -134,6 +141,9 @@ impl Closure for PaperClosure {
         let ratio = self.params.delta() / c.gap;
         self.params.mu_t0 * ratio * ratio
     }
+    fn shear_mobility(&self, c: Compaction) -> f64 {
+        c.gap / (self.params.delta() * self.params.mu_t0.sqrt())
+    }
     fn dilatancy(&self, _c: Compaction) -> f64 {
         self.params.dilatancy
     }
@@ -203,6 +213,9 @@ impl Closure for LinearFrictionClosure {
     }
     fn shear_coefficient(&self, c: Compaction) -> f64 {
         self.paper.shear_coefficient(c)
+    }
+    fn shear_mobility(&self, c: Compaction) -> f64 {
+        self.paper.shear_mobility(c)
     }
     fn dilatancy(&self, c: Compaction) -> f64 {
         self.paper.dilatancy(c)

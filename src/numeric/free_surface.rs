@@ -17,6 +17,7 @@
 //! The integrands have a logarithmic singularity at φM and a square-root zero at φm,
 //! which [`TanhSinh`] integrates to full precision from the exact gap.
 
+use super::cumulative::Cumulative;
 use super::ode::{Dop853, State};
 use super::profile::Profile;
 use super::quad::{Integral, TanhSinh};
@@ -56,6 +57,8 @@ pub struct FreeSurface<'c, C: Closure> {
     pub quadrature: TanhSinh,
     /// The integrator of eq. (dens) in depth.
     pub ode: Dop853,
+    /// The running integral of V along a profile.
+    pub cumulative: Cumulative,
 }
 
 impl<'c, C: Closure> FreeSurface<'c, C> {
@@ -80,9 +83,12 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
             return Err(out());
         }
         let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
-        // ln u is integrated over many thicknesses; its absolute error is u's relative one.
-        let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
-        Ok(FreeSurface { closure, theta, tan_theta, cos_theta: theta.cos(), quadrature, ode })
+        // ln u is integrated over many thicknesses; its absolute error is u's relative one,
+        // and V's relative error follows it: at rtol 1e-13 V(z) misses the mpmath profiles
+        // by up to 9.8e-13, at 3e-14 by 4.3e-13 for 1.2× the steps.
+        let ode = Dop853 { rtol: 3e-14, atol: 1e-15, ..Dop853::default() };
+        let cumulative = Cumulative::default();
+        Ok(FreeSurface { closure, theta, tan_theta, cos_theta: theta.cos(), quadrature, ode, cumulative })
     }
 
     /// The closure.
@@ -99,7 +105,15 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     /// K(φ) = 1 − (μN/μT)(tanθ − μ) = (μN/μT)(μ + μT/μN − tanθ), the bracket in
     /// double-double so that K keeps its digits as θ → θmax.
     pub fn dilatancy_factor(&self, c: Compaction) -> f64 {
-        self.node(c).k
+        self.dilatancy_factor_of(self.closure.friction(c), self.closure.dilatancy(c))
+    }
+
+    /// K from μ and μN/μT: 1/ratio to double-double, q + (1 − q ratio)/ratio with the
+    /// remainder exact by fma, so that μ + μT/μN − tanθ keeps its digits.
+    fn dilatancy_factor_of(&self, mu: f64, ratio: f64) -> f64 {
+        let q = 1.0 / ratio;
+        let tan_max = DoubleDouble::two_sum(mu, q) + (-q).mul_add(ratio, 1.0) / ratio;
+        ratio * (tan_max - self.tan_theta).to_f64()
     }
 
     /// s(φ) = sinθ − μ cosθ = cosθ (tanθ − μ).
@@ -109,8 +123,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
 
     /// G = F/K = τzz/cosθ, the weight of grains above the depth where φ is reached.
     pub fn weight_above(&self, c: Compaction) -> f64 {
-        let n = self.node(c);
-        n.f / n.k
+        self.closure.contact_stress(c) / self.dilatancy_factor(c)
     }
 
     /// G′(φ) = F′/K − F K′/K², with K′ = −(μN/μT)′(tanθ − μ) + (μN/μT) μ′.
@@ -129,16 +142,13 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         let cl = self.closure;
         let (mu, ratio) = (cl.friction(c), cl.dilatancy(c));
         let excess = (self.tan_theta - DoubleDouble::from(mu)).to_f64();
-        // 1/ratio to double-double: q + (1 − q ratio)/ratio, the remainder exact by fma.
-        let q = 1.0 / ratio;
-        let tan_max = DoubleDouble::two_sum(mu, q) + (-q).mul_add(ratio, 1.0) / ratio;
         Node {
             phi: c.phi,
             f: cl.contact_stress(c),
             f_slope: cl.contact_stress_slope(c),
-            mu_t: cl.shear_coefficient(c),
+            mobility: cl.shear_mobility(c),
             excess,
-            k: ratio * (tan_max - self.tan_theta).to_f64(),
+            k: self.dilatancy_factor_of(mu, ratio),
             k_slope: -cl.dilatancy_slope(c) * excess + ratio * cl.friction_slope(c),
         }
     }
@@ -264,34 +274,66 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     }
 
     /// V from the deepest point up: from the heap's tail (base `None`) or from a slip
-    /// velocity at the deepest depth.
+    /// velocity at the deepest depth. Between the shallowest and the deepest interval V is
+    /// one running integral in ln u, d V/d ln u = u |V′| G′/φ, by [`Cumulative`], whose
+    /// calls of the closure do not grow with the number of depths. The surface interval
+    /// (its square-root zero at φm), the heap's tail below the deepest point (its
+    /// logarithmic singularity at φM) and any interval where V is still zero go to
+    /// tanh-sinh.
     fn profile_above(&self, depths: &[f64], base: Option<f64>) -> Result<Profile> {
         let found = self.compactions(depths)?;
-        let (compactions, mut evaluations) = (found.points, found.evaluations);
-        let mut velocity = vec![0.0; depths.len()];
-        let mut error = 0.0;
-        let deepest_gap = compactions.last().map_or(0.0, |c| c.gap);
-        // (gap, velocity) of the point below: the heap's V → 0 as u → 0.
-        let mut below = base.map_or((0.0, 0.0), |vs| (deepest_gap, vs));
-        for i in (0..depths.len()).rev() {
-            let gap = compactions[i].gap;
-            let piece = self.integrate_gap(|c| self.velocity_density(c), below.0, gap);
-            evaluations += piece.evaluations;
-            error += piece.error_estimate;
-            below = (gap, below.1 + piece.value);
-            velocity[i] = below.1;
+        let compactions = found.points;
+        let n = depths.len();
+        let mut velocity = vec![0.0; n];
+        // (closure evaluations, error estimate of V) spent so far.
+        let mut tally = (found.evaluations, 0.0);
+        let piece = |low: f64, high: f64, tally: &mut (u32, f64)| {
+            let integral = self.integrate_gap(|c| self.velocity_density(c), low, high);
+            tally.0 += integral.evaluations;
+            tally.1 += integral.error_estimate;
+            integral.value
+        };
+        // i: the shallowest point with its V found so far.
+        let mut i = n.saturating_sub(1);
+        if let Some(last) = compactions.last() {
+            velocity[i] = match base {
+                Some(vs) => vs,
+                None => piece(0.0, last.gap, &mut tally),
+            };
         }
-        let cos = self.theta.cos();
+        while i > 0 && (velocity[i] == 0.0 || compactions[i].gap == 0.0) {
+            velocity[i - 1] = velocity[i] + piece(compactions[i].gap, compactions[i - 1].gap, &mut tally);
+            i -= 1;
+        }
+        if i >= 2 {
+            let log_gaps: Vec<f64> = (1..=i).rev().map(|j| compactions[j].gap.ln()).collect();
+            let phi_max = self.closure.phi_max();
+            let density = |log_gap: f64| {
+                let gap = log_gap.exp();
+                gap * self.velocity_density(Compaction::from_gap(phi_max, gap))
+            };
+            let running = self.cumulative.accumulate(density, &log_gaps, velocity[i]);
+            tally.0 += running.evaluations;
+            tally.1 += running.error_estimate;
+            for (j, v) in (1..=i).rev().zip(running.values) {
+                velocity[j] = v;
+            }
+            i = 1;
+        }
+        if i == 1 {
+            velocity[0] = velocity[1] + piece(compactions[1].gap, compactions[0].gap, &mut tally);
+        }
+        let (cos, tan) = (self.cos_theta, self.theta.tan());
         let tau_zz: Vec<f64> = compactions.iter().map(|&c| cos * self.weight_above(c)).collect();
         Ok(Profile {
             z: depths.to_vec(),
             phi: compactions.iter().map(|c| c.phi).collect(),
             gap: compactions.iter().map(|c| c.gap).collect(),
             velocity,
-            tau_xz: tau_zz.iter().map(|t| t * self.theta.tan()).collect(),
+            tau_xz: tau_zz.iter().map(|t| t * tan).collect(),
             tau_zz,
-            velocity_error: error,
-            evaluations,
+            velocity_error: tally.1,
+            evaluations: tally.0,
             warnings: Vec::new(),
         })
     }
@@ -342,7 +384,8 @@ struct Node {
     phi: f64,
     f: f64,
     f_slope: f64,
-    mu_t: f64,
+    /// μT^{−1/2}.
+    mobility: f64,
     /// tanθ − μ(φ).
     excess: f64,
     /// K(φ).
@@ -357,10 +400,10 @@ impl Node {
         self.f_slope / self.k - self.f * self.k_slope / (self.k * self.k)
     }
 
-    /// |V′| = (s F/(μT K))^{1/2}; at φm, F = 0 up to rounding, which may leave it a few
-    /// ulps negative.
+    /// |V′| = (s F/K)^{1/2} μT^{−1/2}; at φm, F = 0 up to rounding, which may leave the
+    /// root's argument a few ulps negative.
     fn shear_rate(&self, cos_theta: f64) -> f64 {
-        (cos_theta * self.excess * self.f / (self.mu_t * self.k)).max(0.0).sqrt()
+        (cos_theta * self.excess * self.f / self.k).max(0.0).sqrt() * self.mobility
     }
 
     /// |V′| G′/φ (eq. vheap's integrand).

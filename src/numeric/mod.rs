@@ -4,6 +4,8 @@
 //!   for the endpoint singularities of every flow integral (log at φM, square-root zeros).
 //! - [`roots`]: bracketed Brent (zeroin) with relative and absolute tolerances.
 //! - [`ode`]: adaptive DOP853 with dense output and event location.
+//! - [`cumulative`]: running integrals at many points from piecewise Chebyshev
+//!   antiderivatives, for profiles.
 //!
 //! All three exist because the crates we measured lose digits exactly where granshear's
 //! integrands and equations are delicate (`quadrature` 0.1.2 cuts its transform short of
@@ -19,6 +21,7 @@
 //! ```
 
 pub mod chute;
+pub mod cumulative;
 pub mod free_surface;
 pub mod gravity;
 pub mod ode;
