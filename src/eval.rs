@@ -306,9 +306,6 @@ impl Quantity {
             Quantity::HeapVelocity
                 | Quantity::PlateFlux
                 | Quantity::PlateSlidingAngle
-                | Quantity::GravityPhiTop
-                | Quantity::GravityPhiBottom
-                | Quantity::GravityLocalizationDepth
                 | Quantity::GravityVelocityDrop
                 | Quantity::ChuteVelocityJump
         )
@@ -418,6 +415,21 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
             gravity::phi_top_uniform(params, need(Input::H)?, need(Input::Phi0)?)?.phi,
             "closed form: mass conservation of two logistic profiles",
         ),
+        Quantity::GravityPhiTop | Quantity::GravityPhiBottom | Quantity::GravityLocalizationDepth => {
+            let layer = gravity::layer(params, need(Input::H)?, need(Input::Phi0)?, need(Input::S)?)?;
+            let method = "closed-form masses of the logistic profiles, Brent on ln u(0)";
+            let value = match quantity {
+                Quantity::GravityPhiTop => Some(layer.phi_top.phi),
+                Quantity::GravityPhiBottom => Some(layer.phi_bottom.phi),
+                _ => layer.localization_depth,
+            };
+            let mut warnings: Vec<String> =
+                gravity::loose_top_warning(layer.phi_top.phi, params.phi_m).into_iter().collect();
+            if layer.state == ShearState::Static {
+                warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
+            }
+            Evaluation { value, method, error_estimate: None, warnings }
+        }
         Quantity::ChutePhiStar => {
             closed(chute::plug_compaction(params, need(Input::P)?)?.phi, "closed form: P = F(phi*)")
         }

@@ -151,3 +151,20 @@ fn heap_profiles_match_the_reference_at_every_point_to_1e_12() {
     }
     println!("{} heap profiles, max relative error of V over every point: {worst:.2e}", groups.len());
 }
+
+#[test]
+fn gravity_references_through_the_closed_form_layer() {
+    // The localized layer of the paper's closure in closed form (analytic::gravity::layer),
+    // the default method, against the same references as the numeric path.
+    let mut all_failures = Vec::new();
+    for name in ["gravity-phi-top", "gravity-phi-bottom", "gravity-localization-depth"] {
+        let mut reference = load(&format!("numeric-{name}"));
+        reference.cases.retain(|c| c.mu_loose.is_none());
+        let mut tally = Tally { cases: 0, worst: 0.0, estimated: 0, failures: vec![] };
+        check(name, &reference, |_| Options::default(), &mut tally);
+        println!("{name:<28} closed form: {:>4} cases, max err {:.2e}", tally.cases, tally.worst);
+        assert!(tally.cases > 20);
+        all_failures.extend(tally.failures);
+    }
+    assert!(all_failures.is_empty(), "{} failures:\n{}", all_failures.len(), all_failures.join("\n"));
+}

@@ -249,3 +249,11 @@ fn check_rest_compaction(p: &Params, phi0: f64) -> Result<Compaction> {
     check("phi0", phi0, Range::closed_open(p.phi_m, p.phi_max), "[phi_m, phi_max)")?;
     Ok(Compaction::from_phi(p.phi_max, phi0))
 }
+
+/// The warning every gravity solver gives when mass conservation puts φ(0) below φm,
+/// outside the dense range where the model holds.
+pub(crate) fn loose_top_warning(phi_top: f64, phi_m: f64) -> Option<String> {
+    (phi_top < phi_m).then(|| {
+        format!("phi(0) = {phi_top} is below phi_m = {phi_m}: mass conservation leaves the dense range where the model holds")
+    })
+}
