@@ -19,7 +19,7 @@ use std::fmt::Write as _;
 use std::time::Duration;
 
 mod common;
-use common::{median_seconds, reference, reports_dir};
+use common::{cases, human, median_seconds, reference, reports_dir};
 
 /// One point of the plot: a method at one setting.
 struct Point {
@@ -124,12 +124,43 @@ fn main() {
         });
     }
     // The heap compaction φ(z = 2) by DOP853 on eq. (dens) at each tolerance.
-    for rtol in [1e-6, 1e-8, 1e-10, 1e-12, 1e-13] {
+    for rtol in [1e-6, 1e-8, 1e-10, 1e-12, 1e-13, 3e-14] {
         let mut flow = FreeSurface::new(&closure, theta).unwrap();
         flow.ode = Dop853 { rtol, atol: rtol * 1e-2, ..Dop853::default() };
         let e = rel(flow.compactions(&[2.0]).unwrap().points[0].phi, phi_z2);
         record(&mut group, "heap phi(z) DOP853", format!("{rtol:e}"), e, &mut || {
             flow.compactions(black_box(&[2.0])).unwrap().points[0].phi
+        });
+    }
+    // A V(z) profile at 10⁴ depths (3D set, f = 0.7, its seven mpmath depths merged into
+    // an even grid) by the running Chebyshev integral at each panel tolerance; the error is
+    // the largest over the seven depths, the time that of the whole profile.
+    let profile_cases: Vec<serde_json::Value> = cases("numeric-heap-velocity")
+        .into_iter()
+        .filter(|c| c["set"] == "3d" && c["note"].as_str().unwrap().starts_with("f=0.7,"))
+        .collect();
+    let z_of = |c: &serde_json::Value| c["inputs"]["z"].as_f64().unwrap();
+    let deepest = profile_cases.iter().map(z_of).fold(0.0, f64::max);
+    let even = 10_000 - profile_cases.len();
+    let mut depths: Vec<f64> = (0..even)
+        .map(|i| deepest * i as f64 / (even - 1) as f64)
+        .chain(profile_cases.iter().map(z_of))
+        .collect();
+    depths.sort_by(f64::total_cmp);
+    let profile_theta = profile_cases[0]["inputs"]["theta"].as_f64().unwrap();
+    for tol in [1e-6, 1e-8, 1e-10, 1e-12, 1e-14] {
+        let mut flow = FreeSurface::new(&closure, profile_theta).unwrap();
+        flow.cumulative.rel_tol = tol;
+        let profile = flow.profile(&depths).unwrap();
+        let e = profile_cases
+            .iter()
+            .map(|c| {
+                let i = depths.iter().position(|&z| z == z_of(c)).unwrap();
+                rel(profile.velocity[i], c["value"].as_f64().unwrap())
+            })
+            .fold(0.0, f64::max);
+        record(&mut group, "V(z), 1e4 depths, cumulative Chebyshev", format!("{tol:e}"), e, &mut || {
+            flow.profile(black_box(&depths)).unwrap().velocity[0]
         });
     }
     // The localized gravity φ(0): numeric path at each ODE tolerance, and the closed form.
@@ -162,21 +193,14 @@ fn table(points: &[Point]) -> String {
         "# Run time against error\n\nWritten by `cargo bench --bench accuracy_work`: criterion median time per \
          call (release build, this machine, one run) and relative error against the mpmath references of \
          `tests/data/` (c_Q: heap-flux-coefficient; Q: heap-flux at f = 0.5, 3D set; φ(z = 2): heap-phi; \
-         gravity φ(0): gravity-layer-localized, h = 60). Errors below 1e-17 are drawn at 1e-17.\n\n\
+         gravity φ(0): gravity-layer-localized, h = 60; V(z): numeric-heap-velocity, 3D set, f = 0.7, the \
+         largest error over its seven depths inside a 10⁴-depth profile, timed per profile). Errors below 1e-17 are drawn at 1e-17.\n\n\
          | method | setting | relative error | time per call |\n|---|---|---|---|\n",
     );
     for p in points {
         let _ = writeln!(s, "| {} | {} | {:.1e} | {} |", p.method, p.setting, p.error, human(p.seconds));
     }
     s
-}
-
-fn human(seconds: f64) -> String {
-    match seconds {
-        t if t < 1e-6 => format!("{:.0} ns", t * 1e9),
-        t if t < 1e-3 => format!("{:.2} µs", t * 1e6),
-        t => format!("{:.2} ms", t * 1e3),
-    }
 }
 
 /// A log–log plot written as SVG text (no font files needed: the viewer renders the text).

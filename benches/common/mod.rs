@@ -3,11 +3,26 @@
 
 use std::path::{Path, PathBuf};
 
-/// The first case of `tests/data/<quantity>.json` that `pick` accepts.
-pub fn reference(quantity: &str, pick: impl Fn(&serde_json::Value) -> bool) -> serde_json::Value {
+/// Every case of `tests/data/<quantity>.json`.
+pub fn cases(quantity: &str) -> Vec<serde_json::Value> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(format!("{quantity}.json"));
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
-    v["cases"].as_array().unwrap().iter().find(|c| pick(c)).cloned().unwrap()
+    v["cases"].as_array().unwrap().clone()
+}
+
+/// The first case of `tests/data/<quantity>.json` that `pick` accepts.
+pub fn reference(quantity: &str, pick: impl Fn(&serde_json::Value) -> bool) -> serde_json::Value {
+    cases(quantity).into_iter().find(|c| pick(c)).unwrap()
+}
+
+/// A time in seconds with the unit a reader expects.
+pub fn human(seconds: f64) -> String {
+    match seconds {
+        t if t < 1e-6 => format!("{:.0} ns", t * 1e9),
+        t if t < 1e-3 => format!("{:.2} µs", t * 1e6),
+        t if t < 1.0 => format!("{:.2} ms", t * 1e3),
+        t => format!("{t:.2} s"),
+    }
 }
 
 /// Criterion's median time in seconds of the benchmark `group/function[/setting]`, read

@@ -64,7 +64,12 @@ pub fn write_scenes(scenes: &[SceneFile], out: &Path) -> Result<(Vec<Computed>, 
 }
 
 /// The report: figures with captions, parameters, and departures from the paper.
-pub fn report_markdown(scenes: &[SceneFile], computed: &[Computed], verification: Option<&str>) -> String {
+pub fn report_markdown(
+    scenes: &[SceneFile],
+    computed: &[Computed],
+    verification: Option<&str>,
+    performance: Option<&str>,
+) -> String {
     let mut md = String::new();
     let _ = writeln!(md, "# granshear: reproduction of Josserand, Lagrée & Lhuillier\n");
     let _ = writeln!(
@@ -103,17 +108,61 @@ pub fn report_markdown(scenes: &[SceneFile], computed: &[Computed], verification
     for (title, d) in departures {
         let _ = writeln!(md, "- {title}: {d}");
     }
+    if let Some(performance) = performance {
+        let _ = writeln!(md, "\n## Performance\n\n{performance}");
+    }
     md
 }
 
+/// The measurements the benches commit next to the scenes, as REPORT.md's performance
+/// section: the targets of `cargo bench --bench hot` (`targets.md`), the run-time-against-
+/// error plot and table of `cargo bench --bench accuracy_work` (`accuracy-work.{svg,md}`)
+/// and the scipy peer table of `benches/peers/scipy_peer.py` (`peer.md`). Reproduce only
+/// reads them: timings belong to a bench run, not to every regeneration of the report.
+/// A file not yet written is named with the command that writes it.
+pub fn performance_section(reports: &Path) -> Result<String> {
+    let read = |name: &str, command: &str| -> Result<String> {
+        let path = reports.join(name);
+        match std::fs::read_to_string(&path) {
+            // The files' own top heading is the section's subheading here.
+            Ok(text) => Ok(text
+                .lines()
+                .filter(|l| !l.starts_with("# "))
+                .collect::<Vec<_>>()
+                .join("\n")
+                .trim()
+                .to_string()),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                Ok(format!("Not measured yet: `{command}` writes `{name}`."))
+            }
+            Err(e) => Err(io_error(&path, e)),
+        }
+    };
+    let mut md = String::new();
+    let _ = writeln!(md, "### Targets (issue 6)\n\n{}\n", read("targets.md", "cargo bench --bench hot")?);
+    let _ = writeln!(
+        md,
+        "### Run time against error\n\n![error against time per call](accuracy-work.svg)\n\n{}\n",
+        read("accuracy-work.md", "cargo bench --bench accuracy_work")?
+    );
+    let _ = writeln!(
+        md,
+        "### Against a scipy peer\n\n{}",
+        read("peer.md", "python3 benches/peers/scipy_peer.py")?
+    );
+    Ok(md)
+}
+
 /// Runs every scene of `scenes_dir` into `out` and writes `out/REPORT.md` with the
-/// verification table of [`super::verify`]; the table is computed before anything is written.
+/// verification table of [`super::verify`] and the [`performance_section`] from the
+/// directory above `scenes_dir`; both are computed before anything is written.
 pub fn reproduce(scenes_dir: &Path, out: &Path) -> Result<Written> {
     let scenes = load_scenes(scenes_dir)?;
     let table = super::verify::render_table(&super::verify::run()?);
+    let performance = performance_section(scenes_dir.parent().unwrap_or(Path::new(".")))?;
     let (computed, mut written) = write_scenes(&scenes, out)?;
     let path = out.join("REPORT.md");
-    std::fs::write(&path, report_markdown(&scenes, &computed, Some(&table)))
+    std::fs::write(&path, report_markdown(&scenes, &computed, Some(&table), Some(&performance)))
         .map_err(|e| io_error(&path, e))?;
     written.files.push(path);
     Ok(written)
