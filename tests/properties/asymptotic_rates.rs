@@ -234,7 +234,20 @@ proptest! {
         let l0 = gravity::static_length(&p).unwrap();
         let at = |eps: f64| (gravity_limits::phi_top_thin(&p, eps * l0, phi0).unwrap(),
                              gravity::phi_top_uniform(&p, eps * l0, phi0).unwrap().phi);
-        check_rate("φ(0), h → 0", at(1e-3), at(2.5e-4), 1e-14)?;
+        // The corrected law's residual is d2 ε² + d3 ε³ + … with, from the series of the
+        // closed form in ε = h/L0 (sympy; a = u0/φM, λ = 1 + μ μN/μT),
+        //   d2 = a(2a − 1)(λ − 2)(λ − 1)/12,
+        //   d3 = a(λ − 1)[a²(λ − 2)(λ + 1) − 2a(λ − 2) + λ − 1]/24 > 0 for λ > 1.
+        // d2 vanishes at φ0(0) = φM/2 and at λ = 2, and near there the two terms are equal at
+        // ε× = |d2/d3|: a residual order measured across ε× (it changes sign there when d2 < 0)
+        // says nothing about the law. Where ε× is within a factor 20 of [ε/4, ε], measure
+        // at ε = ε×/20 instead, where d2 ε² rules (or the residual is below the noise).
+        let (a, lambda) = ((p.phi_max - phi0) / p.phi_max, 1.0 + p.mu * p.dilatancy);
+        let d2 = a * (2.0 * a - 1.0) * (lambda - 2.0) * (lambda - 1.0) / 12.0;
+        let d3 = a * (lambda - 1.0) * (a * a * (lambda - 2.0) * (lambda + 1.0) - 2.0 * a * (lambda - 2.0) + lambda - 1.0) / 24.0;
+        let crossover = if d3 > 0.0 { (d2 / d3).abs() } else { f64::INFINITY };
+        let eps = if (2.5e-4 / 20.0..=20.0 * 1e-3).contains(&crossover) { crossover / 20.0 } else { 1e-3 };
+        check_rate("φ(0), h → 0", at(eps), at(eps / 4.0), 1e-14)?;
     }
 
     #[test]
