@@ -2,7 +2,10 @@
 //! shrink at the predicted rate q (measured between ε and ε/4), with the predicted
 //! coefficient, and the corrected law's error faster than ε^q.
 
-use crate::strategies::{angle_at, angle_width, config, fraction, frictional_params, observed_order, params};
+use crate::strategies::{
+    angle_at, angle_width, config, fraction, frictional_params, observed_order, params,
+    params_with_dilatant_friction,
+};
 use granshear::analytic::chute::{self, VerticalChute};
 use granshear::analytic::gravity;
 use granshear::analytic::heap::{self, Heap};
@@ -251,9 +254,8 @@ proptest! {
     }
 
     #[test]
-    fn gravity_top_compaction_for_thick_moving_layers(p in params(), reduced in 0.0..0.99f64) {
+    fn gravity_top_compaction_for_thick_moving_layers(p in params_with_dilatant_friction(1.0), reduced in 0.0..0.99f64) {
         // The next term is O(e^{−λh/L0}): measure the first where λ = 1 + μ μN/μT ≥ 2.
-        prop_assume!(p.mu * p.dilatancy >= 1.0);
         let phi0 = p.phi_m + reduced * p.delta();
         let l0 = gravity::static_length(&p).unwrap();
         let at = |big_h: f64| (gravity_limits::phi_top_deep_moving(&p, big_h * l0, phi0).unwrap(),

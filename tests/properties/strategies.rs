@@ -59,6 +59,20 @@ pub fn frictional_params() -> impl Strategy<Value = Params> {
     (params(), 0.05..1.5f64).prop_map(|(p, mu)| Params { mu, ..p })
 }
 
+/// Parameters with μ μN/μT ≥ `low` (> 0), drawn directly: μ μN/μT log-uniform from `low` to
+/// the largest product the space holds (1.5 · 10^1.5), then μ uniform over the values that
+/// keep μN/μT within its three decades. No case is rejected.
+pub fn params_with_dilatant_friction(low: f64) -> impl Strategy<Value = Params> {
+    let (mu_max, ratio_max) = (1.5, 10f64.powf(1.5));
+    (params(), decades(low.log10(), (mu_max * ratio_max).log10()), 0.0..=1.0f64).prop_map(
+        move |(p, product, t)| {
+            let mu_low = product / ratio_max;
+            let mu = mu_low + t * (mu_max - mu_low);
+            Params { mu, dilatancy: product / mu, ..p }
+        },
+    )
+}
+
 /// θ at a fraction of the way from θmin to θmax.
 pub fn angle_at(p: &Params, fraction: f64) -> f64 {
     let (low, high) = (heap::theta_min(p).unwrap(), heap::theta_max(p).unwrap());
