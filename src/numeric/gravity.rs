@@ -54,6 +54,17 @@ pub fn phi_star<C: Closure>(closure: &C, s: f64) -> Result<Option<Compaction>> {
     Ok(Some(closure.at_gap(root.value.exp())))
 }
 
+/// ln(u/φ), the log-odds of a compaction: linear in z along a logistic profile.
+fn log_odds(c: Compaction) -> f64 {
+    c.gap.ln() - c.phi.ln()
+}
+
+/// The compaction of log-odds y: u = φM/(1 + e^{−y}) and φ = φM/(1 + e^{y}), each to
+/// full relative precision (φM − u would lose φ's digits when φ ≪ φM).
+fn from_log_odds(phi_max: f64, y: f64) -> Compaction {
+    Compaction { phi: phi_max / (1.0 + y.exp()), gap: phi_max / (1.0 + (-y).exp()) }
+}
+
 /// How the layer responds to the shear stress.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -169,11 +180,23 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         phi_star(self.closure, self.s)
     }
 
-    /// Integrates d ln u/dz = −φ/(u·slope(φ)) and the mass deficit dm/dz = u = φM − φ from
-    /// `start` over `depth`, optionally stopping where u falls to `stop_gap`. Returns the
-    /// end, the depth reached, the deficit ∫(φM − φ) dz over it, and the evaluations.
-    /// Mass conservation compares deficits: the φM h of two deep layers cancels exactly, and
-    /// what is left is of the order of the profile length, integrated to full precision.
+    /// Integrates the log-odds y = ln(u/φ), dy/dz = −φM/(u·slope(φ)), and the mass deficit
+    /// dm/dz = u = φM − φ from `start` over `depth`, optionally stopping where u falls to
+    /// `stop_gap`. Returns the end, the depth reached, the deficit ∫(φM − φ) dz over it, and
+    /// the evaluations. Mass conservation compares deficits: the φM h of two deep layers
+    /// cancels exactly, and what is left is of the order of the profile length, integrated
+    /// to full precision.
+    ///
+    /// Why ln(u/φ) and not ln u: every profile here is close to a logistic, whose log-odds
+    /// is linear in z (exactly so for the paper's closure, where u·slope is constant). In
+    /// ln u the logistic has an inflection at φ = φM/2, where the leading terms of DOP853's
+    /// embedded error estimate vanish: the controller then grew the step sixfold and
+    /// accepted it with an error 1000 times its tolerance (φ(0) off by 1e-11 at rtol 3e-14).
+    ///
+    /// The deficit is integrated relative to its bound u(start)·depth (u decreases), so it
+    /// is O(1) and the ODE's relative tolerance applies to it. Unscaled, a thin layer's
+    /// deficit (~1e-5) sat below `atol`, whose absolute scale then let DOP853 cross the
+    /// whole layer in one step, where its estimate fell 1000 times short.
     fn descend(
         &self,
         ode: &Dop853,
@@ -183,24 +206,28 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         stop_gap: Option<f64>,
     ) -> Result<(Compaction, f64, f64, u32)> {
         let phi_max = self.closure.phi_max();
+        let bound = start.gap * depth;
         let rate = |_z: f64, y: &State<2>| {
-            let c = Compaction::from_gap(phi_max, y[0].exp());
-            State::<2>::new(-c.phi / (c.gap * slope(c)), c.gap)
+            let c = from_log_odds(phi_max, y[0]);
+            State::<2>::new(-phi_max / (c.gap * slope(c)), c.gap / bound)
         };
-        let y0 = State::<2>::new(start.gap.ln(), 0.0);
+        let y0 = State::<2>::new(log_odds(start), 0.0);
         let solution = match stop_gap {
             Some(stop) => {
-                let log_stop = stop.ln();
+                let log_stop = log_odds(Compaction::from_gap(phi_max, stop));
                 ode.solve_until(rate, |_z, y: &State<2>| y[0] - log_stop, 0.0, y0, &[depth])?
             }
             None => ode.solve(rate, 0.0, y0, &[depth])?,
         };
         if let Some(event) = &solution.event {
-            let end = Compaction::from_gap(phi_max, stop_gap.unwrap_or(event.y[0].exp()));
-            return Ok((end, event.x, event.y[1], solution.evaluations));
+            let end = match stop_gap {
+                Some(stop) => Compaction::from_gap(phi_max, stop),
+                None => from_log_odds(phi_max, event.y[0]),
+            };
+            return Ok((end, event.x, event.y[1] * bound, solution.evaluations));
         }
         let end = solution.y.last().copied().unwrap_or(y0);
-        Ok((Compaction::from_gap(phi_max, end[0].exp()), depth, end[1], solution.evaluations))
+        Ok((from_log_odds(phi_max, end[0]), depth, end[1] * bound, solution.evaluations))
     }
 
     fn static_slope(&self, c: Compaction) -> f64 {
@@ -224,12 +251,29 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         Ok((end, None, mass, evals))
     }
 
-    /// |V′| dz/dφ = ((S − μH)/μT)^{1/2} H′/φ, the velocity gained per unit compaction in
-    /// the moving part; S − μH ≥ 0 there up to rounding at φ*.
+    /// |V′| |dz/dy| = ((S − μH)/μT)^{1/2} u H′/φM, the velocity gained per unit log-odds
+    /// y = ln(u/φ) in the moving part (dz/dy = −u H′/φM); S − μH ≥ 0 there up to rounding
+    /// at φ*. Bounded as φ → 0, unlike the density per unit φ (H′/φ), whose 1/φ the gap
+    /// u = φM − φ cannot resolve for φ(0) ≪ φM.
     fn velocity_density(&self, c: Compaction) -> f64 {
         let cl = self.closure;
         let excess_stress = (self.s - cl.friction(c) * self.moving_pressure(c)).max(0.0);
-        (excess_stress / cl.shear_coefficient(c)).sqrt() * self.moving_pressure_slope(c) / c.phi
+        (excess_stress / cl.shear_coefficient(c)).sqrt() * c.gap * self.moving_pressure_slope(c)
+            / cl.phi_max()
+    }
+
+    /// V gained between the log-odds `y_low` and `y_high` of the moving part.
+    fn velocity_gain(&self, y_low: f64, y_high: f64) -> super::quad::Integral {
+        let phi_max = self.closure.phi_max();
+        let integral = self.quadrature.integrate(
+            |y, _, _| self.velocity_density(from_log_odds(phi_max, y)),
+            y_low,
+            y_high,
+        );
+        super::quad::Integral {
+            error_estimate: integral.error_estimate + 8.0 * f64::EPSILON * integral.value.abs(),
+            ..integral
+        }
     }
 
     /// The top compaction that conserves mass, with the root and the evaluations spent,
@@ -238,30 +282,61 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let cl = self.closure;
         let (_, _, static_deficit, mut evaluations) =
             self.descend(ode, |c| self.static_slope(c), self.rest_top, self.h, None)?;
-        // Search φ(0) in ln u between φ* (or φM) and looser packings; mass conservation may
-        // put it below φm, which is returned with a warning, never clamped.
-        let upper_gap = star.map_or(0.0, |s| s.gap);
+        // Search φ(0) in its log-odds ln(u/φ) (which resolves φ(0) ≪ φM to its own digits)
+        // between φ* (or φM) and looser packings; mass conservation may put it below φm,
+        // which is returned with a warning, never clamped.
+        let phi_max = cl.phi_max();
         let spent = std::cell::Cell::new(0u32);
-        let log_max = cl.phi_max().ln();
-        let excess = |log_gap: f64| match self.layer_below(ode, cl.at_gap(log_gap.exp()), star) {
-            // u ≥ φM is φ(0) ≤ 0: the limit of an empty layer, whose deficit is φM h. The
-            // bracket may step there when mass conservation wants a very loose top.
-            _ if log_gap >= log_max => cl.phi_max() * self.h - static_deficit,
-            Ok((_, _, deficit, evals)) => {
-                spent.set(spent.get() + evals);
-                deficit - static_deficit
+        let excess = |y: f64| {
+            let top = from_log_odds(phi_max, y);
+            // φ(0) = 0 is the limit of an empty layer, whose deficit is φM h. The bracket
+            // may step there when mass conservation wants a very loose top.
+            if top.phi <= 0.0 {
+                return phi_max * self.h - static_deficit;
             }
-            Err(_) => f64::NAN,
+            match self.layer_below(ode, top, star) {
+                Ok((_, _, deficit, evals)) => {
+                    spent.set(spent.get() + evals);
+                    deficit - static_deficit
+                }
+                Err(_) => f64::NAN,
+            }
         };
-        let start = self.rest_top.gap.ln();
-        let (a, b) = expand_bracket(excess, start, 0.25, 1.5, 60)
-            .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
-        let (a, b) = (a.max(upper_gap.ln()), b.min(log_max));
+        let start = log_odds(self.rest_top);
+        let lowest = star.map(log_odds);
+        // The moving profile through φ0(0) compacts faster than the resting one, so its
+        // deficit is smaller and the root lies at looser tops. Where the two laws nearly
+        // coincide (μ μN/μT → 0) rounding can give the start either sign: then search
+        // tighter tops, never past φ*.
+        let bracket = if excess(start) > 0.0 {
+            match lowest {
+                Some(low) if low < start => expand_bracket(excess, start, (low - start) / 64.0, 1.0, 64),
+                Some(_) => Ok((start, start)),
+                None => expand_bracket(excess, start, -0.25, 1.5, 60),
+            }
+        } else {
+            expand_bracket(excess, start, 0.25, 1.5, 60)
+        };
+        let (a, b) =
+            bracket.map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
+        let (a, b) = match lowest {
+            Some(low) => (a.max(low), b.max(low)),
+            None => (a, b),
+        };
         let root = Brent { rel_tol: 1e-15, ..Brent::default() }.find(excess, a.min(b), a.max(b))?;
+        let top = from_log_odds(phi_max, root.value);
+        // What the ODE's tolerance leaves in the deficits, rtol relative (4 times, for both
+        // deficits and margin), carried to y through the balance's slope, measured by a
+        // secant on the looser side. The 16-times-coarser solve in `solve` captures the
+        // truncation error that scales with the tolerance; this is the floor that does not
+        // (seen: φ(0) off by 2e-14 relative with fine and coarse agreeing to 1e-14).
+        let step = 1e-6 * (1.0 + root.value.abs());
+        let slope = ((excess(root.value + step) - excess(root.value)) / step).abs();
+        let floor = 4.0 * ode.rtol * static_deficit.abs() / slope;
+        let floor = if floor.is_finite() { floor } else { 0.0 };
         evaluations += spent.get();
-        let top = cl.at_gap(root.value.exp());
-        // The root's bracket is in ln u: δφ = u δ(ln u).
-        Ok((top, top.gap * root.error_estimate.abs(), evaluations))
+        // The root is in ln(u/φ): δφ = (φu/φM) δy.
+        Ok((top, top.phi * top.gap / phi_max * (root.error_estimate.abs() + floor), evaluations))
     }
 
     /// Solves for φ(0) by mass conservation, with localization, and the velocity drop.
@@ -287,15 +362,6 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         }
         let star = self.phi_star()?;
         let (top, bracket_error, mut evaluations) = self.conserving_top(&self.ode, star)?;
-        // A top compaction within rounding of 0 is no answer: the profile's depths then scale
-        // with ln(1/φ(0)), which has no digits left.
-        if top.phi <= 1e3 * f64::EPSILON * cl.phi_max() {
-            return Err(Error::NoSolution(format!(
-                "mass conservation drives phi(0) to 0 (found {:e}): no moving layer with phi(0) > 0 \
-                 conserves the mass at rest; the layer is far outside the dense range",
-                top.phi
-            )));
-        }
         // The ODE's share of the error: the same solve with tolerances 16 times looser,
         // whose difference over-estimates the error of the tighter one.
         let coarse = Dop853 { rtol: 16.0 * self.ode.rtol, atol: 16.0 * self.ode.atol, ..self.ode };
@@ -306,8 +372,8 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         // and φ(0)'s: moving the top by δφ shifts the moving profile by δz = H′ δφ/φ.
         let (coarse_bottom, coarse_depth, _, coarse_layer) = self.layer_below(&coarse, coarse_top, star)?;
         evaluations += evals + coarse_layer;
-        let phi_top_error =
-            (top.phi - coarse_top.phi).abs() + bracket_error + 16.0 * f64::EPSILON * cl.phi_max();
+        // φ(0) = φM/(1 + e^y) carries its own digits (16ε relative for the representation).
+        let phi_top_error = (top.phi - coarse_top.phi).abs() + bracket_error + 16.0 * f64::EPSILON * top.phi;
         let shift = self.moving_pressure_slope(top) / top.phi * phi_top_error;
         let bottom_slope = if localization_depth.is_some() {
             self.static_slope(bottom)
@@ -322,13 +388,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             _ => 0.0,
         };
         let end = if localization_depth.is_some() { star.unwrap_or(bottom) } else { bottom };
-        let drop = super::integrate_over_gap(
-            &self.quadrature,
-            cl.phi_max(),
-            |c| self.velocity_density(c),
-            end.gap,
-            top.gap,
-        );
+        let drop = self.velocity_gain(log_odds(end), log_odds(top));
         evaluations += drop.evaluations;
         let mut warnings = Vec::new();
         if top.phi < cl.phi_m() {
@@ -349,7 +409,8 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             phi_bottom_error,
             localization_depth_error,
             // The drop's upper end is φ(0), known to phi_top_error.
-            velocity_drop_error: drop.error_estimate + self.velocity_density(top).abs() * phi_top_error,
+            velocity_drop_error: drop.error_estimate
+                + self.velocity_density(top).abs() * cl.phi_max() / (top.phi * top.gap) * phi_top_error,
             evaluations,
             warnings,
         })
@@ -369,21 +430,22 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             ShearState::Localized => solution.localization_depth.unwrap_or(self.h),
         };
         let phi_max = cl.phi_max();
+        // In the log-odds ln(u/φ), as in `descend`.
         let integrate = |slope: &dyn Fn(Compaction) -> f64, start: Compaction, z0: f64, out: &[f64]| {
             let rate = |_z: f64, y: &State<1>| {
-                let c = Compaction::from_gap(phi_max, y[0].exp());
-                State::<1>::new(-c.phi / (c.gap * slope(c)))
+                let c = from_log_odds(phi_max, y[0]);
+                State::<1>::new(-phi_max / (c.gap * slope(c)))
             };
-            self.ode.solve(rate, z0, State::<1>::new(start.gap.ln()), out)
+            self.ode.solve(rate, z0, State::<1>::new(log_odds(start)), out)
         };
         let (upper, lower): (Vec<f64>, Vec<f64>) =
             z.iter().partition(|&&x| x <= moving_end && moving_end > 0.0);
-        let mut gaps = Vec::with_capacity(points);
+        let mut odds = Vec::with_capacity(points);
         let mut evaluations = solution.evaluations;
         if !upper.is_empty() {
             let moving = integrate(&|c| self.moving_pressure_slope(c), solution.phi_top, 0.0, &upper)?;
             evaluations += moving.evaluations;
-            gaps.extend(moving.y.iter().map(|y| y[0].exp()));
+            odds.extend(moving.y.iter().map(|y| y[0]));
         }
         if !lower.is_empty() {
             let (start, z0) = if moving_end > 0.0 {
@@ -393,34 +455,26 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             };
             let resting = integrate(&|c| self.static_slope(c), start, z0, &lower)?;
             evaluations += resting.evaluations;
-            gaps.extend(resting.y.iter().map(|y| y[0].exp()));
+            odds.extend(resting.y.iter().map(|y| y[0]));
         }
-        let compactions: Vec<Compaction> = gaps.iter().map(|&u| cl.at_gap(u)).collect();
+        let compactions: Vec<Compaction> = odds.iter().map(|&y| from_log_odds(phi_max, y)).collect();
+        let gaps: Vec<f64> = compactions.iter().map(|c| c.gap).collect();
         let moving_points = upper.len();
         let mut velocity = vec![0.0; points];
         let mut error = 0.0;
         if moving_points > 0 {
-            let end_gap = if solution.state == ShearState::Localized {
-                solution.phi_star.map_or(solution.phi_bottom.gap, |s| s.gap)
+            let end = if solution.state == ShearState::Localized {
+                solution.phi_star.unwrap_or(solution.phi_bottom)
             } else {
-                solution.phi_bottom.gap
+                solution.phi_bottom
             };
-            let mut below = (end_gap, 0.0);
+            let mut below = (log_odds(end), 0.0);
             for i in (0..moving_points).rev() {
-                let gap = compactions[i].gap.max(below.0);
-                let piece = self.quadrature.integrate(
-                    |u, _, _| {
-                        let c = cl.at_gap(u);
-                        let excess_stress = (self.s - cl.friction(c) * self.moving_pressure(c)).max(0.0);
-                        (excess_stress / cl.shear_coefficient(c)).sqrt() * self.moving_pressure_slope(c)
-                            / c.phi
-                    },
-                    below.0,
-                    gap,
-                );
+                let y = odds[i].max(below.0);
+                let piece = self.velocity_gain(below.0, y);
                 evaluations += piece.evaluations;
                 error += piece.error_estimate;
-                below = (gap, below.1 + piece.value);
+                below = (y, below.1 + piece.value);
                 velocity[i] = below.1;
             }
         }

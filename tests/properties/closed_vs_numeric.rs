@@ -45,16 +45,22 @@ proptest! {
     fn gravity_top_compaction_of_a_moving_layer(p in params(), reduced in 0.0..0.99f64, h in decades(-2.0, 1.0)) {
         let phi0 = p.phi_m + reduced * p.delta();
         let h = h * gravity::static_length(&p).unwrap();
-        // φ* far beyond φ(h): the whole layer moves.
-        let s = (p.mu * p.contact_stress_at_gap(1e-12 * p.delta())).max(1e-300);
+        // φ* far beyond φ(h) (u* at most half of the closed form's u(h)): the whole layer moves.
+        let exact_top = gravity::phi_top_uniform(&p, h, phi0).unwrap();
+        let bottom_gap = gravity::moving_profile(&p, exact_top.phi, h).unwrap().gap;
+        let s = (p.mu * p.contact_stress_at_gap((1e-12 * p.delta()).min(0.5 * bottom_gap))).max(1e-300);
         let closure = PaperClosure::new(p).unwrap();
         let solution = GravityShear::new(&closure, h, phi0, s).unwrap().solve().unwrap();
-        prop_assume!(solution.state == ShearState::Moving);
-        let exact = gravity::phi_top_uniform(&p, h, phi0).unwrap().phi;
+        prop_assert_eq!(solution.state, ShearState::Moving);
+        let exact = exact_top.phi;
         let error = (solution.phi_top.phi - exact).abs();
-        // φ(0) is carried as φM − u: its absolute floor is a few ulps of φM. The estimate
-        // does not always bound the error across the space (open: seen 1.8e-15 against 1.3e-13).
-        prop_assert!((exact < p.phi_m || error <= 1e-12 * exact) , "{} vs {exact}, estimate {:e}", solution.phi_top.phi, solution.phi_top_error);
+        prop_assert!(exact < p.phi_m || error <= 1e-12 * exact, "{} vs {exact}, estimate {:e}", solution.phi_top.phi, solution.phi_top_error);
+        // The solver's estimate must bound its error. The closed form has rounding of its own:
+        // φ(0)/φM = e^{λ ln(1 − u0(1 − e^{−H})/φM)}·(ratio of two expm1), whose exponent carries
+        // ~3ε relative, i.e. 3ε|λ ln(…)| in the result, plus ~16ε for the other operations.
+        let log_mean = ((p.phi_max - phi0) * (-h / gravity::static_length(&p).unwrap()).exp_m1() / p.phi_max).ln_1p();
+        let reference_rounding = (3.0 * (1.0 + p.mu * p.dilatancy) * log_mean.abs() + 16.0) * f64::EPSILON * exact;
+        prop_assert!(error <= solution.phi_top_error + reference_rounding, "error {error:e} above the estimate {:e} + the reference's rounding {reference_rounding:e} ({} vs {exact})", solution.phi_top_error, solution.phi_top.phi);
     }
 
     #[test]

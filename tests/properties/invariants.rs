@@ -4,16 +4,21 @@ use crate::strategies::{angle_at, config, decades, fraction, frictional_params, 
 use granshear::analytic::gravity;
 use granshear::analytic::heap::Heap;
 use granshear::analytic::plane::PlaneShear;
-use granshear::model::PaperClosure;
+use granshear::model::{Compaction, PaperClosure};
 use granshear::numeric::free_surface::FreeSurface;
 use granshear::numeric::gravity::{GravityShear, ShearState};
 use granshear::Params;
 use proptest::prelude::*;
 
-/// ∫₀ʰ φ dz of the logistic through φ(0) = φM − u0 with length ℓ, from its gap:
-/// φM h + φM ℓ ln((φ(0) + u0 e^{−h/ℓ})/φM), without cancellation for small h.
-fn logistic_mass(phi_max: f64, top_gap: f64, length: f64, h: f64) -> f64 {
-    phi_max * h + phi_max * length * (top_gap * (-h / length).exp_m1() / phi_max).ln_1p()
+/// ∫₀ʰ φ dz of the logistic through φ(0) = φM − u0 with length ℓ:
+/// φM h + φM ℓ ln((φ(0) + u0 e^{−h/ℓ})/φM). The logarithm's argument is 1 − u0(1 − e^{−h/ℓ})/φM:
+/// through ln_1p where that is above 1/2 (no cancellation for small h), else from φ(0) and
+/// u0 separately (no cancellation when φ(0) ≪ φM, which φM − u0 could not carry).
+fn logistic_mass(phi_max: f64, top: Compaction, length: f64, h: f64) -> f64 {
+    let drop = top.gap * (-h / length).exp_m1() / phi_max;
+    let log =
+        if drop >= -0.5 { drop.ln_1p() } else { ((top.phi + top.gap * (-h / length).exp()) / phi_max).ln() };
+    phi_max * h + phi_max * length * log
 }
 
 proptest! {
@@ -39,32 +44,23 @@ proptest! {
 
     #[test]
     fn gravity_shear_conserves_mass(p in frictional_params(), reduced in 0.0..0.95f64, k in 0.2..8.0f64, h in decades(-1.0, 1.5)) {
-        // For λ = 1 + μ μN/μT ≳ 10 the localized solve misses mass conservation by up to
-        // ~1e-9 (open; found by this property).
-        prop_assume!(p.mu * p.dilatancy <= 9.0);
         let phi0 = p.phi_m + reduced * p.delta();
         let rest_gap = p.phi_max - phi0;
         let s = p.mu * p.contact_stress_at_gap(rest_gap * 10f64.powf(-k));
         let (l0, l) = (gravity::static_length(&p).unwrap(), gravity::moving_length(&p).unwrap());
         let h = h * l0;
         let closure = PaperClosure::new(p).unwrap();
-        let solved = GravityShear::new(&closure, h, phi0, s).unwrap().solve();
-        // Where mass conservation drives φ(0) to 0 the solver says so (see the test below).
-        prop_assume!(!matches!(&solved, Err(granshear::Error::NoSolution(m)) if m.contains("phi(0) to 0")));
-        let solution = solved.unwrap();
+        let solution = GravityShear::new(&closure, h, phi0, s).unwrap().solve().unwrap();
         prop_assert!(solution.state != ShearState::Static);
-        let at_rest = logistic_mass(p.phi_max, rest_gap, l0, h);
+        let at_rest = logistic_mass(p.phi_max, Compaction::from_phi(p.phi_max, phi0), l0, h);
         let moving = match solution.localization_depth {
             Some(depth) => {
                 let star = gravity::phi_star(&p, s).unwrap();
-                logistic_mass(p.phi_max, solution.phi_top.gap, l, depth) + logistic_mass(p.phi_max, star.gap, l0, h - depth)
+                logistic_mass(p.phi_max, solution.phi_top, l, depth) + logistic_mass(p.phi_max, star, l0, h - depth)
             }
-            None => logistic_mass(p.phi_max, solution.phi_top.gap, l, h),
+            None => logistic_mass(p.phi_max, solution.phi_top, l, h),
         };
-        // The issue asks 1e-12. With the mass integrated as a deficit most cases reach it,
-        // but narrow dense ranges (φM = 0.1, φm = 0.005) have shown 1.9e-11 (open), so the
-        // suite asserts 1e-10 and the README says so.
-        prop_assert!(((moving - at_rest) / at_rest).abs() <= 1e-10, "mass {moving} vs {at_rest} ({:?})", solution.state);
+        prop_assert!(((moving - at_rest) / at_rest).abs() <= 1e-12, "mass {moving} vs {at_rest} ({:?})", solution.state);
         prop_assert!(solution.phi_top.phi < phi0, "dilatancy loosens the top");
         // The paper's φ(h) > φ0(h) is a statement about a layer that moves all the way down.
         if solution.state == ShearState::Moving {
@@ -77,10 +73,7 @@ proptest! {
         let phi0 = p.phi_m + reduced * p.delta();
         let s = p.mu * p.contact_stress_at_gap((p.phi_max - phi0) * 10f64.powf(-k));
         let closure = PaperClosure::new(p).unwrap();
-        let profiled = GravityShear::new(&closure, h * gravity::static_length(&p).unwrap(), phi0, s).unwrap().profile(30);
-        // Where mass conservation drives φ(0) to 0 the solver says so with a typed error.
-        prop_assume!(!matches!(&profiled, Err(granshear::Error::NoSolution(m)) if m.contains("phi(0) to 0")));
-        let profile = profiled.unwrap();
+        let profile = GravityShear::new(&closure, h * gravity::static_length(&p).unwrap(), phi0, s).unwrap().profile(30).unwrap();
         prop_assert!(profile.gap.windows(2).all(|w| w[1] <= w[0]), "φ not increasing downwards");
         prop_assert!(profile.velocity.windows(2).all(|w| w[1] <= w[0]), "V not decreasing downwards");
         prop_assert!(profile.gap.iter().all(|&u| u > 0.0));
@@ -127,12 +120,12 @@ proptest! {
     }
 }
 
-/// The shrunk counterexample of `gravity_shear_conserves_mass` at λ ≈ 35: the localized
-/// solution's mass is off by 1.3e-7 relative. Open; run with `--ignored`.
+/// Found by `gravity_shear_conserves_mass` at λ = 1 + μ μN/μT ≈ 35: mass conservation needs
+/// φ(0) ≈ 6e-16, which the solver once refused as "within rounding of 0" (it searched φ(0)
+/// in ln u, where φ = φM − u has no digits left there). In the log-odds ln(u/φ) it is an
+/// ordinary root: the mass balances to 1e-12 and φ(0) matches the closed form.
 #[test]
-fn mass_conservation_that_drives_the_top_to_zero_is_an_error() {
-    // Found by `gravity_shear_conserves_mass` at λ = 1 + μ μN/μT ≈ 35: mass conservation
-    // needs φ(0) ≈ 6e-16, within rounding of 0, where the localization depth has no digits.
+fn mass_conservation_that_drives_the_top_near_zero_is_solved() {
     let p = Params {
         phi_m: 0.06900543739892659,
         phi_max: 0.37092380340518705,
@@ -144,8 +137,17 @@ fn mass_conservation_that_drives_the_top_to_zero_is_an_error() {
     let (phi0, h) = (p.phi_m, 1.0);
     let s = p.mu * p.contact_stress_at_gap(p.delta() * 10f64.powf(-0.2));
     let closure = PaperClosure::new(p).unwrap();
-    match GravityShear::new(&closure, h, phi0, s).unwrap().solve() {
-        Err(granshear::Error::NoSolution(message)) => assert!(message.contains("phi(0) to 0"), "{message}"),
-        other => panic!("expected a typed error, got {other:?}"),
-    }
+    let solution = GravityShear::new(&closure, h, phi0, s).unwrap().solve().unwrap();
+    let (l0, l) = (gravity::static_length(&p).unwrap(), gravity::moving_length(&p).unwrap());
+    let at_rest = logistic_mass(p.phi_max, Compaction::from_phi(p.phi_max, phi0), l0, h);
+    let moving = match solution.localization_depth {
+        Some(depth) => {
+            let star = gravity::phi_star(&p, s).unwrap();
+            logistic_mass(p.phi_max, solution.phi_top, l, depth)
+                + logistic_mass(p.phi_max, star, l0, h - depth)
+        }
+        None => logistic_mass(p.phi_max, solution.phi_top, l, h),
+    };
+    assert!(solution.phi_top.phi > 0.0 && solution.phi_top.phi < 1e-14, "{:?}", solution.phi_top);
+    assert!(((moving - at_rest) / at_rest).abs() <= 1e-12, "mass {moving} vs {at_rest}");
 }
