@@ -390,14 +390,8 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let end = if localization_depth.is_some() { star.unwrap_or(bottom) } else { bottom };
         let drop = self.velocity_gain(log_odds(end), log_odds(top));
         evaluations += drop.evaluations;
-        let mut warnings = Vec::new();
-        if top.phi < cl.phi_m() {
-            warnings.push(format!(
-                "phi(0) = {} is below phi_m = {}: mass conservation leaves the dense range where the model holds",
-                top.phi,
-                cl.phi_m()
-            ));
-        }
+        let warnings: Vec<String> =
+            crate::analytic::gravity::loose_top_warning(top.phi, cl.phi_m()).into_iter().collect();
         Ok(GravityShearSolution {
             state: if localization_depth.is_some() { ShearState::Localized } else { ShearState::Moving },
             phi_top: top,

@@ -72,6 +72,25 @@ pub fn check_rate(
     Ok(Rate { order, coefficient_ratio, measured })
 }
 
+/// [`check_rate`] between ε and ε/4, moving towards the limit (ε/4, ε/16, ε/64) while it
+/// fails: a law holds as ε → 0, and its next two terms may cancel at the first ε (the
+/// corrected residual d2ε² + d3ε³ changes sign at ε = −d2/d3, where no order can be read).
+/// A wrong law stays wrong all the way down; only the last failure is reported.
+pub fn check_rate_towards_limit(
+    name: &str,
+    at: impl Fn(f64) -> (Asymptote, f64),
+    epsilon: f64,
+    noise: f64,
+) -> Result<Rate, TestCaseError> {
+    let mut eps = epsilon;
+    loop {
+        match check_rate(name, at(eps), at(eps / 4.0), noise) {
+            Err(_) if eps > epsilon / 64.0 => eps /= 4.0,
+            outcome => return outcome,
+        }
+    }
+}
+
 /// V(0) − V(z) of the heap by quadrature in depth of |V′| = (s/μT0)^{1/2}(u/Δ) m^{1/2},
 /// with m = ∫₀ᶻ φ = φM L ln(1 + (e^{z/L} − 1)φm/φM) and u from eq. (plog): an
 /// independent route from the laws (no change of variable to φ).
@@ -171,7 +190,7 @@ proptest! {
                 let value = [exact.thickness(), exact.surface_velocity(), exact.flux()][k];
                 (law(&p, theta).unwrap(), value)
             };
-            check_rate(["L", "V(0)", "Q"][k], at(1e-3), at(2.5e-4), 1e-13)?;
+            check_rate_towards_limit(["L", "V(0)", "Q"][k], at, 1e-3, 1e-13)?;
         }
     }
 
