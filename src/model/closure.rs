@@ -48,6 +48,12 @@ pub trait Closure {
     fn dilatancy(&self, c: Compaction) -> f64;
     /// d(μN/μT)/dφ.
     fn dilatancy_slope(&self, c: Compaction) -> f64;
+    /// (μ, μN/μT) when neither depends on φ (so both slopes are 0), as in the paper;
+    /// flows then build the factors made of them once instead of at every node. The
+    /// default, None, is always correct.
+    fn constant_friction_and_dilatancy(&self) -> Option<(f64, f64)> {
+        None
+    }
     /// μN(φ) = (μN/μT)·μT, the Bagnold normal-stress coefficient of eq. (tzz).
     fn normal_coefficient(&self, c: Compaction) -> f64 {
         self.dilatancy(c) * self.shear_coefficient(c)
@@ -92,6 +98,8 @@ pub trait Closure {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PaperClosure {
     params: Params,
+    /// 1/(Δ μT0^{1/2}), so that μT^{−1/2} costs one product.
+    mobility_scale: f64,
 }
 
 impl PaperClosure {
@@ -103,7 +111,7 @@ impl PaperClosure {
     /// ```
     pub fn new(params: Params) -> Result<Self> {
         params.validate()?;
-        Ok(PaperClosure { params })
+        Ok(PaperClosure { params, mobility_scale: 1.0 / (params.delta() * params.mu_t0.sqrt()) })
     }
 
     /// The parameters.
@@ -142,13 +150,16 @@ impl Closure for PaperClosure {
         self.params.mu_t0 * ratio * ratio
     }
     fn shear_mobility(&self, c: Compaction) -> f64 {
-        c.gap / (self.params.delta() * self.params.mu_t0.sqrt())
+        c.gap * self.mobility_scale
     }
     fn dilatancy(&self, _c: Compaction) -> f64 {
         self.params.dilatancy
     }
     fn dilatancy_slope(&self, _c: Compaction) -> f64 {
         0.0
+    }
+    fn constant_friction_and_dilatancy(&self) -> Option<(f64, f64)> {
+        Some((self.params.mu, self.params.dilatancy))
     }
     fn free_surface_tan_range(&self) -> (f64, f64) {
         (self.params.mu, self.params.mu + 1.0 / self.params.dilatancy)

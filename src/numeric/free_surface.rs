@@ -59,6 +59,8 @@ pub struct FreeSurface<'c, C: Closure> {
     pub ode: Dop853,
     /// The running integral of V along a profile.
     pub cumulative: Cumulative,
+    /// (tanθ − μ, 1/K) once for all nodes when the closure's μ and μN/μT are constant.
+    constant_factors: Option<(f64, f64)>,
 }
 
 impl<'c, C: Closure> FreeSurface<'c, C> {
@@ -87,8 +89,20 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         // and V's relative error follows it: at rtol 1e-13 V(z) misses the mpmath profiles
         // by up to 9.8e-13, at 3e-14 by 4.3e-13 for 1.2× the steps.
         let ode = Dop853 { rtol: 3e-14, atol: 1e-15, ..Dop853::default() };
-        let cumulative = Cumulative::default();
-        Ok(FreeSurface { closure, theta, tan_theta, cos_theta: theta.cos(), quadrature, ode, cumulative })
+        let mut flow = FreeSurface {
+            closure,
+            theta,
+            tan_theta,
+            cos_theta: theta.cos(),
+            quadrature,
+            ode,
+            cumulative: Cumulative::default(),
+            constant_factors: None,
+        };
+        flow.constant_factors = closure.constant_friction_and_dilatancy().map(|(mu, ratio)| {
+            ((tan_theta - DoubleDouble::from(mu)).to_f64(), 1.0 / flow.dilatancy_factor_of(mu, ratio))
+        });
+        Ok(flow)
     }
 
     /// The closure.
@@ -140,16 +154,25 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     /// them at every quadrature node.
     fn node(&self, c: Compaction) -> Node {
         let cl = self.closure;
-        let (mu, ratio) = (cl.friction(c), cl.dilatancy(c));
-        let excess = (self.tan_theta - DoubleDouble::from(mu)).to_f64();
+        let (excess, inv_k, k_slope) = match self.constant_factors {
+            // Half of a node's cost for the paper's closure (two divisions and the
+            // double-double work of K and tanθ − μ).
+            Some((excess, inv_k)) => (excess, inv_k, 0.0),
+            None => {
+                let (mu, ratio) = (cl.friction(c), cl.dilatancy(c));
+                let excess = (self.tan_theta - DoubleDouble::from(mu)).to_f64();
+                let k_slope = -cl.dilatancy_slope(c) * excess + ratio * cl.friction_slope(c);
+                (excess, 1.0 / self.dilatancy_factor_of(mu, ratio), k_slope)
+            }
+        };
         Node {
             phi: c.phi,
             f: cl.contact_stress(c),
             f_slope: cl.contact_stress_slope(c),
             mobility: cl.shear_mobility(c),
             excess,
-            k: self.dilatancy_factor_of(mu, ratio),
-            k_slope: -cl.dilatancy_slope(c) * excess + ratio * cl.friction_slope(c),
+            inv_k,
+            k_slope,
         }
     }
 
@@ -388,8 +411,8 @@ struct Node {
     mobility: f64,
     /// tanθ − μ(φ).
     excess: f64,
-    /// K(φ).
-    k: f64,
+    /// 1/K(φ): one division per node, not three.
+    inv_k: f64,
     /// K′(φ).
     k_slope: f64,
 }
@@ -397,13 +420,13 @@ struct Node {
 impl Node {
     /// G′ = F′/K − F K′/K².
     fn weight_slope(&self) -> f64 {
-        self.f_slope / self.k - self.f * self.k_slope / (self.k * self.k)
+        (self.f_slope - self.f * self.k_slope * self.inv_k) * self.inv_k
     }
 
     /// |V′| = (s F/K)^{1/2} μT^{−1/2}; at φm, F = 0 up to rounding, which may leave the
     /// root's argument a few ulps negative.
     fn shear_rate(&self, cos_theta: f64) -> f64 {
-        (cos_theta * self.excess * self.f / self.k).max(0.0).sqrt() * self.mobility
+        (cos_theta * self.excess * self.f * self.inv_k).max(0.0).sqrt() * self.mobility
     }
 
     /// |V′| G′/φ (eq. vheap's integrand).
@@ -413,7 +436,7 @@ impl Node {
 
     /// G |V′| G′/φ (eq. qheap's integrand).
     fn flux_density(&self, cos_theta: f64) -> f64 {
-        self.f / self.k * self.velocity_density(cos_theta)
+        self.f * self.inv_k * self.velocity_density(cos_theta)
     }
 }
 
