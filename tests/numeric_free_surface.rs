@@ -136,3 +136,27 @@ fn ten_thousand_point_profiles_agree_with_pointwise_quadrature_to_1e_12() {
     }
     println!("10⁴-point profiles against pointwise V: max relative difference {worst:.2e}");
 }
+
+#[test]
+fn constant_factors_give_what_the_per_node_path_gives() {
+    // A linear-friction closure with μ(φm) = μ(φM) is the paper's closure without the
+    // promise of constant μ and μN/μT, so it takes the per-node path.
+    use granshear::model::LinearFrictionClosure;
+    for p in sets() {
+        let (paper, linear) =
+            (PaperClosure::new(p).unwrap(), LinearFrictionClosure::new(p, p.mu, p.mu).unwrap());
+        assert!(
+            paper.constant_friction_and_dilatancy().is_some()
+                && linear.constant_friction_and_dilatancy().is_none()
+        );
+        for theta in angles(&p) {
+            let (a, b) =
+                (FreeSurface::new(&paper, theta).unwrap(), FreeSurface::new(&linear, theta).unwrap());
+            for (x, y) in
+                [(a.surface_velocity().value, b.surface_velocity().value), (a.flux().value, b.flux().value)]
+            {
+                assert!(((x - y) / y).abs() <= 4.0 * f64::EPSILON, "{p:?} θ={theta}: {x} vs {y}");
+            }
+        }
+    }
+}
