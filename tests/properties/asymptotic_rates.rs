@@ -374,6 +374,8 @@ fn measured_exponents_at_the_default_parameters() {
         "zw − z* ∝ (φ* − φw)^q | {:.4} | 1",
         power(width_at(1e-6 * star.gap), width_at(2.5e-7 * star.gap))
     );
+    let plate = |e: f64| (e, flow.plate_flux(e * l, 0.0).unwrap().value);
+    println!("Q_plate ∝ h^q, h → 0 (eq. qsimp) | {:.4} | 2.5", power(plate(1e-5), plate(2.5e-6)));
     let tail = |zeta: f64| {
         let z = zeta * l;
         let v = flow.velocity_at_gap(heap.compaction(z).unwrap().gap).value;
@@ -437,6 +439,30 @@ fn measured_exponents_at_the_default_parameters() {
         )
     };
     rows.push(r("qsimp", thin(1e-3), thin(2.5e-4), 1e-12));
+    let rule = TanhSinh { rel_tol: 1e-13, ..TanhSinh::default() };
+    let deficit = |log: f64| {
+        let gap = p.delta() * (-log).exp();
+        let tail = rule.integrate(|u, _, _| flow.velocity_at_gap(u).value / u, 0.0, gap);
+        let z = l * (log + (p.phi_max / p.phi_m).ln() - (p.delta() / p.phi_m * (-log).exp()).ln_1p());
+        (plate_limits::flux_deficit_deep(&heap, z).unwrap(), p.f0 / heap.dilatancy_factor() * tail.value)
+    };
+    rows.push(r("Q_heap − Q_plate, h ≫ L", deficit(40.0), deficit(160.0), 1e-11));
+    // Plane shear with gravity, φ0(0) = 0.55: h → 0 and h ≫ L0 (whole layer moving).
+    let (phi0, l0) = (0.55, gravity::static_length(&p).unwrap());
+    let gravity_thin = |e: f64| {
+        (
+            gravity_limits::phi_top_thin(&p, e * l0, phi0).unwrap(),
+            gravity::phi_top_uniform(&p, e * l0, phi0).unwrap().phi,
+        )
+    };
+    rows.push(r("gravity φ(0), h → 0", gravity_thin(1e-3), gravity_thin(2.5e-4), 1e-14));
+    let gravity_thick = |big_h: f64| {
+        (
+            gravity_limits::phi_top_deep_moving(&p, big_h * l0, phi0).unwrap(),
+            gravity::phi_top_uniform(&p, big_h * l0, phi0).unwrap().phi,
+        )
+    };
+    rows.push(r("gravity φ(0), h ≫ L0 moving", gravity_thick(10.0), gravity_thick(10.0 + 4f64.ln()), 1e-12));
     for (name, order, rate) in &rows {
         println!(
             "{name}: relative error ∝ ε^{:.4} (predicted {order}), coefficient ratio {:.4}",
