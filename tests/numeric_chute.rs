@@ -50,3 +50,37 @@ fn relative_velocity_runs_from_one_in_the_plug_to_zero_at_the_wall() {
         .fold(0.0, f64::max);
     println!("max |fit - exact| of eq. eq:fit at P = 3, φw = 0.55: {max_fit_error:.3e}");
 }
+
+#[test]
+fn profile_velocity_agrees_with_pointwise_jumps_to_1e_13() {
+    // Vplug − V(z) is the jump across the layer for a wall at φ(z): the relative velocity
+    // at each point is 1 − jump(φ(z))/jump(φw), each jump its own tanh-sinh quadrature.
+    let mut worst = 0.0f64;
+    for p in [
+        Params::default(),
+        Params::two_d(),
+        Params { phi_m: 0.3, phi_max: 0.9, f0: 2.5, mu_t0: 0.4, mu: 0.6, dilatancy: 1.3 },
+    ] {
+        let closure = PaperClosure::new(p).unwrap();
+        for pressure in [0.3, 3.0, 40.0] {
+            let solver = ChuteSolver::new(&closure, pressure).unwrap();
+            let plug = solver.plug();
+            for f in [0.1, 0.9] {
+                let phi_w = p.phi_m + f * (plug.phi - p.phi_m);
+                let profile = solver.profile(phi_w, 1000).unwrap();
+                let wall_jump = solver.velocity_jump(phi_w).unwrap().value;
+                for (phi, v) in profile.phi.iter().zip(&profile.velocity).step_by(7) {
+                    let pointwise = if *phi >= plug.phi {
+                        1.0
+                    } else {
+                        1.0 - solver.velocity_jump(*phi).unwrap().value / wall_jump
+                    };
+                    let e = (v - pointwise).abs();
+                    assert!(e <= 1e-13, "{p:?} P={pressure} φw={phi_w} φ={phi}: {v} vs {pointwise}");
+                    worst = worst.max(e);
+                }
+            }
+        }
+    }
+    println!("chute profiles against pointwise jumps: max difference {worst:.2e} (in units of the jump)");
+}

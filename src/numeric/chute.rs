@@ -10,6 +10,7 @@
 //!
 //! with −J′ = F′/(μN/μT) + (P − F)(μN/μT)′/(μN/μT)² − μ′P.
 
+use super::cumulative::Cumulative;
 use super::ode::{Dop853, State};
 use super::profile::Profile;
 use super::quad::{Integral, TanhSinh};
@@ -39,6 +40,8 @@ pub struct ChuteSolver<'c, C: Closure> {
     pub quadrature: TanhSinh,
     /// The integrator of eq. (denschute) across the layer.
     pub ode: Dop853,
+    /// The running integral of V along a profile.
+    pub cumulative: Cumulative,
 }
 
 impl<'c, C: Closure> ChuteSolver<'c, C> {
@@ -69,7 +72,8 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         let plug_gap_error = plug.gap * root.error_estimate.abs() + rounding;
         let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
         let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
-        Ok(ChuteSolver { closure, pressure, plug, plug_gap_error, quadrature, ode })
+        let cumulative = Cumulative::default();
+        Ok(ChuteSolver { closure, pressure, plug, plug_gap_error, quadrature, ode, cumulative })
     }
 
     /// The plug compaction φ*.
@@ -131,7 +135,8 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
 
     /// The profile from the mid-plane to the wall at `points` (≥ 2) equally spaced z, with
     /// the relative velocity (V − Vw)/(Vplug − Vw) in `velocity`: φ by DOP853 on
-    /// d ln u/dz = φ/(u (−J′)) from z*, V by quadrature summed from the wall inwards.
+    /// d ln u/dz = φ/(u (−J′)) from z*, V by one running integral from the wall inwards
+    /// ([`super::running_integral_over_gaps`]).
     pub fn profile(&self, phi_w: f64, points: usize) -> Result<Profile> {
         let wall = self.check_wall(phi_w)?;
         check("points", points as f64, Range::at_least(2.0), "")?;
@@ -150,21 +155,22 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         // At zw the ODE's gap may pass u_w by its own error; the velocity pieces stop at the wall.
         compactions
             .extend(solution.y.iter().map(|y| Compaction::from_gap(phi_max, y[0].exp().min(wall.gap))));
-        let mut evaluations = width.evaluations + solution.evaluations;
-        let mut error = 0.0;
-        // V − Vw summed from the wall inwards; at the mid-plane it is the whole jump
-        // Vplug − Vw, so no separate quadrature of the jump is needed.
-        let mut above_wall = vec![0.0; points];
-        let mut outer = (wall.gap, 0.0); // (gap, V − Vw) of the point nearer the wall
-        for i in (0..points).rev() {
-            let gap = compactions[i].gap;
-            let piece =
-                self.integrate_gap(|c| self.shear_rate(c) * self.layer_slope(c) / c.phi, gap, outer.0);
-            evaluations += piece.evaluations;
-            error += piece.error_estimate;
-            outer = (gap, outer.1 + piece.value);
-            above_wall[i] = outer.1;
-        }
+        // V − Vw from the wall inwards; at the mid-plane it is the whole jump Vplug − Vw,
+        // so no separate quadrature of the jump is needed. It starts at the exact u_w, not
+        // at the ODE's u(zw), so that each V − Vw is the jump for a wall at that point.
+        let inwards: Vec<f64> =
+            std::iter::once(wall.gap).chain(compactions.iter().rev().map(|c| c.gap)).collect();
+        let (mut above_wall, spent, error) = super::running_integral_over_gaps(
+            &self.quadrature,
+            &self.cumulative,
+            phi_max,
+            |c| self.shear_rate(c) * self.layer_slope(c) / c.phi,
+            &inwards,
+            0.0,
+        );
+        above_wall.remove(0);
+        above_wall.reverse();
+        let evaluations = width.evaluations + solution.evaluations + spent;
         let jump = above_wall[0];
         let velocity: Vec<f64> = above_wall.iter().map(|v| v / jump).collect();
         let cl = self.closure;

@@ -296,56 +296,34 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         self.profile_above(depths, Some(vs))
     }
 
-    /// V from the deepest point up: from the heap's tail (base `None`) or from a slip
-    /// velocity at the deepest depth. Between the shallowest and the deepest interval V is
-    /// one running integral in ln u, d V/d ln u = u |V′| G′/φ, by [`Cumulative`], whose
-    /// calls of the closure do not grow with the number of depths. The surface interval
-    /// (its square-root zero at φm), the heap's tail below the deepest point (its
-    /// logarithmic singularity at φM) and any interval where V is still zero go to
-    /// tanh-sinh.
+    /// V from the deepest point up: from the heap's tail (base `None`, by tanh-sinh from
+    /// u = 0, the logarithmic singularity at φM) or from a slip velocity at the deepest
+    /// depth, then one running integral up to the surface ([`super::running_integral_over_gaps`]).
     fn profile_above(&self, depths: &[f64], base: Option<f64>) -> Result<Profile> {
         let found = self.compactions(depths)?;
         let compactions = found.points;
-        let n = depths.len();
-        let mut velocity = vec![0.0; n];
-        // (closure evaluations, error estimate of V) spent so far.
-        let mut tally = (found.evaluations, 0.0);
-        let piece = |low: f64, high: f64, tally: &mut (u32, f64)| {
-            let integral = self.integrate_gap(|c| self.velocity_density(c), low, high);
-            tally.0 += integral.evaluations;
-            tally.1 += integral.error_estimate;
-            integral.value
-        };
-        // i: the shallowest point with its V found so far.
-        let mut i = n.saturating_sub(1);
-        if let Some(last) = compactions.last() {
-            velocity[i] = match base {
-                Some(vs) => vs,
-                None => piece(0.0, last.gap, &mut tally),
-            };
-        }
-        while i > 0 && (velocity[i] == 0.0 || compactions[i].gap == 0.0) {
-            velocity[i - 1] = velocity[i] + piece(compactions[i].gap, compactions[i - 1].gap, &mut tally);
-            i -= 1;
-        }
-        if i >= 2 {
-            let log_gaps: Vec<f64> = (1..=i).rev().map(|j| compactions[j].gap.ln()).collect();
-            let phi_max = self.closure.phi_max();
-            let density = |log_gap: f64| {
-                let gap = log_gap.exp();
-                gap * self.velocity_density(Compaction::from_gap(phi_max, gap))
-            };
-            let running = self.cumulative.accumulate(density, &log_gaps, velocity[i]);
-            tally.0 += running.evaluations;
-            tally.1 += running.error_estimate;
-            for (j, v) in (1..=i).rev().zip(running.values) {
-                velocity[j] = v;
+        let mut evaluations = found.evaluations;
+        let deepest = compactions.last().map_or(0.0, |c| c.gap);
+        let (start, mut error) = match base {
+            Some(vs) => (vs, 0.0),
+            None => {
+                let tail = self.velocity_at_gap(deepest);
+                evaluations += tail.evaluations;
+                (tail.value, tail.error_estimate)
             }
-            i = 1;
-        }
-        if i == 1 {
-            velocity[0] = velocity[1] + piece(compactions[1].gap, compactions[0].gap, &mut tally);
-        }
+        };
+        let upwards: Vec<f64> = compactions.iter().rev().map(|c| c.gap).collect();
+        let (mut velocity, spent, running_error) = super::running_integral_over_gaps(
+            &self.quadrature,
+            &self.cumulative,
+            self.closure.phi_max(),
+            |c| self.velocity_density(c),
+            &upwards,
+            start,
+        );
+        velocity.reverse();
+        evaluations += spent;
+        error += running_error;
         let (cos, tan) = (self.cos_theta, self.theta.tan());
         let tau_zz: Vec<f64> = compactions.iter().map(|&c| cos * self.weight_above(c)).collect();
         Ok(Profile {
@@ -355,8 +333,8 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
             velocity,
             tau_xz: tau_zz.iter().map(|t| t * tan).collect(),
             tau_zz,
-            velocity_error: tally.1,
-            evaluations: tally.0,
+            velocity_error: error,
+            evaluations,
             warnings: Vec::new(),
         })
     }

@@ -30,6 +30,7 @@ pub mod quad;
 pub mod roots;
 
 use crate::model::Compaction;
+use cumulative::Cumulative;
 use quad::{Integral, TanhSinh};
 
 /// ∫ f(φ) dφ over the gaps [u_low, u_high], each node's compaction built from its exact
@@ -48,4 +49,65 @@ pub(crate) fn integrate_over_gap(
         error_estimate: integral.error_estimate + 8.0 * f64::EPSILON * integral.value.abs(),
         ..integral
     }
+}
+
+/// A running integral along a profile whose gaps are monotone in the order given:
+/// I_0 = `start`, I_i = I_{i−1} + ∫ f du over the gaps between u_{i−1} and u_i (each piece
+/// positive for f ≥ 0). Returns the values, the closure evaluations and the summed error
+/// estimate.
+///
+/// Profiles end at a singular edge (the free surface, the plug edge), so the last
+/// interval of non-zero width goes to tanh-sinh, as do the first ones while the running
+/// value is still 0 (a relative tolerance needs a non-zero scale) or grows more than
+/// eightfold per piece, or a gap is 0 (its ln is not finite). Between them, one [`Cumulative`] run in x = ±ln u (the sign that makes
+/// x increase), with dI/dx = u f(u): its closure calls do not grow with the points.
+pub(crate) fn running_integral_over_gaps(
+    rule: &TanhSinh,
+    cumulative: &Cumulative,
+    phi_max: f64,
+    f: impl Fn(Compaction) -> f64,
+    gaps: &[f64],
+    start: f64,
+) -> (Vec<f64>, u32, f64) {
+    let n = gaps.len();
+    let mut values = vec![start; n];
+    let (mut evaluations, mut error) = (0u32, 0.0);
+    let piece = |a: f64, b: f64, evaluations: &mut u32, error: &mut f64| {
+        let integral = integrate_over_gap(rule, phi_max, &f, a.min(b), a.max(b));
+        *evaluations += integral.evaluations;
+        *error += integral.error_estimate;
+        integral.value
+    };
+    // The last interval of non-zero width; the equal gaps after it add nothing.
+    let last = (1..n).rev().find(|&i| gaps[i] != gaps[i - 1]).unwrap_or(0);
+    let mut i = 0;
+    // A Cumulative panel may add at most 8 times the running value, so from a start that
+    // is tiny beside the next pieces it would climb in many small panels: tanh-sinh takes
+    // each piece until the running value stops growing by more than that.
+    let tiny = |values: &[f64], i: usize| values[i] == 0.0 || (i > 0 && values[i] > 8.0 * values[i - 1]);
+    while i < last && (tiny(&values, i) || gaps[i] == 0.0) {
+        values[i + 1] = values[i] + piece(gaps[i], gaps[i + 1], &mut evaluations, &mut error);
+        i += 1;
+    }
+    if i + 1 < last {
+        let sign = if gaps[last] > gaps[i] { 1.0 } else { -1.0 };
+        let xs: Vec<f64> = gaps[i..last].iter().map(|u| sign * u.ln()).collect();
+        let density = |x: f64| {
+            let u = (sign * x).exp();
+            u * f(Compaction::from_gap(phi_max, u))
+        };
+        let running = cumulative.accumulate(density, &xs, values[i]);
+        evaluations += running.evaluations;
+        error += running.error_estimate;
+        values[i..last].copy_from_slice(&running.values);
+        i = last - 1;
+    }
+    if i < last {
+        values[last] = values[i] + piece(gaps[i], gaps[last], &mut evaluations, &mut error);
+    }
+    if n > 0 {
+        let end = values[last];
+        values[last + 1..].fill(end);
+    }
+    (values, evaluations, error)
 }
