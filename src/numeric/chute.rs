@@ -136,7 +136,7 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
     /// The profile from the mid-plane to the wall at `points` (≥ 2) equally spaced z, with
     /// the relative velocity (V − Vw)/(Vplug − Vw) in `velocity`: φ by DOP853 on
     /// d ln u/dz = φ/(u (−J′)) from z*, V by one running integral from the wall inwards
-    /// ([`super::running_integral_over_gaps`]).
+    /// (tanh-sinh at the wall and at the plug edge, [`Cumulative`] between).
     pub fn profile(&self, phi_w: f64, points: usize) -> Result<Profile> {
         let wall = self.check_wall(phi_w)?;
         check("points", points as f64, Range::at_least(2.0), "")?;
