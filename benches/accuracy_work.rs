@@ -197,10 +197,23 @@ fn table(points: &[Point]) -> String {
          largest error over its seven depths inside a 10⁴-depth profile, timed per profile). Errors below 1e-17 are drawn at 1e-17.\n\n\
          | method | setting | relative error | time per call |\n|---|---|---|---|\n",
     );
-    for p in points {
-        let _ = writeln!(s, "| {} | {} | {:.1e} | {} |", p.method, p.setting, p.error, human(p.seconds));
+    for m in methods_in_order(points) {
+        for p in points.iter().filter(|p| p.method == m) {
+            let _ = writeln!(s, "| {} | {} | {:.1e} | {} |", p.method, p.setting, p.error, human(p.seconds));
+        }
     }
     s
+}
+
+/// Each method once, in order of first appearance (the crate's two rules alternate).
+fn methods_in_order(points: &[Point]) -> Vec<&'static str> {
+    let mut methods = Vec::new();
+    for p in points {
+        if !methods.contains(&p.method) {
+            methods.push(p.method);
+        }
+    }
+    methods
 }
 
 /// A log–log plot written as SVG text (no font files needed: the viewer renders the text).
@@ -232,8 +245,7 @@ fn svg(points: &[Point]) -> String {
         hgt - 15.0
     );
     let _ = writeln!(s, "<text x=\"18\" y=\"{}\" transform=\"rotate(-90 18 {})\" text-anchor=\"middle\">relative error vs mpmath</text>", (top + hgt - bottom) / 2.0, (top + hgt - bottom) / 2.0);
-    let mut methods: Vec<&str> = points.iter().map(|p| p.method).collect();
-    methods.dedup();
+    let methods = methods_in_order(points);
     for (i, m) in methods.iter().enumerate() {
         let color = colors[i % colors.len()];
         let curve: Vec<&Point> = points.iter().filter(|p| p.method == *m).collect();
