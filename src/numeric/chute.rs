@@ -160,12 +160,17 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         // at the ODE's u(zw), so that each V − Vw is the jump for a wall at that point.
         let inwards: Vec<f64> =
             std::iter::once(wall.gap).chain(compactions.iter().rev().map(|c| c.gap)).collect();
+        let log_wall = wall.gap.ln();
+        let mut log_gaps = vec![self.plug.gap.ln(); points - in_layer.len()];
+        log_gaps.extend(solution.y.iter().map(|y| y[0].min(log_wall)));
+        let log_inwards: Vec<f64> = std::iter::once(log_wall).chain(log_gaps.into_iter().rev()).collect();
         let (mut above_wall, spent, error) = super::running_integral_over_gaps(
             &self.quadrature,
             &self.cumulative,
             phi_max,
             |c| self.shear_rate(c) * self.layer_slope(c) / c.phi,
             &inwards,
+            &log_inwards,
             0.0,
         );
         above_wall.remove(0);

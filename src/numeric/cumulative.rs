@@ -90,7 +90,7 @@ fn antiderivative(values: &[f64; N + 1], step: usize, cos: &[f64; 2 * N]) -> [f6
 }
 
 /// Σ C_k T_k(t) by Clenshaw's recurrence.
-fn clenshaw(coefficients: &[f64; N + 2], t: f64) -> f64 {
+fn clenshaw(coefficients: &[f64], t: f64) -> f64 {
     let (mut b1, mut b2) = (0.0, 0.0);
     for &ck in coefficients[1..].iter().rev() {
         let b0 = ck + 2.0 * t * b1 - b2;
@@ -153,14 +153,18 @@ impl Cumulative {
             if !accurate {
                 result.converged = false;
             }
-            // The samples' order of t is decreasing (t_k = cos(πk/N)); fine[.] is in t.
+            // Trailing coefficients below an ulp of the panel's scale change no value: a
+            // smooth panel needs 15–20 of the 34 in each point's recurrence.
+            let magnitude: f64 = fine.iter().map(|c| c.abs()).sum();
+            let used =
+                fine.iter().rposition(|c| c.abs() > 0.25 * f64::EPSILON * magnitude).map_or(1, |k| k + 1);
             while next < x.len() && x[next] <= b {
                 let t = ((x[next] - mid) / half).clamp(-1.0, 1.0);
-                values[next] = running + half * clenshaw(&fine, t);
+                values[next] = running + half * clenshaw(&fine[..used], t);
                 next += 1;
             }
             running += added;
-            let rounding = 4.0 * N as f64 * f64::EPSILON * half * fine.iter().map(|c| c.abs()).sum::<f64>();
+            let rounding = 4.0 * N as f64 * f64::EPSILON * half * magnitude;
             result.error_estimate += difference + rounding;
         }
         result.values = values;

@@ -33,6 +33,8 @@ pub struct Compactions {
     pub points: Vec<Compaction>,
     /// An estimate of the absolute error of each u.
     pub gap_errors: Vec<f64>,
+    /// ln u at each depth, the ODE's own state.
+    pub log_gaps: Vec<f64>,
     /// Closure evaluations spent.
     pub evaluations: u32,
 }
@@ -137,7 +139,10 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
 
     /// G = F/K = τzz/cosθ, the weight of grains above the depth where φ is reached.
     pub fn weight_above(&self, c: Compaction) -> f64 {
-        self.closure.contact_stress(c) / self.dilatancy_factor(c)
+        match self.constant_factors {
+            Some((_, inv_k)) => self.closure.contact_stress(c) * inv_k,
+            None => self.closure.contact_stress(c) / self.dilatancy_factor(c),
+        }
     }
 
     /// G′(φ) = F′/K − F K′/K², with K′ = −(μN/μT)′(tanθ − μ) + (μN/μT) μ′.
@@ -238,7 +243,8 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
             .zip(solution.y.iter().zip(&solution.y_error))
             .map(|(c, (y, e))| c.gap * (e[0].abs() + f64::EPSILON * y[0].abs()))
             .collect();
-        Ok(Compactions { points, gap_errors, evaluations: solution.evaluations })
+        let log_gaps = solution.y.iter().map(|y| y[0]).collect();
+        Ok(Compactions { points, gap_errors, log_gaps, evaluations: solution.evaluations })
     }
 
     /// V_heap at depth z: the compaction by [`FreeSurface::compactions`], then the tail
@@ -313,12 +319,14 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
             }
         };
         let upwards: Vec<f64> = compactions.iter().rev().map(|c| c.gap).collect();
+        let log_upwards: Vec<f64> = found.log_gaps.iter().rev().copied().collect();
         let (mut velocity, spent, running_error) = super::running_integral_over_gaps(
             &self.quadrature,
             &self.cumulative,
             self.closure.phi_max(),
             |c| self.velocity_density(c),
             &upwards,
+            &log_upwards,
             start,
         );
         velocity.reverse();

@@ -51,7 +51,8 @@ pub(crate) fn integrate_over_gap(
     }
 }
 
-/// A running integral along a profile whose gaps are monotone in the order given:
+/// A running integral along a profile whose gaps (and their logarithms, which the
+/// profiles' ODEs integrate) are monotone in the order given:
 /// I_0 = `start`, I_i = I_{i−1} + ∫ f du over the gaps between u_{i−1} and u_i (each piece
 /// positive for f ≥ 0). Returns the values, the closure evaluations and the summed error
 /// estimate.
@@ -67,6 +68,7 @@ pub(crate) fn running_integral_over_gaps(
     phi_max: f64,
     f: impl Fn(Compaction) -> f64,
     gaps: &[f64],
+    log_gaps: &[f64],
     start: f64,
 ) -> (Vec<f64>, u32, f64) {
     let n = gaps.len();
@@ -91,7 +93,7 @@ pub(crate) fn running_integral_over_gaps(
     }
     if i + 1 < last {
         let sign = if gaps[last] > gaps[i] { 1.0 } else { -1.0 };
-        let xs: Vec<f64> = gaps[i..last].iter().map(|u| sign * u.ln()).collect();
+        let xs: Vec<f64> = log_gaps[i..last].iter().map(|y| sign * y).collect();
         let density = |x: f64| {
             let u = (sign * x).exp();
             u * f(Compaction::from_gap(phi_max, u))
