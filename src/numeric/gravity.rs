@@ -21,6 +21,7 @@
 //! ∫₀ʰ (φM − φ) dz, integrated with the profile — and φ(0) is the root of that equation. When S ≤ μ(φ0(0))F(φ0(0)) the
 //! whole layer stays at rest and nothing is solved.
 
+use super::cumulative::Cumulative;
 use super::ode::{Dop853, State};
 use super::profile::Profile;
 use super::quad::TanhSinh;
@@ -126,6 +127,8 @@ pub struct GravityShear<'c, C: Closure> {
     pub ode: Dop853,
     /// The quadrature rule of the velocity drop.
     pub quadrature: TanhSinh,
+    /// The running integral of V along a profile.
+    pub cumulative: Cumulative,
 }
 
 impl<'c, C: Closure> GravityShear<'c, C> {
@@ -151,6 +154,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             s,
             ode,
             quadrature,
+            cumulative: Cumulative::default(),
         })
     }
 
@@ -412,7 +416,8 @@ impl<'c, C: Closure> GravityShear<'c, C> {
 
     /// The profile at `points` (≥ 2) equally spaced depths from the upper plate to the
     /// lower one: φ by the moving law down to the localization depth and the static law
-    /// below; V from the lower plate up (zero in the resting part).
+    /// below; V from the lower plate up (zero in the resting part), one running integral
+    /// in the log-odds over the moving part.
     pub fn profile(&self, points: usize) -> Result<Profile> {
         check("points", points as f64, Range::at_least(2.0), "")?;
         let solution = self.solve()?;
@@ -462,14 +467,24 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             } else {
                 solution.phi_bottom
             };
-            let mut below = (log_odds(end), 0.0);
-            for i in (0..moving_points).rev() {
-                let y = odds[i].max(below.0);
-                let piece = self.velocity_gain(below.0, y);
-                evaluations += piece.evaluations;
-                error += piece.error_estimate;
-                below = (y, below.1 + piece.value);
-                velocity[i] = below.1;
+            // From where the shear stops (V = 0) up, in the log-odds, which increase upwards;
+            // the ODE's may pass the end by their error, and are held at it.
+            let bottom = log_odds(end);
+            let upwards: Vec<f64> = std::iter::once(bottom)
+                .chain(odds[..moving_points].iter().rev().map(|&y| y.max(bottom)))
+                .collect();
+            let phi_max = cl.phi_max();
+            let (gained, spent, gain_error) = super::running_integral(
+                &self.cumulative,
+                &upwards,
+                |y| self.velocity_density(from_log_odds(phi_max, y)),
+                |i| self.velocity_gain(upwards[i - 1], upwards[i]),
+                0.0,
+            );
+            evaluations += spent;
+            error += gain_error;
+            for (v, g) in velocity[..moving_points].iter_mut().zip(gained[1..].iter().rev()) {
+                *v = *g;
             }
         }
         let tau_zz = compactions

@@ -51,17 +51,62 @@ pub(crate) fn integrate_over_gap(
     }
 }
 
-/// A running integral along a profile whose gaps (and their logarithms, which the
-/// profiles' ODEs integrate) are monotone in the order given:
-/// I_0 = `start`, I_i = I_{i−1} + ∫ f du over the gaps between u_{i−1} and u_i (each piece
-/// positive for f ≥ 0). Returns the values, the closure evaluations and the summed error
-/// estimate.
+/// A running integral along a profile: I_0 = `start`, I_i = I_{i−1} + ∫ dI/dx dx from
+/// x_{i−1} to x_i, for abscissas `xs` that increase (ln u, −ln u or a log-odds, whichever
+/// the profile's ODE integrates). `density` is dI/dx; `piece(i)` is the piece ending at
+/// point i by a quadrature that sees its exact ends. Returns the values, the closure
+/// evaluations and the summed error estimate.
 ///
-/// Profiles end at a singular edge (the free surface, the plug edge), so the last
-/// interval of non-zero width goes to tanh-sinh, as do the first ones while the running
-/// value is still 0 (a relative tolerance needs a non-zero scale) or grows more than
-/// eightfold per piece, or a gap is 0 (its ln is not finite). Between them, one [`Cumulative`] run in x = ±ln u (the sign that makes
-/// x increase), with dI/dx = u f(u): its closure calls do not grow with the points.
+/// Profiles end at a singular edge (the free surface, the plug edge, the upper plate of
+/// a layer whose shear stops at φ*), so the last interval of non-zero width goes to
+/// `piece`, as do the first ones while the running value is still 0 (a relative
+/// tolerance needs a non-zero scale) or grows more than eightfold per piece (a
+/// [`Cumulative`] panel may add at most 8 times the running value, so it would climb from
+/// a tiny start in many small panels), or an abscissa is not finite. Between them, one
+/// [`Cumulative`] run, whose calls of `density` do not grow with the points.
+pub(crate) fn running_integral(
+    cumulative: &Cumulative,
+    xs: &[f64],
+    density: impl Fn(f64) -> f64,
+    piece: impl Fn(usize) -> Integral,
+    start: f64,
+) -> (Vec<f64>, u32, f64) {
+    let n = xs.len();
+    let mut values = vec![start; n];
+    // (evaluations, error estimate) spent so far.
+    let mut tally = (0u32, 0.0);
+    let take_piece = |i: usize, values: &mut [f64], tally: &mut (u32, f64)| {
+        let integral = piece(i);
+        tally.0 += integral.evaluations;
+        tally.1 += integral.error_estimate;
+        values[i] = values[i - 1] + integral.value;
+    };
+    // The last interval of non-zero width; the equal abscissas after it add nothing.
+    let last = (1..n).rev().find(|&i| xs[i] != xs[i - 1]).unwrap_or(0);
+    let tiny = |values: &[f64], i: usize| values[i] == 0.0 || (i > 0 && values[i] > 8.0 * values[i - 1]);
+    let mut i = 0;
+    while i < last && (tiny(&values, i) || !xs[i].is_finite()) {
+        take_piece(i + 1, &mut values, &mut tally);
+        i += 1;
+    }
+    if i + 1 < last {
+        let running = cumulative.accumulate(&density, &xs[i..last], values[i]);
+        values[i..last].copy_from_slice(&running.values);
+        tally.0 += running.evaluations;
+        tally.1 += running.error_estimate;
+    }
+    if i < last {
+        take_piece(last, &mut values, &mut tally);
+    }
+    if n > 0 {
+        let end = values[last];
+        values[last + 1..].fill(end);
+    }
+    (values, tally.0, tally.1)
+}
+
+/// [`running_integral`] of ∫ f du over monotone gaps, in x = ±ln u (the sign that makes x
+/// increase; dI/dx = u f(u)), the pieces by tanh-sinh between the exact gaps.
 pub(crate) fn running_integral_over_gaps(
     rule: &TanhSinh,
     cumulative: &Cumulative,
@@ -71,45 +116,15 @@ pub(crate) fn running_integral_over_gaps(
     log_gaps: &[f64],
     start: f64,
 ) -> (Vec<f64>, u32, f64) {
-    let n = gaps.len();
-    let mut values = vec![start; n];
-    let (mut evaluations, mut error) = (0u32, 0.0);
-    let piece = |a: f64, b: f64, evaluations: &mut u32, error: &mut f64| {
-        let integral = integrate_over_gap(rule, phi_max, &f, a.min(b), a.max(b));
-        *evaluations += integral.evaluations;
-        *error += integral.error_estimate;
-        integral.value
+    let sign = if gaps.last() >= gaps.first() { 1.0 } else { -1.0 };
+    let xs: Vec<f64> = log_gaps.iter().map(|y| sign * y).collect();
+    let density = |x: f64| {
+        let u = (sign * x).exp();
+        u * f(Compaction::from_gap(phi_max, u))
     };
-    // The last interval of non-zero width; the equal gaps after it add nothing.
-    let last = (1..n).rev().find(|&i| gaps[i] != gaps[i - 1]).unwrap_or(0);
-    let mut i = 0;
-    // A Cumulative panel may add at most 8 times the running value, so from a start that
-    // is tiny beside the next pieces it would climb in many small panels: tanh-sinh takes
-    // each piece until the running value stops growing by more than that.
-    let tiny = |values: &[f64], i: usize| values[i] == 0.0 || (i > 0 && values[i] > 8.0 * values[i - 1]);
-    while i < last && (tiny(&values, i) || gaps[i] == 0.0) {
-        values[i + 1] = values[i] + piece(gaps[i], gaps[i + 1], &mut evaluations, &mut error);
-        i += 1;
-    }
-    if i + 1 < last {
-        let sign = if gaps[last] > gaps[i] { 1.0 } else { -1.0 };
-        let xs: Vec<f64> = log_gaps[i..last].iter().map(|y| sign * y).collect();
-        let density = |x: f64| {
-            let u = (sign * x).exp();
-            u * f(Compaction::from_gap(phi_max, u))
-        };
-        let running = cumulative.accumulate(density, &xs, values[i]);
-        evaluations += running.evaluations;
-        error += running.error_estimate;
-        values[i..last].copy_from_slice(&running.values);
-        i = last - 1;
-    }
-    if i < last {
-        values[last] = values[i] + piece(gaps[i], gaps[last], &mut evaluations, &mut error);
-    }
-    if n > 0 {
-        let end = values[last];
-        values[last + 1..].fill(end);
-    }
-    (values, evaluations, error)
+    let piece = |i: usize| {
+        let (a, b) = (gaps[i - 1], gaps[i]);
+        integrate_over_gap(rule, phi_max, &f, a.min(b), a.max(b))
+    };
+    running_integral(cumulative, &xs, density, piece, start)
 }

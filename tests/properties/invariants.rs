@@ -73,10 +73,16 @@ proptest! {
         let phi0 = p.phi_m + reduced * p.delta();
         let s = p.mu * p.contact_stress_at_gap((p.phi_max - phi0) * 10f64.powf(-k));
         let closure = PaperClosure::new(p).unwrap();
-        let profile = GravityShear::new(&closure, h * gravity::static_length(&p).unwrap(), phi0, s).unwrap().profile(30).unwrap();
+        let solver = GravityShear::new(&closure, h * gravity::static_length(&p).unwrap(), phi0, s).unwrap();
+        let profile = solver.profile(300).unwrap();
         prop_assert!(profile.gap.windows(2).all(|w| w[1] <= w[0]), "φ not increasing downwards");
         prop_assert!(profile.velocity.windows(2).all(|w| w[1] <= w[0]), "V not decreasing downwards");
         prop_assert!(profile.gap.iter().all(|&u| u > 0.0));
+        // The running integral up the profile ends at the drop the solver integrates at once.
+        let solution = solver.solve().unwrap();
+        let (top, drop) = (profile.velocity[0], solution.velocity_drop);
+        let bound = profile.velocity_error + solution.velocity_drop_error + 1e-13 * drop;
+        prop_assert!((top - drop).abs() <= bound, "V(0) = {top:e} vs drop {drop:e} (bound {bound:e})");
     }
 
     #[test]
