@@ -145,7 +145,12 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let dense = Range::closed_open(closure.phi_m(), closure.phi_max());
         check("phi0", phi0, dense, "[phi_m, phi_max)")?;
         check("s", s, Range::at_least(0.0), "")?;
-        let ode = Dop853 { rtol: 3e-14, atol: 1e-16, ..Dop853::default() };
+        // Measured on 30 000 random moving layers against the closed form (strong
+        // dilatancy, thick layers and φM near 1 over-sampled): at rtol 1e-13 the error of
+        // φ(0) stays below 1.1e-13 where λ = 1 + μ μN/μT > 10 and below 7.9e-13 overall,
+        // and the coarse-vs-fine estimate bounds it every time; at 3e-14 (135ε) rounding
+        // takes over, errors reach 1.3e-12 and 20 of 30 000 escape the estimate.
+        let ode = Dop853 { rtol: 1e-13, atol: 1e-16, ..Dop853::default() };
         let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
         Ok(GravityShear {
             closure,

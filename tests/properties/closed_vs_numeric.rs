@@ -24,7 +24,11 @@ proptest! {
         let closure = PaperClosure::new(p).unwrap();
         let flow = FreeSurface::new(&closure, theta).unwrap();
         let (v, q) = (flow.surface_velocity(), flow.flux());
-        prop_assert!(v.converged && q.converged);
+        // Where Δ ≪ φM the integrand carries the rounding of φ − φm (ε φM/Δ relative, 2e-13 at
+        // Δ/φM = 1e-3), so tanh-sinh may not certify its 1e-14; it must still certify 1e-12.
+        for i in [v, q] {
+            prop_assert!(i.converged || i.error_estimate <= 1e-12 * i.value.abs(), "{i:?}");
+        }
         prop_assert!(relative(v.value, exact.surface_velocity()) <= 1e-12, "V(0) {} vs {}", v.value, exact.surface_velocity());
         prop_assert!(relative(q.value, exact.flux()) <= 1e-12, "Q {} vs {}", q.value, exact.flux());
     }
