@@ -4,9 +4,10 @@
 //! A profile of 10⁴ depths integrated interval by interval costs a rule's worth of calls
 //! per interval (≈115 for tanh-sinh, ≥ 3 for any Gauss rule), although g is smooth on a
 //! scale much wider than the grid. Here g is sampled on panels chosen by g's smoothness
-//! alone — 17 and then 33 Chebyshev–Lobatto points, nested — its antiderivative is built
-//! in Chebyshev coefficients, and each grid point costs one Clenshaw recurrence (≈70 flops)
-//! and no call of g.
+//! alone — 33 Chebyshev–Lobatto points, every other one of which gives a 17-point
+//! interpolant to compare with — its antiderivative is built in Chebyshev coefficients,
+//! and each grid point costs one Clenshaw recurrence (at most 34 terms, those above an
+//! ulp of the panel) and no call of g.
 //!
 //! A panel [a, b] is accepted when the antiderivatives of the 17- and 33-point
 //! interpolants differ by at most `rel_tol` times the running value at a (the bound
