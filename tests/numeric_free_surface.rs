@@ -160,3 +160,19 @@ fn constant_factors_give_what_the_per_node_path_gives() {
         }
     }
 }
+
+#[test]
+fn depths_an_ulp_apart_give_finite_monotone_profiles() {
+    let p = Params::default();
+    let closure = PaperClosure::new(p).unwrap();
+    let flow = FreeSurface::new(&closure, 0.45).unwrap();
+    let mut depths = vec![0.0];
+    for k in 1..=20 {
+        let z = k as f64 * 0.3;
+        depths.extend([z, f64::from_bits(z.to_bits() + 1), f64::from_bits(z.to_bits() + 2)]);
+    }
+    for profile in [flow.profile(&depths).unwrap(), flow.plate_profile(&depths, 0.0).unwrap()] {
+        assert!(profile.velocity.iter().all(|v| v.is_finite() && *v >= 0.0), "{:?}", profile.velocity);
+        assert!(profile.velocity.windows(2).all(|w| w[1] <= w[0]));
+    }
+}

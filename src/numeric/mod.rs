@@ -90,7 +90,16 @@ pub(crate) fn running_integral(
         i += 1;
     }
     if i + 1 < last {
-        let running = cumulative.accumulate(&density, &xs[i..last], values[i]);
+        // The ODE's abscissas at depths an ulp apart may come out an ulp out of order;
+        // the exact ones are monotone, so a running maximum restores them.
+        let monotone: Vec<f64> = xs[i..last]
+            .iter()
+            .scan(f64::NEG_INFINITY, |high, &x| {
+                *high = high.max(x);
+                Some(*high)
+            })
+            .collect();
+        let running = cumulative.accumulate(&density, &monotone, values[i]);
         values[i..last].copy_from_slice(&running.values);
         tally.0 += running.evaluations;
         tally.1 += running.error_estimate;
