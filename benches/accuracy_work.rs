@@ -19,7 +19,7 @@ use std::fmt::Write as _;
 use std::time::Duration;
 
 mod common;
-use common::{cases, human, median_seconds, reference, reports_dir};
+use common::{heap_case, human, localized_case, median_seconds, reference, reports_dir, ProfileReference};
 
 /// One point of the plot: a method at one setting.
 struct Point {
@@ -44,20 +44,12 @@ fn main() {
     let closure = PaperClosure::new(p).unwrap();
     let x = p.delta() / p.phi_max;
     let c_q = reference("heap-flux-coefficient", |c| c["set"] == "3d")["value"].as_f64().unwrap();
-    let flux_case = reference("heap-flux", |c| c["set"] == "3d" && c["note"] == "f=0.5");
-    let theta = flux_case["inputs"]["theta"].as_f64().unwrap();
-    let flux = flux_case["value"].as_f64().unwrap();
+    let (theta, _, flux) = heap_case();
     let phi_case = reference("heap-phi", |c| {
         c["set"] == "3d" && c["inputs"]["theta"].as_f64() == Some(theta) && c["inputs"]["z"] == 2.0
     });
     let phi_z2 = phi_case["value"].as_f64().unwrap();
-    let loc = reference("gravity-layer-localized", |c| c["set"] == "3d" && c["inputs"]["h"] == 60.0);
-    let (h, phi0, s) = (
-        loc["inputs"]["h"].as_f64().unwrap(),
-        loc["inputs"]["phi0"].as_f64().unwrap(),
-        loc["inputs"]["s"].as_f64().unwrap(),
-    );
-    let phi_top = loc["value"].as_f64().unwrap();
+    let ((h, phi0, s), phi_top) = localized_case();
 
     // The flux coefficient c_Q = ∫₀¹ (−ln t)^{3/2}/(φM − Δt) dt (eq. qheap), every rule on it.
     let (phi_max, delta) = (p.phi_max, p.delta());
@@ -135,32 +127,15 @@ fn main() {
     // A V(z) profile at 10⁴ depths (3D set, f = 0.7, its seven mpmath depths merged into
     // an even grid) by the running Chebyshev integral at each panel tolerance; the error is
     // the largest over the seven depths, the time that of the whole profile.
-    let profile_cases: Vec<serde_json::Value> = cases("numeric-heap-velocity")
-        .into_iter()
-        .filter(|c| c["set"] == "3d" && c["note"].as_str().unwrap().starts_with("f=0.7,"))
-        .collect();
-    let z_of = |c: &serde_json::Value| c["inputs"]["z"].as_f64().unwrap();
-    let deepest = profile_cases.iter().map(z_of).fold(0.0, f64::max);
-    let even = 10_000 - profile_cases.len();
-    let mut depths: Vec<f64> = (0..even)
-        .map(|i| deepest * i as f64 / (even - 1) as f64)
-        .chain(profile_cases.iter().map(z_of))
-        .collect();
-    depths.sort_by(f64::total_cmp);
-    let profile_theta = profile_cases[0]["inputs"]["theta"].as_f64().unwrap();
+    let reference_profile = ProfileReference::load();
+    let (profile_theta, depths) = (reference_profile.theta, &reference_profile.depths);
     for tol in [1e-6, 1e-8, 1e-10, 1e-12, 1e-14] {
         let mut flow = FreeSurface::new(&closure, profile_theta).unwrap();
         flow.cumulative.rel_tol = tol;
-        let profile = flow.profile(&depths).unwrap();
-        let e = profile_cases
-            .iter()
-            .map(|c| {
-                let i = depths.iter().position(|&z| z == z_of(c)).unwrap();
-                rel(profile.velocity[i], c["value"].as_f64().unwrap())
-            })
-            .fold(0.0, f64::max);
+        // Drawn at the rounding floor like `rel`.
+        let e = reference_profile.worst_error(&flow.profile(depths).unwrap().velocity).max(1e-17);
         record(&mut group, "V(z), 1e4 depths, cumulative Chebyshev", format!("{tol:e}"), e, &mut || {
-            flow.profile(black_box(&depths)).unwrap().velocity[0]
+            flow.profile(black_box(depths)).unwrap().velocity[0]
         });
     }
     // The localized gravity φ(0): numeric path at each ODE tolerance, and the closed form.

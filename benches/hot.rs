@@ -4,7 +4,7 @@
 //!
 //! Run with `cargo bench --bench hot` (about half a minute).
 
-use criterion::{black_box, Criterion};
+use criterion::black_box;
 use granshear::analytic::{
     gravity,
     heap::{self, Heap},
@@ -16,10 +16,11 @@ use granshear::numeric::gravity::GravityShear;
 use granshear::Params;
 use std::fmt::Write as _;
 use std::path::Path;
-use std::time::Duration;
 
 mod common;
-use common::{cases, human, median_seconds, reference, reports_dir};
+use common::{
+    cases, criterion, heap_case, human, localized_case, median_seconds, reports_dir, ProfileReference,
+};
 
 /// One line of the targets table.
 struct Target {
@@ -39,26 +40,14 @@ fn rel(got: f64, want: f64) -> f64 {
     ((got - want) / want).abs()
 }
 
-fn value(case: &serde_json::Value, key: &str) -> f64 {
-    case["inputs"][key].as_f64().unwrap()
-}
-
 fn main() {
-    let mut c = Criterion::default()
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(20)
-        .configure_from_args();
+    let mut c = criterion();
     let p = Params::default();
     let closure = PaperClosure::new(p).unwrap();
     let mut targets = Vec::new();
 
     // Heap V(0) and Q at f = 0.5 of (θmin, θmax), 3D set.
-    let flux_case = reference("heap-flux", |c| c["set"] == "3d" && c["note"] == "f=0.5");
-    let theta = value(&flux_case, "theta");
-    let v0_case =
-        reference("heap-surface-velocity", |c| c["set"] == "3d" && c["inputs"] == flux_case["inputs"]);
-    let (v0, flux) = (v0_case["value"].as_f64().unwrap(), flux_case["value"].as_f64().unwrap());
+    let (theta, v0, flux) = heap_case();
     let mut g = c.benchmark_group("heap");
     g.bench_function("surface_velocity/analytic", |b| {
         b.iter(|| Heap::new(&p, black_box(theta)).unwrap().surface_velocity())
@@ -108,35 +97,18 @@ fn main() {
         },
     ]);
 
-    // A 10⁴-point V(z) profile over the depths of one mpmath profile (3D set, f = 0.7),
-    // its seven reference depths merged into an even grid.
-    let profile_cases: Vec<serde_json::Value> = cases("numeric-heap-velocity")
-        .into_iter()
-        .filter(|c| c["set"] == "3d" && c["note"].as_str().unwrap().starts_with("f=0.7,"))
-        .collect();
-    let profile_theta = value(&profile_cases[0], "theta");
-    let deepest = profile_cases.iter().map(|c| value(c, "z")).fold(0.0, f64::max);
-    let mut depths: Vec<f64> = (0..10_000 - profile_cases.len())
-        .map(|i| deepest * i as f64 / (10_000 - profile_cases.len() - 1) as f64)
-        .chain(profile_cases.iter().map(|c| value(c, "z")))
-        .collect();
-    depths.sort_by(f64::total_cmp);
-    let profile_flow = FreeSurface::new(&closure, profile_theta).unwrap();
-    let profile = profile_flow.profile(&depths).unwrap();
-    let profile_error = profile_cases
-        .iter()
-        .map(|c| {
-            let i = depths.iter().position(|&z| z == value(c, "z")).unwrap();
-            rel(profile.velocity[i], c["value"].as_f64().unwrap())
-        })
-        .fold(0.0, f64::max);
+    // A 10⁴-point V(z) profile over the depths of one mpmath profile.
+    let reference_profile = ProfileReference::load();
+    let (profile_theta, depths) = (reference_profile.theta, &reference_profile.depths);
+    let profile = FreeSurface::new(&closure, profile_theta).unwrap().profile(depths).unwrap();
+    let profile_error = reference_profile.worst_error(&profile.velocity);
     g.bench_function("profile_10k/cumulative", |b| {
-        b.iter(|| FreeSurface::new(&closure, profile_theta).unwrap().profile(black_box(&depths)).unwrap())
+        b.iter(|| FreeSurface::new(&closure, profile_theta).unwrap().profile(black_box(depths)).unwrap())
     });
     g.bench_function("profile_10k/pointwise_tanh_sinh", |b| {
         b.iter(|| {
             let flow = FreeSurface::new(&closure, profile_theta).unwrap();
-            let found = flow.compactions(black_box(&depths)).unwrap();
+            let found = flow.compactions(black_box(depths)).unwrap();
             found.points.iter().map(|c| flow.velocity_at_gap(c.gap).value).collect::<Vec<_>>()
         })
     });
@@ -148,7 +120,11 @@ fn main() {
         baseline: Some(("ODE + one tanh-sinh per depth", "heap/profile_10k_pointwise_tanh_sinh")),
         error: Some((
             profile_error,
-            format!("the {} mpmath depths in the grid, 0 to {deepest:.1}", profile_cases.len()),
+            format!(
+                "the {} mpmath depths in the grid, 0 to {:.1}",
+                reference_profile.cases.len(),
+                reference_profile.deepest()
+            ),
         )),
     });
 
@@ -171,7 +147,7 @@ fn main() {
     });
     let sweep_refs: Vec<serde_json::Value> =
         cases("heap-flux").into_iter().filter(|c| c["set"] == "3d").collect();
-    let sweep_thetas: Vec<f64> = sweep_refs.iter().map(|c| value(c, "theta")).collect();
+    let sweep_thetas: Vec<f64> = sweep_refs.iter().map(|c| c["inputs"]["theta"].as_f64().unwrap()).collect();
     let sweep = heap::angle_sweep(&p, &sweep_thetas).unwrap();
     let sweep_error = sweep
         .iter()
@@ -200,8 +176,7 @@ fn main() {
     g.finish();
 
     // The localized gravity φ(0), h = 60.
-    let loc = reference("gravity-layer-localized", |c| c["set"] == "3d" && c["inputs"]["h"] == 60.0);
-    let (h, phi0, s) = (value(&loc, "h"), value(&loc, "phi0"), value(&loc, "s"));
+    let ((h, phi0, s), phi_top) = localized_case();
     let mut g = c.benchmark_group("gravity");
     g.bench_function("phi_top_localized/closed_form", |b| {
         b.iter(|| gravity::layer(&p, black_box(h), phi0, s).unwrap())
@@ -217,7 +192,7 @@ fn main() {
         id: "gravity/phi_top_localized_closed_form",
         baseline: Some(("general path (DOP853 + Brent)", "gravity/phi_top_localized_numeric")),
         error: Some((
-            rel(gravity::layer(&p, h, phi0, s).unwrap().phi_top.phi, loc["value"].as_f64().unwrap()),
+            rel(gravity::layer(&p, h, phi0, s).unwrap().phi_top.phi, phi_top),
             "h = 60, 3D set".to_string(),
         )),
     });

@@ -2,68 +2,58 @@
 //! bench and writes `reports/peer.md`). Writes `reports/peer-ours.json`: per scalar and
 //! method, the relative error against the mpmath reference and criterion's median time.
 
-use criterion::{black_box, Criterion};
+use criterion::black_box;
 use granshear::analytic::{gravity, heap::Heap};
 use granshear::model::PaperClosure;
 use granshear::numeric::free_surface::FreeSurface;
 use granshear::Params;
-use std::time::Duration;
 
 mod common;
-use common::{median_seconds, reference, reports_dir};
+use common::{criterion, heap_case, localized_case, median_seconds, reports_dir};
 
 /// (scalar, method, our value, the mpmath reference, the timed call).
 type Row<'a> = (&'static str, &'static str, f64, f64, Box<dyn Fn() -> f64 + 'a>);
 
 fn main() {
-    let mut c = Criterion::default()
-        .warm_up_time(Duration::from_millis(300))
-        .measurement_time(Duration::from_secs(1))
-        .sample_size(20)
-        .configure_from_args();
+    let mut c = criterion();
     let p = Params::default();
     let closure = PaperClosure::new(p).unwrap();
-    let flux = reference("heap-flux", |c| c["set"] == "3d" && c["note"] == "f=0.5");
-    let theta = flux["inputs"]["theta"].as_f64().unwrap();
-    let v0 = reference("heap-surface-velocity", |c| c["set"] == "3d" && c["inputs"] == flux["inputs"]);
-    let loc = reference("gravity-layer-localized", |c| c["set"] == "3d" && c["inputs"]["h"] == 60.0);
-    let input = |k: &str| loc["inputs"][k].as_f64().unwrap();
-    let (h, phi0, s) = (input("h"), input("phi0"), input("s"));
-    let want = |v: &serde_json::Value| v["value"].as_f64().unwrap();
+    let (theta, v0, flux) = heap_case();
+    let ((h, phi0, s), phi_top) = localized_case();
     let rows: Vec<Row> = vec![
         (
             "heap V(0)",
             "closed form (series)",
             Heap::new(&p, theta).unwrap().surface_velocity(),
-            want(&v0),
+            v0,
             Box::new(|| Heap::new(&p, black_box(theta)).unwrap().surface_velocity()),
         ),
         (
             "heap V(0)",
             "general path, tanh-sinh",
             FreeSurface::new(&closure, theta).unwrap().surface_velocity().value,
-            want(&v0),
+            v0,
             Box::new(|| FreeSurface::new(&closure, black_box(theta)).unwrap().surface_velocity().value),
         ),
         (
             "heap Q",
             "closed form (series)",
             Heap::new(&p, theta).unwrap().flux(),
-            want(&flux),
+            flux,
             Box::new(|| Heap::new(&p, black_box(theta)).unwrap().flux()),
         ),
         (
             "heap Q",
             "general path, tanh-sinh",
             FreeSurface::new(&closure, theta).unwrap().flux().value,
-            want(&flux),
+            flux,
             Box::new(|| FreeSurface::new(&closure, black_box(theta)).unwrap().flux().value),
         ),
         (
             "gravity phi(0), localized",
             "closed-form masses, Brent",
             gravity::layer(&p, h, phi0, s).unwrap().phi_top.phi,
-            want(&loc),
+            phi_top,
             Box::new(|| gravity::layer(&p, black_box(h), phi0, s).unwrap().phi_top.phi),
         ),
     ];

@@ -5,14 +5,18 @@ use granshear::model::PaperClosure;
 use granshear::numeric::chute::ChuteSolver;
 use granshear::Params;
 
-#[test]
-fn plug_and_layer_width_agree_with_the_closed_forms_to_1e_12() {
-    let mut worst = 0.0f64;
-    for p in [
+fn sets() -> [Params; 3] {
+    [
         Params::default(),
         Params::two_d(),
         Params { phi_m: 0.3, phi_max: 0.9, f0: 2.5, mu_t0: 0.4, mu: 0.6, dilatancy: 1.3 },
-    ] {
+    ]
+}
+
+#[test]
+fn plug_and_layer_width_agree_with_the_closed_forms_to_1e_12() {
+    let mut worst = 0.0f64;
+    for p in sets() {
         let closure = PaperClosure::new(p).unwrap();
         for pressure in [0.3, 1.0, 3.0, 10.0, 40.0] {
             let solver = ChuteSolver::new(&closure, pressure).unwrap();
@@ -56,11 +60,7 @@ fn profile_velocity_agrees_with_pointwise_jumps_to_1e_13() {
     // Vplug − V(z) is the jump across the layer for a wall at φ(z): the relative velocity
     // at each point is 1 − jump(φ(z))/jump(φw), each jump its own tanh-sinh quadrature.
     let mut worst = 0.0f64;
-    for p in [
-        Params::default(),
-        Params::two_d(),
-        Params { phi_m: 0.3, phi_max: 0.9, f0: 2.5, mu_t0: 0.4, mu: 0.6, dilatancy: 1.3 },
-    ] {
+    for p in sets() {
         let closure = PaperClosure::new(p).unwrap();
         for pressure in [0.3, 3.0, 40.0] {
             let solver = ChuteSolver::new(&closure, pressure).unwrap();

@@ -474,33 +474,11 @@ fn failures_to_converge_are_errors() {
     ));
     assert!(msg.contains("max_steps"), "{msg}");
     // A right-hand side that becomes and stays NaN beyond x = 0.5.
-    let msg = is_no_convergence(Dop853::default().solve(
-        |x: f64, y: &State<1>| {
-            if x > 0.5 {
-                State::<1>::new(f64::NAN)
-            } else {
-                -y
-            }
-        },
-        0.0,
-        State::<1>::new(1.0),
-        &[1.0],
-    ));
+    let nan_beyond_half = |x: f64, y: &State<1>| if x > 0.5 { State::<1>::new(f64::NAN) } else { -y };
+    let msg = is_no_convergence(Dop853::default().solve(nan_beyond_half, 0.0, State::<1>::new(1.0), &[1.0]));
     assert!(msg.contains("not finite"), "{msg}");
     // fixed_steps has no way to retry.
-    is_no_convergence(Dop853::fixed_steps(
-        |x: f64, y: &State<1>| {
-            if x > 0.5 {
-                State::<1>::new(f64::NAN)
-            } else {
-                -y
-            }
-        },
-        0.0,
-        State::<1>::new(1.0),
-        1.0,
-        10,
-    ));
+    is_no_convergence(Dop853::fixed_steps(nan_beyond_half, 0.0, State::<1>::new(1.0), 1.0, 10));
 }
 
 #[test]

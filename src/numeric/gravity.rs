@@ -478,7 +478,6 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             let upwards: Vec<f64> = std::iter::once(bottom)
                 .chain(odds[..moving_points].iter().rev().map(|&y| y.max(bottom)))
                 .collect();
-            let phi_max = cl.phi_max();
             let (gained, spent, gain_error) = super::running_integral(
                 &self.cumulative,
                 &upwards,

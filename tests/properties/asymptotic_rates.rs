@@ -91,6 +91,19 @@ pub fn check_rate_towards_limit(
     }
 }
 
+/// The deep-plate law for Q_heap − Q_plate(h, V_heap(h)) at the depth where u = Δ e^{−log},
+/// and the exact deficit ∫_h^∞ φV dz = (F0/K)∫₀^{u_h} V(u) du/u by nested quadrature of the
+/// general path's V(u); z(u) from eq. (plog).
+fn flux_deficit_at(heap: &Heap, flow: &FreeSurface<PaperClosure>, log: f64) -> (Asymptote, f64) {
+    let p = heap.params();
+    let gap = p.delta() * (-log).exp();
+    let rule = TanhSinh { rel_tol: 1e-13, ..TanhSinh::default() };
+    let tail = rule.integrate(|u, _, _| flow.velocity_at_gap(u).value / u, 0.0, gap);
+    let z =
+        heap.thickness() * (log + (p.phi_max / p.phi_m).ln() - (p.delta() / p.phi_m * (-log).exp()).ln_1p());
+    (plate_limits::flux_deficit_deep(heap, z).unwrap(), p.f0 / heap.dilatancy_factor() * tail.value)
+}
+
 /// V(0) − V(z) of the heap by quadrature in depth of |V′| = (s/μT0)^{1/2}(u/Δ) m^{1/2},
 /// with m = ∫₀ᶻ φ = φM L ln(1 + (e^{z/L} − 1)φm/φM) and u from eq. (plog): an
 /// independent route from the laws (no change of variable to φ).
@@ -237,16 +250,7 @@ proptest! {
     fn plate_flux_tends_to_the_heap_flux_for_thick_layers(p in params(), f in fraction()) {
         let (heap, closure) = heap_and_flow(&p, angle_at(&p, f));
         let flow = FreeSurface::new(&closure, heap.theta()).unwrap();
-        // Q_heap − Q_plate(h, V_heap(h)) = ∫_h^∞ φV dz = (F0/K)∫₀^{u_h} V(u) du/u, by
-        // nested quadrature of the general path's V(u).
-        let rule = TanhSinh { rel_tol: 1e-13, ..TanhSinh::default() };
-        let at = |log: f64| {
-            let gap = p.delta() * (-log).exp();
-            let tail = rule.integrate(|u, _, _| flow.velocity_at_gap(u).value / u, 0.0, gap);
-            let exact = p.f0 / heap.dilatancy_factor() * tail.value;
-            let z = heap.thickness() * (log + (p.phi_max / p.phi_m).ln() - (p.delta() / p.phi_m * (-log).exp()).ln_1p());
-            (plate_limits::flux_deficit_deep(&heap, z).unwrap(), exact)
-        };
+        let at = |log: f64| flux_deficit_at(&heap, &flow, log);
         check_rate("Q_heap − Q_plate", at(40.0), at(160.0), 1e-11)?;
     }
 
@@ -439,13 +443,7 @@ fn measured_exponents_at_the_default_parameters() {
         )
     };
     rows.push(r("qsimp", thin(1e-3), thin(2.5e-4), 1e-12));
-    let rule = TanhSinh { rel_tol: 1e-13, ..TanhSinh::default() };
-    let deficit = |log: f64| {
-        let gap = p.delta() * (-log).exp();
-        let tail = rule.integrate(|u, _, _| flow.velocity_at_gap(u).value / u, 0.0, gap);
-        let z = l * (log + (p.phi_max / p.phi_m).ln() - (p.delta() / p.phi_m * (-log).exp()).ln_1p());
-        (plate_limits::flux_deficit_deep(&heap, z).unwrap(), p.f0 / heap.dilatancy_factor() * tail.value)
-    };
+    let deficit = |log: f64| flux_deficit_at(&heap, &flow, log);
     rows.push(r("Q_heap − Q_plate, h ≫ L", deficit(40.0), deficit(160.0), 1e-11));
     // Plane shear with gravity, φ0(0) = 0.55: h → 0 and h ≫ L0 (whole layer moving).
     let (phi0, l0) = (0.55, gravity::static_length(&p).unwrap());
