@@ -139,10 +139,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
 
     /// G = F/K = τzz/cosθ, the weight of grains above the depth where φ is reached.
     pub fn weight_above(&self, c: Compaction) -> f64 {
-        match self.constant_factors {
-            Some((_, inv_k)) => self.closure.contact_stress(c) * inv_k,
-            None => self.closure.contact_stress(c) / self.dilatancy_factor(c),
-        }
+        self.closure.contact_stress(c) * self.factors(c).1
     }
 
     /// G′(φ) = F′/K − F K′/K², with K′ = −(μN/μT)′(tanθ − μ) + (μN/μT) μ′.
@@ -155,21 +152,27 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         self.node(c).shear_rate(self.cos_theta)
     }
 
-    /// Every closure factor at one compaction, each evaluated once: the integrands call
-    /// them at every quadrature node.
-    fn node(&self, c: Compaction) -> Node {
-        let cl = self.closure;
-        let (excess, inv_k, k_slope) = match self.constant_factors {
-            // Half of a node's cost for the paper's closure (two divisions and the
-            // double-double work of K and tanθ − μ).
+    /// (tanθ − μ, 1/K, K′) at a compaction: once per flow when μ and μN/μT are constant,
+    /// which is half of a node's cost for the paper's closure (two divisions and the
+    /// double-double work of K and tanθ − μ).
+    fn factors(&self, c: Compaction) -> (f64, f64, f64) {
+        match self.constant_factors {
             Some((excess, inv_k)) => (excess, inv_k, 0.0),
             None => {
+                let cl = self.closure;
                 let (mu, ratio) = (cl.friction(c), cl.dilatancy(c));
                 let excess = (self.tan_theta - DoubleDouble::from(mu)).to_f64();
                 let k_slope = -cl.dilatancy_slope(c) * excess + ratio * cl.friction_slope(c);
                 (excess, 1.0 / self.dilatancy_factor_of(mu, ratio), k_slope)
             }
-        };
+        }
+    }
+
+    /// Every closure factor at one compaction, each evaluated once: the integrands call
+    /// them at every quadrature node.
+    fn node(&self, c: Compaction) -> Node {
+        let cl = self.closure;
+        let (excess, inv_k, k_slope) = self.factors(c);
         Node {
             phi: c.phi,
             f: cl.contact_stress(c),
