@@ -78,20 +78,14 @@ import mpmath
 from mpmath import mp, mpf
 
 # The model's helpers shared by every generator (no precision set there).
+from reference_common import OUT_DIR, PARAM_KEYS, SETS as COMMON_SETS  # noqa: E402
 from reference_common import DomainError, K_of, case_line, check_theta, rel_diff, s_of, theta_max, theta_min  # noqa: E402
 
 DPS = 50
 mp.dps = DPS
 CHECK_REL = mpf("1e-32")
 GENERATOR = "tools/reference/closed_forms.py"
-HERE = os.path.dirname(os.path.abspath(__file__))
-OUT_DIR = os.path.normpath(os.path.join(HERE, "..", "..", "tests", "data"))
-
-PARAM_KEYS = ("phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy")
-SETS = [
-    ("3d", dict(phi_m=0.5, phi_max=0.65, f0=1.0, mu_t0=1.0, mu=0.36, dilatancy=4.7)),
-    ("2d", dict(phi_m=0.7, phi_max=0.8, f0=1.0, mu_t0=1.0, mu=0.36, dilatancy=4.7)),
-    ("wide", dict(phi_m=0.3, phi_max=0.9, f0=2.5, mu_t0=0.4, mu=0.6, dilatancy=1.3)),
+SETS = COMMON_SETS + [
     ("loose", dict(phi_m=0.02, phi_max=0.97, f0=0.7, mu_t0=3.0, mu=0.1, dilatancy=12.0)),
 ]
 

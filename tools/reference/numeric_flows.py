@@ -111,6 +111,7 @@ import mpmath
 from mpmath import mp, mpf
 
 # The model's helpers shared by every generator (no precision set there).
+from reference_common import OUT_DIR, PARAM_KEYS, SETS  # noqa: E402
 from reference_common import DomainError, K_of, case_line, check_theta, rel_diff, s_of, theta_max, theta_min  # noqa: E402
 
 assert mpmath.__version__ == "1.3.0", mpmath.__version__
@@ -120,15 +121,6 @@ GUARD_DPS = 60
 mp.dps = DPS
 CHECK_REL = mpf(10) ** -30
 GENERATOR = "tools/reference/numeric_flows.py"
-HERE = os.path.dirname(os.path.abspath(__file__))
-OUT_DIR = os.path.normpath(os.path.join(HERE, "..", "..", "tests", "data"))
-
-PARAM_KEYS = ("phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy")
-SETS = [
-    ("3d", dict(phi_m=0.5, phi_max=0.65, f0=1.0, mu_t0=1.0, mu=0.36, dilatancy=4.7)),
-    ("2d", dict(phi_m=0.7, phi_max=0.8, f0=1.0, mu_t0=1.0, mu=0.36, dilatancy=4.7)),
-    ("wide", dict(phi_m=0.3, phi_max=0.9, f0=2.5, mu_t0=0.4, mu=0.6, dilatancy=1.3)),
-]
 MU_LOOSE_OFFSET = 0.1
 
 VERBOSE = "-v" in sys.argv
@@ -138,6 +130,22 @@ LOG = []  # consistency-check outcomes, printed at the end
 def abort(msg):
     sys.stderr.write("numeric_flows.py: CHECK FAILED: %s\n" % msg)
     sys.exit(1)
+
+
+def bisect_then_findroot(f, lo, hi, bisections, label):
+    """A root of f in [lo, hi], where f changes sign: `bisections` halvings keep the sign
+    change, then findroot (anderson) inside the bracket, which the root must not leave."""
+    low_positive = f(lo) > 0
+    for _ in range(bisections):
+        mid = (lo + hi) / 2
+        if (f(mid) > 0) if low_positive else (f(mid) < 0):
+            lo = mid
+        else:
+            hi = mid
+    root = mp.findroot(f, (lo, hi), solver="anderson")
+    if not (lo <= root <= hi):
+        abort(label + ": root left its bracket")
+    return root
 
 
 def info(msg):
@@ -411,15 +419,7 @@ def q_plate_sliding_angle(p, x, check=True):
     lo, hi = th, tmax - (tmax - th) * mpf(10) ** -30
     if not (eq(lo) < 0 < eq(hi)):
         raise DomainError("no root in (theta, theta_max)")
-    for _ in range(20):
-        mid = (lo + hi) / 2
-        if eq(mid) < 0:
-            lo = mid
-        else:
-            hi = mid
-    t = mp.findroot(eq, (lo, hi), solver="anderson")
-    if not (lo <= t <= hi):
-        abort("plate-sliding-angle: root left its bracket")
+    t = bisect_then_findroot(eq, lo, hi, 20, "plate-sliding-angle")
     if check:
         # residual with the flux itself, Q_heap(t) from a fresh checked quad
         Qt, _ = heap_flux_paper(p, t, True)
@@ -733,15 +733,7 @@ class Gravity:
                 hi = lo + step
                 if step > 1e6:
                     abort("gravity: no bracket")
-            for _ in range(12):
-                mid = (lo + hi) / 2
-                if G(mid) > 0:
-                    lo = mid
-                else:
-                    hi = mid
-            w = mp.findroot(G, (lo, hi), solver="anderson")
-            if not (lo <= w <= hi):
-                abort("gravity: root left its bracket")
+            w = bisect_then_findroot(G, lo, hi, 12, "gravity")
         if self.check:
             # variant b masses, Newton step with them; closed-form assertion
             M0b = self.static_mass("b")

@@ -6,8 +6,21 @@ own ``mp.dps`` before computing.
 """
 
 import json
+import os
 
 from mpmath import mp, mpf
+
+# Where the generators write: the crate's tests/data.
+OUT_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "data"))
+
+PARAM_KEYS = ("phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy")
+
+# The parameter sets every generator covers (closed_forms.py adds a loose one).
+SETS = [
+    ("3d", dict(phi_m=0.5, phi_max=0.65, f0=1.0, mu_t0=1.0, mu=0.36, dilatancy=4.7)),
+    ("2d", dict(phi_m=0.7, phi_max=0.8, f0=1.0, mu_t0=1.0, mu=0.36, dilatancy=4.7)),
+    ("wide", dict(phi_m=0.3, phi_max=0.9, f0=2.5, mu_t0=0.4, mu=0.6, dilatancy=1.3)),
+]
 
 
 class DomainError(Exception):
