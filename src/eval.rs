@@ -424,7 +424,7 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
                 _ => layer.localization_depth,
             };
             let mut warnings: Vec<String> =
-                gravity::loose_top_warning(layer.phi_top.phi, params.phi_m).into_iter().collect();
+                crate::model::loose_top_warning(layer.phi_top.phi, params.phi_m).into_iter().collect();
             if layer.state == ShearState::Static {
                 warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
             }

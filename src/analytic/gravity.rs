@@ -12,8 +12,7 @@
 
 use super::{check_depth, logistic};
 use crate::error::{check, Error, Range, Result};
-use crate::model::{Compaction, Params};
-use crate::numeric::gravity::ShearState;
+use crate::model::{Compaction, Params, ShearState};
 use crate::numeric::roots::Brent;
 
 /// L0 = F0/φM, the length of the static compaction profile.
@@ -137,7 +136,7 @@ pub fn phi_top_uniform(p: &Params, h: f64, phi0: f64) -> Result<Compaction> {
 /// The layer under shear with gravity, as [`layer`] solves it for the paper's closure.
 ///
 /// ```
-/// use granshear::{Params, analytic::gravity, numeric::gravity::ShearState};
+/// use granshear::{Params, analytic::gravity, model::ShearState};
 /// let layer = gravity::layer(&Params::default(), 60.0, 0.55, 0.9)?;
 /// assert_eq!(layer.state, ShearState::Localized);
 /// # Ok::<(), granshear::Error>(())
@@ -177,7 +176,7 @@ pub struct GravityLayer {
 /// whose profile reaches φ* at h (too small): 10–15 evaluations of closed forms.
 ///
 /// ```
-/// use granshear::{Params, analytic::gravity, numeric::gravity::ShearState};
+/// use granshear::{Params, analytic::gravity, model::ShearState};
 /// let p = Params::default();
 /// let layer = gravity::layer(&p, 60.0, 0.55, 0.9)?;
 /// let z = layer.localization_depth.unwrap();
@@ -248,12 +247,4 @@ fn check_rest_compaction(p: &Params, phi0: f64) -> Result<Compaction> {
     p.validate()?;
     check("phi0", phi0, Range::closed_open(p.phi_m, p.phi_max), "[phi_m, phi_max)")?;
     Ok(Compaction::from_phi(p.phi_max, phi0))
-}
-
-/// The warning every gravity solver gives when mass conservation puts φ(0) below φm,
-/// outside the dense range where the model holds.
-pub(crate) fn loose_top_warning(phi_top: f64, phi_m: f64) -> Option<String> {
-    (phi_top < phi_m).then(|| {
-        format!("phi(0) = {phi_top} is below phi_m = {phi_m}: mass conservation leaves the dense range where the model holds")
-    })
 }

@@ -6,11 +6,18 @@
 //!   packing, u = φM − φ, so that formulas singular at φM keep their digits.
 //! - [`Closure`]: the four functions of φ of eqs. (tzz) and (txz) — F, μ, μT, μN — that the
 //!   general numeric solvers accept; [`PaperClosure`] is the paper's choice (eq. eq:FmuT).
+//! - [`ShearState`]: state shared by the closed form and the general solver of plane shear
+//!   with gravity.
+//!
+//! The model sits above the numeric building blocks and below every flow solver.
 
 mod closure;
 mod compaction;
 mod params;
+mod shear_state;
 
 pub use closure::{Closure, LinearFrictionClosure, PaperClosure};
 pub use compaction::Compaction;
 pub use params::Params;
+pub(crate) use shear_state::loose_top_warning;
+pub use shear_state::ShearState;

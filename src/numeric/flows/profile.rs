@@ -3,6 +3,9 @@
 
 use serde::Serialize;
 
+/// The grid of every profile, kept here under its old path.
+pub use crate::numeric::grid::uniform_grid;
+
 /// Values on a grid of z, one row per point, with what it cost.
 ///
 /// ```
@@ -45,18 +48,4 @@ impl Profile {
         }
         out
     }
-}
-
-/// `points` (≥ 2) equally spaced values from `start` to `end`, both ends exact, so that a
-/// grid never steps past the end of the range it spans.
-///
-/// ```
-/// let g = granshear::numeric::profile::uniform_grid(0.0, 0.3, 4);
-/// assert_eq!((g[0], g[3]), (0.0, 0.3));
-/// ```
-pub fn uniform_grid(start: f64, end: f64, points: usize) -> Vec<f64> {
-    let last = points.saturating_sub(1).max(1);
-    (0..points)
-        .map(|i| if i == last { end } else { start + (end - start) * i as f64 / last as f64 })
-        .collect()
 }

@@ -10,13 +10,13 @@
 //!
 //! with −J′ = F′/(μN/μT) + (P − F)(μN/μT)′/(μN/μT)² − μ′P.
 
-use super::cumulative::Cumulative;
-use super::ode::{Dop853, State};
 use super::profile::Profile;
-use super::quad::{Integral, TanhSinh};
-use super::roots::{expand_bracket, Brent};
 use crate::error::{check, Error, Range, Result};
 use crate::model::{Closure, Compaction};
+use crate::numeric::cumulative::Cumulative;
+use crate::numeric::ode::{Dop853, State};
+use crate::numeric::quad::{Integral, TanhSinh};
+use crate::numeric::roots::{expand_bracket, Brent};
 
 /// A vertical chute under pressure P for a closure, with its plug solved.
 ///
@@ -111,7 +111,7 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
     }
 
     fn integrate_gap(&self, f: impl Fn(Compaction) -> f64, u_low: f64, u_high: f64) -> Integral {
-        super::integrate_over_gap(&self.quadrature, self.closure.phi_max(), f, u_low, u_high)
+        super::running::integrate_over_gap(&self.quadrature, self.closure.phi_max(), f, u_low, u_high)
     }
 
     /// zw − z* = ∫_{φw}^{φ*} −J′ dφ/φ, the shear-layer width. φm < φw < φ*.
@@ -143,7 +143,7 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         let z_star = self.plug_half_width();
         let width = self.layer_width(phi_w)?;
         let z_wall = z_star + width.value;
-        let z = super::profile::uniform_grid(0.0, z_wall, points);
+        let z = crate::numeric::grid::uniform_grid(0.0, z_wall, points);
         let in_layer: Vec<f64> = z.iter().copied().filter(|&x| x > z_star).collect();
         let phi_max = self.closure.phi_max();
         let rate = |_z: f64, y: &State<1>| {
@@ -164,7 +164,7 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         let mut log_gaps = vec![self.plug.gap.ln(); points - in_layer.len()];
         log_gaps.extend(solution.y.iter().map(|y| y[0].min(log_wall)));
         let log_inwards: Vec<f64> = std::iter::once(log_wall).chain(log_gaps.into_iter().rev()).collect();
-        let (mut above_wall, spent, error) = super::running_integral_over_gaps(
+        let (mut above_wall, spent, error) = super::running::running_integral_over_gaps(
             &self.quadrature,
             &self.cumulative,
             phi_max,

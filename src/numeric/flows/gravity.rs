@@ -21,13 +21,14 @@
 //! ∫₀ʰ (φM − φ) dz, integrated with the profile — and φ(0) is the root of that equation. When S ≤ μ(φ0(0))F(φ0(0)) the
 //! whole layer stays at rest and nothing is solved.
 
-use super::cumulative::Cumulative;
-use super::ode::{Dop853, State};
 use super::profile::Profile;
-use super::quad::TanhSinh;
-use super::roots::{expand_bracket, Brent};
 use crate::error::{check, Error, Range, Result};
-use crate::model::{Closure, Compaction};
+pub use crate::model::ShearState;
+use crate::model::{loose_top_warning, Closure, Compaction};
+use crate::numeric::cumulative::Cumulative;
+use crate::numeric::ode::{Dop853, State};
+use crate::numeric::quad::TanhSinh;
+use crate::numeric::roots::{expand_bracket, Brent};
 
 /// φ* with S = μ(φ*)F(φ*) for a closure (Brent on ln u), the compaction below which a
 /// layer under shear stress S can move; None when μ(φM) = 0 (the layer always moves).
@@ -64,18 +65,6 @@ fn log_odds(c: Compaction) -> f64 {
 /// full relative precision (φM − u would lose φ's digits when φ ≪ φM).
 fn from_log_odds(phi_max: f64, y: f64) -> Compaction {
     Compaction { phi: phi_max / (1.0 + y.exp()), gap: phi_max / (1.0 + (-y).exp()) }
-}
-
-/// How the layer responds to the shear stress.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ShearState {
-    /// S ≤ μ P0(0): nothing moves.
-    Static,
-    /// The whole layer moves.
-    Moving,
-    /// The layer moves above a depth and rests below it.
-    Localized,
 }
 
 /// The solved layer.
@@ -272,14 +261,14 @@ impl<'c, C: Closure> GravityShear<'c, C> {
     }
 
     /// V gained between the log-odds `y_low` and `y_high` of the moving part.
-    fn velocity_gain(&self, y_low: f64, y_high: f64) -> super::quad::Integral {
+    fn velocity_gain(&self, y_low: f64, y_high: f64) -> crate::numeric::quad::Integral {
         let phi_max = self.closure.phi_max();
         let integral = self.quadrature.integrate(
             |y, _, _| self.velocity_density(from_log_odds(phi_max, y)),
             y_low,
             y_high,
         );
-        super::quad::Integral {
+        crate::numeric::quad::Integral {
             error_estimate: integral.error_estimate + 8.0 * f64::EPSILON * integral.value.abs(),
             ..integral
         }
@@ -399,8 +388,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let end = if localization_depth.is_some() { star.unwrap_or(bottom) } else { bottom };
         let drop = self.velocity_gain(log_odds(end), log_odds(top));
         evaluations += drop.evaluations;
-        let warnings: Vec<String> =
-            crate::analytic::gravity::loose_top_warning(top.phi, cl.phi_m()).into_iter().collect();
+        let warnings: Vec<String> = loose_top_warning(top.phi, cl.phi_m()).into_iter().collect();
         Ok(GravityShearSolution {
             state: if localization_depth.is_some() { ShearState::Localized } else { ShearState::Moving },
             phi_top: top,
@@ -427,7 +415,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         check("points", points as f64, Range::at_least(2.0), "")?;
         let solution = self.solve()?;
         let cl = self.closure;
-        let z = super::profile::uniform_grid(0.0, self.h, points);
+        let z = crate::numeric::grid::uniform_grid(0.0, self.h, points);
         let moving_end = match solution.state {
             ShearState::Static => 0.0,
             ShearState::Moving => self.h,
@@ -478,7 +466,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             let upwards: Vec<f64> = std::iter::once(bottom)
                 .chain(odds[..moving_points].iter().rev().map(|&y| y.max(bottom)))
                 .collect();
-            let (gained, spent, gain_error) = super::running_integral(
+            let (gained, spent, gain_error) = super::running::running_integral(
                 &self.cumulative,
                 &upwards,
                 |y| self.velocity_density(from_log_odds(phi_max, y)),

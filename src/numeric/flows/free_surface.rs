@@ -17,13 +17,13 @@
 //! The integrands have a logarithmic singularity at φM and a square-root zero at φm,
 //! which [`TanhSinh`] integrates to full precision from the exact gap.
 
-use super::cumulative::Cumulative;
-use super::ode::{Dop853, State};
 use super::profile::Profile;
-use super::quad::{Integral, TanhSinh};
-use super::roots::Brent;
 use crate::error::{check, Error, Range, Result};
 use crate::model::{Closure, Compaction};
+use crate::numeric::cumulative::Cumulative;
+use crate::numeric::ode::{Dop853, State};
+use crate::numeric::quad::{Integral, TanhSinh};
+use crate::numeric::roots::Brent;
 use crate::special::double_double::{tan as tan_dd, DoubleDouble};
 
 /// Compactions found at requested depths, with the ODE's error estimate of each gap.
@@ -191,7 +191,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
 
     /// ∫ f(φ) dφ over the gaps [u_low, u_high], each node's compaction built from its gap.
     fn integrate_gap(&self, f: impl Fn(Compaction) -> f64, u_low: f64, u_high: f64) -> Integral {
-        super::integrate_over_gap(&self.quadrature, self.closure.phi_max(), f, u_low, u_high)
+        super::running::integrate_over_gap(&self.quadrature, self.closure.phi_max(), f, u_low, u_high)
     }
 
     fn delta(&self) -> f64 {
@@ -307,7 +307,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
 
     /// V from the deepest point up: from the heap's tail (base `None`, by tanh-sinh from
     /// u = 0, the logarithmic singularity at φM) or from a slip velocity at the deepest
-    /// depth, then one running integral up to the surface ([`super::running_integral_over_gaps`]).
+    /// depth, then one running integral up to the surface ([`super::running::running_integral_over_gaps`]).
     fn profile_above(&self, depths: &[f64], base: Option<f64>) -> Result<Profile> {
         let found = self.compactions(depths)?;
         let compactions = found.points;
@@ -323,7 +323,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         };
         let upwards: Vec<f64> = compactions.iter().rev().map(|c| c.gap).collect();
         let log_upwards: Vec<f64> = found.log_gaps.iter().rev().copied().collect();
-        let (mut velocity, spent, running_error) = super::running_integral_over_gaps(
+        let (mut velocity, spent, running_error) = super::running::running_integral_over_gaps(
             &self.quadrature,
             &self.cumulative,
             self.closure.phi_max(),
@@ -429,23 +429,6 @@ impl Node {
     }
 }
 
-/// The relative error of the small-h flux (eq. qsimp) against the exact plate flux
-/// (eq. qplate) for the paper's closure: (Q_qsimp − Q_plate)/Q_plate.
-///
-/// ```
-/// use granshear::{Params, numeric::free_surface::small_h_error};
-/// let p = Params::default();
-/// let (thin, thick) = (small_h_error(&p, 0.45, 0.01, 0.0)?, small_h_error(&p, 0.45, 1.0, 0.0)?);
-/// assert!(thin.abs() < thick.abs());
-/// # Ok::<(), granshear::Error>(())
-/// ```
-pub fn small_h_error(params: &crate::Params, theta: f64, h: f64, vs: f64) -> Result<f64> {
-    let small_h = crate::analytic::plate::Plate::new(params, theta, h, vs)?.flux_small_h();
-    let closure = crate::model::PaperClosure::new(*params)?;
-    let exact = FreeSurface::new(&closure, theta)?.plate_flux(h, vs)?.value;
-    Ok((small_h - exact) / exact)
-}
-
 /// The "immature sliding" angle α of section 2.2: for a flux Q imposed on a plate at θ
 /// that exceeds Q_heap(θ), the grains build a heap at θ + α with Q_heap(θ + α) = Q.
 /// `heap_flux` gives Q_heap at an angle (analytic or numeric), increasing up to θmax.
@@ -465,7 +448,7 @@ pub fn sliding_angle(
     theta: f64,
     theta_max: f64,
     q: f64,
-) -> Result<super::roots::Root> {
+) -> Result<crate::numeric::roots::Root> {
     check("q", q, Range::positive_from(0.0), "")?;
     let at_theta = heap_flux(theta)?;
     if q <= at_theta {
@@ -489,5 +472,5 @@ pub fn sliding_angle(
     let log_q = q.ln();
     let f = |t: f64| heap_flux(t).map_or(f64::NAN, |v| v.ln() - log_q);
     let root = Brent { rel_tol: 4.0 * f64::EPSILON, ..Brent::default() }.find(f, theta, high)?;
-    Ok(super::roots::Root { value: root.value - theta, ..root })
+    Ok(crate::numeric::roots::Root { value: root.value - theta, ..root })
 }
