@@ -5,14 +5,14 @@
 //!
 //! Run with `cargo bench --bench accuracy_work` (about one minute).
 
+#[path = "../tests/common/quadrature_crate.rs"]
+mod quadrature_crate;
 use criterion::{black_box, BenchmarkId, Criterion};
 use granshear::model::PaperClosure;
 use granshear::numeric::free_surface::FreeSurface;
 use granshear::numeric::gravity::GravityShear;
 use granshear::numeric::ode::Dop853;
-use granshear::numeric::quad::{
-    quadrature_crate_clenshaw_curtis, quadrature_crate_double_exponential, TanhSinh,
-};
+use granshear::numeric::quad::TanhSinh;
 use granshear::special::polylog::log_power_integral;
 use granshear::Params;
 use std::fmt::Write as _;
@@ -76,13 +76,13 @@ fn main() {
         });
     }
     for tol in [1e-6, 1e-8, 1e-10, 1e-12, 1e-14] {
-        let e = rel(quadrature_crate_double_exponential(plain, 0.0, 1.0, tol).value, c_q);
+        let e = rel(quadrature_crate::double_exponential(plain, 0.0, 1.0, tol).value, c_q);
         record(&mut group, "c_Q quadrature-crate DE", format!("{tol:e}"), e, &mut || {
-            quadrature_crate_double_exponential(plain, black_box(0.0), 1.0, tol).value
+            quadrature_crate::double_exponential(plain, black_box(0.0), 1.0, tol).value
         });
-        let e = rel(quadrature_crate_clenshaw_curtis(plain, 0.0, 1.0, tol).value, c_q);
+        let e = rel(quadrature_crate::clenshaw_curtis(plain, 0.0, 1.0, tol).value, c_q);
         record(&mut group, "c_Q quadrature-crate CC", format!("{tol:e}"), e, &mut || {
-            quadrature_crate_clenshaw_curtis(plain, black_box(0.0), 1.0, tol).value
+            quadrature_crate::clenshaw_curtis(plain, black_box(0.0), 1.0, tol).value
         });
     }
     // The exact series Γ(5/2) Σ xⁿ/(n+1)^{5/2} / φM truncated after N terms, and the

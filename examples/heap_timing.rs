@@ -3,7 +3,9 @@
 //!
 //! `cargo run --release --example heap_timing`
 
-use granshear::numeric::quad::{quadrature_crate_double_exponential, TanhSinh};
+#[path = "../tests/common/quadrature_crate.rs"]
+mod quadrature_crate;
+use granshear::numeric::quad::TanhSinh;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -47,9 +49,9 @@ fn main() {
         q.integrate_fn(plain, black_box(0.0), black_box(1.0))
     });
     for tol in [1e-10, 1e-15] {
-        let r = quadrature_crate_double_exponential(plain, 0.0, 1.0, tol);
+        let r = quadrature_crate::double_exponential(plain, 0.0, 1.0, tol);
         time(&format!("quadrature crate tol {tol:.0e} ({} evaluations)", r.evaluations), calls, || {
-            quadrature_crate_double_exponential(plain, black_box(0.0), black_box(1.0), tol)
+            quadrature_crate::double_exponential(plain, black_box(0.0), black_box(1.0), tol)
         });
     }
     let evaluations = 1_000_000;

@@ -2,9 +2,9 @@
 //! by `tools/reference/quadrature.py`), and the measured defects of the `quadrature`
 //! crate. Run with `--nocapture` to see the tables.
 
-use granshear::numeric::quad::{
-    quadrature_crate_clenshaw_curtis, quadrature_crate_double_exponential, Integral, TanhSinh,
-};
+#[path = "common/quadrature_crate.rs"]
+mod quadrature_crate;
+use granshear::numeric::quad::{Integral, TanhSinh};
 use serde::Deserialize;
 
 #[derive(Deserialize)]
@@ -258,9 +258,9 @@ fn quadrature_crate_baseline() {
         let ours_plain = strict().integrate_fn(plain, c.a, c.b);
         // Plain integrands lose digits to rounded abscissas; the estimate must say so.
         check_honest(&c, &ours_plain, "plain f(x)");
-        let de10 = quadrature_crate_double_exponential(plain, c.a, c.b, 1e-10);
-        let de15 = quadrature_crate_double_exponential(plain, c.a, c.b, 1e-15);
-        let cc15 = quadrature_crate_clenshaw_curtis(plain, c.a, c.b, 1e-15);
+        let de10 = quadrature_crate::double_exponential(plain, c.a, c.b, 1e-10);
+        let de15 = quadrature_crate::double_exponential(plain, c.a, c.b, 1e-15);
+        let cc15 = quadrature_crate::clenshaw_curtis(plain, c.a, c.b, 1e-15);
         let rel = |r: &Integral| r.error_estimate / c.hi.abs();
         println!(
             "| {} | {:.1e} | {:.1e} | {} | {:.1e} | {:.1e} | {:.1e} | {:.1e} | {} | {:.1e} | {:.1e} | {} | {:.1e} |",
