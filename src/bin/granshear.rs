@@ -50,8 +50,9 @@ enum Command {
         #[arg(long)]
         markdown: bool,
     },
-    /// Check every equation and printed number of the paper; exit 1 if one expected to hold does not.
-    Verify,
+    /// Check every equation and printed number of the paper under the given parameters; exit 1
+    /// if one expected to hold does not.
+    Verify(Box<ParamArgs>),
 }
 
 /// The model parameters, defaults from MODEL.md (3D set).
@@ -225,7 +226,7 @@ fn main() -> ExitCode {
             granshear::report::reproduce::reproduce(&scenes, &out).map(|w| listing(&w.files))
         }
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
-        Command::Verify => return run_verify(),
+        Command::Verify(params) => return run_verify(&params),
     };
     match result {
         Ok(text) => {
@@ -240,8 +241,16 @@ fn main() -> ExitCode {
 }
 
 /// Prints the verification table; exit 1 if a check expected to hold fails, 2 on error.
-fn run_verify() -> ExitCode {
-    match verify::run() {
+fn run_verify(args: &ParamArgs) -> ExitCode {
+    // The report is the paper's closure; a linear-friction closure is refused, not ignored.
+    let params = match args.mu_loose {
+        Some(_) => Err(Error::Unavailable {
+            quantity: "verify --mu-loose".into(),
+            reason: "the report checks the paper's closure, which --mu-loose would replace".into(),
+        }),
+        None => args.params(),
+    };
+    match params.and_then(|p| verify::run_with(&p)) {
         Ok(checks) => {
             print!("{}", verify::render_table(&checks));
             let failed = verify::failures(&checks);

@@ -1,7 +1,9 @@
 //! Rows of the vertical chute (section 5): eqs. (velochute), (denschute), (eq:phic), the
 //! shear-layer width, the fit eq. (eq:fit) and the plug edge z*.
 
-use super::support::{relative, richardson, row, verdict, worst, Check, Status};
+use super::support::{
+    approximation, pick, relative, richardson, row, verdict, within, worst, Check, APPROXIMATE,
+};
 use crate::analytic::chute::{self, VerticalChute};
 use crate::error::{Error, Result};
 use crate::model::{Closure, Compaction, PaperClosure, Params};
@@ -9,10 +11,20 @@ use crate::numeric::chute::ChuteSolver;
 use crate::numeric::ode::{Dop853, State};
 use crate::numeric::roots::Brent;
 
+/// The chute rows' pressure load P = 3 and wall compaction: φw = 0.55 when φm < 0.55 < φ*,
+/// else the middle of (φm, φ*), with the note saying so.
+fn wall(p: &Params) -> Result<(f64, f64, String)> {
+    let (pressure, preferred) = (3.0, 0.55);
+    let plug = chute::plug_compaction(p, pressure)?;
+    let valid = VerticalChute::new(p, pressure, preferred).is_ok();
+    let (phi_w, note) = pick("φw", preferred, valid, 0.5 * (p.phi_m + plug.phi), "(φm, φ*)");
+    Ok((pressure, phi_w, note))
+}
+
 /// eqs. (velochute), (denschute), (eq:phic) and the shear-layer width.
 pub(super) fn chute_layer(p: &Params) -> Result<Vec<Check>> {
     let closure = PaperClosure::new(*p)?;
-    let (pressure, phi_w) = (3.0, 0.55);
+    let (pressure, phi_w, note) = wall(p)?;
     let solver = ChuteSolver::new(&closure, pressure)?;
     let chute = VerticalChute::new(p, pressure, phi_w)?;
     let (z_star, width) = (chute.plug_half_width(), chute.layer_width());
@@ -73,7 +85,7 @@ pub(super) fn chute_layer(p: &Params) -> Result<Vec<Check>> {
     let z_wall = Brent::default().find(reach, z_star, far)?.value;
     let printed_width = l_star * ((p.phi_max / phi_w - 1.0) / (p.phi_max / plug.phi - 1.0)).ln();
     let width_error = relative(printed_width, z_wall - z_star).max(relative(width, z_wall - z_star));
-    let setting = "P = 3, φw = 0.55";
+    let setting = format!("{note}P = {pressure}, φw = {phi_w}");
     Ok(vec![
         row(
             "eq. velochute",
@@ -120,7 +132,7 @@ pub(super) fn chute_layer(p: &Params) -> Result<Vec<Check>> {
 /// eq. (eq:fit): the chute fit against the solver's relative velocity.
 pub(super) fn chute_fit(p: &Params) -> Result<Check> {
     let closure = PaperClosure::new(*p)?;
-    let (pressure, phi_w) = (3.0, 0.55);
+    let (pressure, phi_w, note) = wall(p)?;
     let solver = ChuteSolver::new(&closure, pressure)?;
     let (error, z) = solver.fit_error(phi_w, 801)?;
     let z_star = solver.plug_half_width();
@@ -129,9 +141,16 @@ pub(super) fn chute_fit(p: &Params) -> Result<Check> {
     Ok(row(
         "eq. eq:fit",
         "(V − Vw)/(Vplug − Vw) ≈ 1 − ((φ* − φ)/(φ* − φw))^{3/2}",
-        "ChuteSolver::fit_error: the fit against the solver's relative velocity on 801 points, P = 3, φw = 0.55",
-        format!("max |fit − exact| = {error:.4} at {at}"),
-        Status::Approximation { max_error: error, at },
+        &format!(
+            "ChuteSolver::fit_error: the fit against the solver's relative velocity on 801 points, \
+             P = {pressure}, φw = {phi_w}"
+        ),
+        format!(
+            "{note}max |fit − exact| = {error:.4} at {at}, {} the {:.0} % of Vplug − Vw of an approximation",
+            within(error),
+            100.0 * APPROXIMATE
+        ),
+        approximation(error, at, "eq. eq:fit fits (V − Vw)/(Vplug − Vw)"),
         false,
     ))
 }
@@ -139,7 +158,7 @@ pub(super) fn chute_fit(p: &Params) -> Result<Check> {
 /// z*: the numeric plug edge where τxz = μP.
 pub(super) fn plug_edge(p: &Params) -> Result<Check> {
     let closure = PaperClosure::new(*p)?;
-    let pressure = 3.0;
+    let (pressure, _, _) = wall(p)?;
     let plug = chute::plug_compaction(p, pressure)?;
     let friction = closure.friction(plug);
     // τxz = ∫₀ᶻ φ dξ with φ = φ* in the plug, stopped where it reaches μ(φ*) P.
@@ -158,7 +177,7 @@ pub(super) fn plug_edge(p: &Params) -> Result<Check> {
         "z*",
         "z*/D = μ(φ*) F(φ*)/φ*, with P = ρgD F(φ*)",
         "DOP853 on dτxz/dz = φ* from the mid-plane with an event at τxz = μP; the chute solver's Brent φ*",
-        format!("P = 3: event at z = {edge:.15}, printed {printed:.15}, solver {solver:.15}"),
+        format!("P = {pressure}: event at z = {edge:.15}, printed {printed:.15}, solver {solver:.15}"),
         verdict(error, 1e-12, "z*", &format!("{error:.1e}")),
         true,
     ))

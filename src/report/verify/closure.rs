@@ -1,7 +1,7 @@
 //! Rows of the closure (section 2, eq. eq:FmuT): its limits at φm and φM, and the general
 //! expectation that F and μN vanish at φm, decided by evaluating the closure there.
 
-use super::support::{derivative, relative, row, verdict, Check, Status};
+use super::support::{derivative, relative, row, verdict, Check};
 use crate::error::Result;
 use crate::model::{Closure, Compaction, PaperClosure, Params};
 
@@ -36,21 +36,34 @@ pub(super) fn closure_limits(p: &Params) -> Result<Check> {
     ))
 }
 
-/// The general expectation "F and μN vanish at φm" against the closure (eq. eq:FmuT).
+/// The general expectation "F and μN vanish at φm" (section 2), decided by evaluating the
+/// closure of eq. (eq:FmuT) at φm: it holds when F(φm) and μN(φm) are zero to 1e-12 of their
+/// values at the middle gap u = Δ/2.
 pub(super) fn closure_expectation(p: &Params) -> Result<Check> {
     let closure = PaperClosure::new(*p)?;
     let loose = Compaction::from_phi(p.phi_max, p.phi_m);
-    let normal = closure.normal_coefficient(loose);
+    let middle = Compaction::from_gap(p.phi_max, 0.5 * p.delta());
+    let (f, normal, shear) =
+        (closure.contact_stress(loose), closure.normal_coefficient(loose), closure.shear_coefficient(loose));
+    let error =
+        (f / closure.contact_stress(middle)).abs().max((normal / closure.normal_coefficient(middle)).abs());
+    let mut computed = format!(
+        "F(φm) = {f}, μN(φm) = (μN/μT) μT(φm) = {} × {shear} = {normal}; relative to their values at \
+         u = Δ/2: {error:.1e}",
+        p.dilatancy
+    );
+    if normal != 0.0 {
+        computed.push_str(&format!(
+            "; with constant μN/μT = {}, μN vanishes only where μT does, and μT(φm) = μT0 = {}",
+            p.dilatancy, p.mu_t0
+        ));
+    }
     Ok(row(
         "μN(φm) = 0 expectation",
         "\"We also expect F and μN to vanish for φ = φm\" (section 2)",
         "the closure of eq. eq:FmuT with constant μN/μT, evaluated at φm",
-        format!(
-            "F(φm) = {}, but μN(φm) = (μN/μT) μT0 = {normal}: constant μN/μT with μT(φm) = μT0 \
-             cannot give μN(φm) = 0",
-            closure.contact_stress(loose)
-        ),
-        Status::Disagrees { paper: "μN(φm) = 0".to_string(), computed: format!("μN(φm) = {normal}") },
+        computed,
+        verdict(error, 1e-12, "μN(φm) = 0", &format!("μN(φm) = {normal}")),
         false,
     ))
 }

@@ -6,16 +6,15 @@
 //! depth, the general solver's quadrature, the exact series); the fit row measures its error.
 
 use super::support::{
-    default_theta, derivative, integrate_in_depth, paper_closure_flow, paper_heap_integral, relative,
-    richardson, row, stencil, verdict, worst, Check, Status,
+    approximation, derivative, integrate_in_depth, paper_closure_flow, paper_heap_integral, relative,
+    richardson, row, stencil, verdict, within, worst, Check, Status, APPROXIMATE,
 };
 use crate::analytic::heap::{self, Heap};
 use crate::error::Result;
 use crate::model::{Closure, Compaction, PaperClosure, Params};
 
 /// eqs. (stress), (tzz), (txz): residuals on the heap profile of the general solver.
-pub(super) fn heap_balance(p: &Params) -> Result<Vec<Check>> {
-    let theta = default_theta();
+pub(super) fn heap_balance(p: &Params, theta: f64) -> Result<Vec<Check>> {
     let closure = PaperClosure::new(*p)?;
     let flow = paper_closure_flow(&closure, theta)?;
     let l = Heap::new(p, theta)?.thickness();
@@ -55,8 +54,7 @@ pub(super) fn heap_balance(p: &Params) -> Result<Vec<Check>> {
 }
 
 /// eq. (dens) integrated by the general solver against eq. (plog).
-pub(super) fn heap_density(p: &Params) -> Result<Check> {
-    let theta = default_theta();
+pub(super) fn heap_density(p: &Params, theta: f64) -> Result<Check> {
     let closure = PaperClosure::new(*p)?;
     let flow = paper_closure_flow(&closure, theta)?;
     let heap = Heap::new(p, theta)?;
@@ -76,8 +74,7 @@ pub(super) fn heap_density(p: &Params) -> Result<Check> {
 }
 
 /// eq. (plog) as a solution of eq. (dens): residual of the closed form.
-pub(super) fn logistic_residual(p: &Params) -> Result<Check> {
-    let theta = default_theta();
+pub(super) fn logistic_residual(p: &Params, theta: f64) -> Result<Check> {
     let closure = PaperClosure::new(*p)?;
     let flow = paper_closure_flow(&closure, theta)?;
     let heap = Heap::new(p, theta)?;
@@ -148,8 +145,7 @@ pub(super) fn heap_thickness(p: &Params) -> Result<Check> {
 
 /// eqs. (velo), (vheap), (qheap), (vprof): the depth integration against the φ-quadrature
 /// and the exact series.
-pub(super) fn heap_velocity_and_flux(p: &Params) -> Result<Vec<Check>> {
-    let theta = default_theta();
+pub(super) fn heap_velocity_and_flux(p: &Params, theta: f64) -> Result<Vec<Check>> {
     let closure = PaperClosure::new(*p)?;
     let flow = paper_closure_flow(&closure, theta)?;
     let heap = Heap::new(p, theta)?;
@@ -245,8 +241,7 @@ pub(super) fn heap_velocity_and_flux(p: &Params) -> Result<Vec<Check>> {
 }
 
 /// eq. (vsimpl): the fit of the relative velocity against the exact profile.
-pub(super) fn velocity_fit(p: &Params) -> Result<Check> {
-    let theta = default_theta();
+pub(super) fn velocity_fit(p: &Params, theta: f64) -> Result<Check> {
     let closure = PaperClosure::new(*p)?;
     let flow = paper_closure_flow(&closure, theta)?;
     let heap = Heap::new(p, theta)?;
@@ -262,8 +257,12 @@ pub(super) fn velocity_fit(p: &Params) -> Result<Check> {
         "eq. vsimpl",
         "1 − V_heap(z)/V_heap(0) ≈ ((φ_heap(z) − φm)/(φM − φm))^{3/2} (\"can be fitted by\")",
         "the fit against V/V(0) of the general solver on z/L = 0, 0.01, …, 10",
-        format!("max |fit − exact| = {error:.4} at z/L = {at:.2}"),
-        Status::Approximation { max_error: error, at: format!("z/L = {at:.2}") },
+        format!(
+            "max |fit − exact| = {error:.4} at z/L = {at:.2}, {} the {:.0} % of V(0) of an approximation",
+            within(error),
+            100.0 * APPROXIMATE
+        ),
+        approximation(error, format!("z/L = {at:.2}"), "eq. vsimpl fits V/V(0)"),
         false,
     ))
 }

@@ -5,15 +5,22 @@
 //! an ODE residual on a computed profile, or a limit), what we computed, and a status:
 //!
 //! - [`Status::Holds`]: the measured largest error, rounded up to a power of ten;
-//! - [`Status::Approximation`]: a fit or scaling the paper presents as approximate, with its
-//!   largest error and where it occurs;
-//! - [`Status::Disagrees`]: the paper's statement and what we compute instead.
+//! - [`Status::Approximation`]: a fit or scaling the paper presents as approximate ("can be
+//!   fitted by", "≈", "∼", "-like"), whose largest error, relative to the quantity's scale, is
+//!   within 10 %, with that error and where it occurs;
+//! - [`Status::Disagrees`]: the paper's statement and what we compute instead (also a fit or
+//!   scaling whose error exceeds 10 %, and a printed number that does not round to what the
+//!   paper prints).
 //!
-//! Unless a row says otherwise it uses the default 3D parameters (φm = 0.5, φM = 0.65,
-//! F0 = μT0 = 1, μ = 0.36, μN/μT = 4.7) and θ = 25°. Derivatives of computed profiles are
-//! central fourth-order differences with one Richardson step (sixth order), on the profile
-//! the general solvers return, so a residual measures the solver against the equation,
-//! never the formula against itself.
+//! Every verdict and every number in the prose is computed under the parameters given to
+//! [`run_with`] ([`run`]: the default 3D set φm = 0.5, φM = 0.65, F0 = μT0 = 1, μ = 0.36,
+//! μN/μT = 4.7). The free-surface rows use θ = 25°, or the middle of (θmin, θmax) when 25° is
+//! outside it, and then say so; a fixed input of a row that falls outside its range under
+//! the given parameters is replaced, and the row says by what.
+//!
+//! Derivatives of computed profiles are central fourth-order differences with one Richardson
+//! step (sixth order), on the profile the general solvers return, so a residual measures the
+//! solver against the equation, never the formula against itself.
 //!
 //! The rows live by section: `support` (status, row and verdict helpers, stencils, the
 //! Richardson derivative), then `closure`, `heap`, `printed`, `plate`, `plane`, `gravity`,
@@ -39,9 +46,10 @@ mod support;
 
 use crate::error::Result;
 use crate::model::Params;
+use support::Setting;
 pub use support::{Check, Status};
 
-/// Every check of the report, in the paper's order; deterministic.
+/// Every check of the report at the default parameters, in the paper's order; deterministic.
 ///
 /// ```
 /// let checks = granshear::report::verify::run()?;
@@ -49,30 +57,49 @@ pub use support::{Check, Status};
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn run() -> Result<Vec<Check>> {
-    let p = Params::default();
+    run_with(&Params::default())
+}
+
+/// Every check of the report under `params`, in the paper's order; deterministic.
+///
+/// Each row compares the paper's printed number or claim with what is computed under
+/// `params`. The free-surface rows use θ = 25° when θmin < 25° < θmax, else the middle of
+/// (θmin, θmax), and then say so; a row's fixed input (φ0 = 0.6, P = 3, φw = 0.55, …) that
+/// falls outside its range under `params` is replaced, and the row says by what.
+///
+/// ```
+/// use granshear::{report::verify, Params};
+/// let p = Params { mu: 0.5, dilatancy: 3.0, ..Params::default() };
+/// let checks = verify::run_with(&p)?;
+/// let angles = checks.iter().find(|c| c.label == "angle range").expect("a row");
+/// assert!(angles.computed.contains("μ = 0.5, μN/μT = 3"));
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn run_with(params: &Params) -> Result<Vec<Check>> {
+    let setting = Setting::new(params)?;
+    let (p, theta) = (&setting.params, setting.theta);
+    let at_theta = |rows: Vec<Check>| rows.into_iter().map(|c| setting.at_theta(c));
     let mut checks = Vec::new();
-    checks.extend(heap::heap_balance(&p)?);
-    checks.push(heap::heap_density(&p)?);
-    checks.push(closure::closure_limits(&p)?);
-    checks.push(closure::closure_expectation(&p)?);
-    checks.push(heap::logistic_residual(&p)?);
-    checks.push(heap::heap_thickness(&p)?);
-    checks.extend(heap::heap_velocity_and_flux(&p)?);
-    checks.push(heap::velocity_fit(&p)?);
-    checks.push(printed::printed_flux_coefficient(&p)?);
-    checks.push(plate::plate_flux(&p)?);
-    checks.push(plate::plate_small_h(&p)?);
-    checks.extend(plane::plane_without_gravity(&p)?);
-    checks.push(gravity::gravity_lengths(&p)?);
-    checks.push(gravity::mass_conservation(&p)?);
-    checks.extend(chute::chute_layer(&p)?);
-    checks.push(chute::chute_fit(&p)?);
-    checks.push(chute::plug_edge(&p)?);
-    checks.push(printed::figure_8_wall(&p)?);
-    checks.push(scaling::angle_range(&p)?);
-    checks.push(scaling::thickness_flux_scaling(&p)?);
-    checks.push(scaling::bagnold_region(&p)?);
-    checks.push(scaling::exponential_tail(&p)?);
+    checks.extend(at_theta(heap::heap_balance(p, theta)?));
+    checks.extend(at_theta(vec![heap::heap_density(p, theta)?]));
+    checks.push(closure::closure_limits(p)?);
+    checks.push(closure::closure_expectation(p)?);
+    checks.extend(at_theta(vec![heap::logistic_residual(p, theta)?]));
+    checks.push(heap::heap_thickness(p)?);
+    checks.extend(at_theta(heap::heap_velocity_and_flux(p, theta)?));
+    checks.extend(at_theta(vec![heap::velocity_fit(p, theta)?]));
+    checks.push(printed::printed_flux_coefficient(p)?);
+    checks.extend(at_theta(vec![plate::plate_flux(p, theta)?, plate::plate_small_h(p, theta)?]));
+    checks.extend(plane::plane_without_gravity(p)?);
+    checks.push(gravity::gravity_lengths(p)?);
+    checks.push(gravity::mass_conservation(p)?);
+    checks.extend(chute::chute_layer(p)?);
+    checks.push(chute::chute_fit(p)?);
+    checks.push(chute::plug_edge(p)?);
+    checks.push(printed::figure_8_wall(p)?);
+    checks.push(scaling::angle_range(p)?);
+    checks.push(scaling::thickness_flux_scaling(p)?);
+    checks.extend(at_theta(vec![scaling::bagnold_region(p, theta)?, scaling::exponential_tail(p, theta)?]));
     Ok(checks)
 }
 

@@ -2,8 +2,8 @@
 //! on the depth ODE, and the small-h form eq. (qsimp) with its measured error and order.
 
 use super::support::{
-    default_theta, integrate_in_depth, paper_closure_flow, paper_heap_integral, relative, row, verdict,
-    Check, Status,
+    approximation, integrate_in_depth, paper_closure_flow, paper_heap_integral, relative, row, verdict,
+    within, Check, APPROXIMATE,
 };
 use crate::analytic::heap::Heap;
 use crate::error::Result;
@@ -11,8 +11,7 @@ use crate::model::{Closure, PaperClosure, Params};
 use crate::numeric::free_surface::small_h_error;
 
 /// eq. (qplate): ∫φV dz of the plate's core layer against the printed flux.
-pub(super) fn plate_flux(p: &Params) -> Result<Check> {
-    let theta = default_theta();
+pub(super) fn plate_flux(p: &Params, theta: f64) -> Result<Check> {
     let closure = PaperClosure::new(*p)?;
     let flow = paper_closure_flow(&closure, theta)?;
     let heap = Heap::new(p, theta)?;
@@ -36,27 +35,40 @@ pub(super) fn plate_flux(p: &Params) -> Result<Check> {
     ))
 }
 
-/// eq. (qsimp): the small-h flux against the exact plate flux.
-pub(super) fn plate_small_h(p: &Params) -> Result<Check> {
-    let theta = default_theta();
+/// eq. (qsimp): the small-h flux against the exact plate flux, at h/L = 0.2 and 0.02; the
+/// order in h/L measured from the fall of the error between them.
+pub(super) fn plate_small_h(p: &Params, theta: f64) -> Result<Check> {
     let l = Heap::new(p, theta)?.thickness();
+    let (thick, thin) = (0.2, 0.02);
     let mut report = Vec::new();
+    let mut orders = Vec::new();
     let mut largest = (0.0, String::new());
-    for ratio in [0.2, 0.02] {
-        for vs in [0.0, 0.3] {
-            let error = small_h_error(p, theta, ratio * l, vs)?;
+    for vs in [0.0, 0.3] {
+        let mut errors = [0.0; 2];
+        for (error, ratio) in errors.iter_mut().zip([thick, thin]) {
+            *error = small_h_error(p, theta, ratio * l, vs)?;
             report.push(format!("h/L = {ratio}, Vs = {vs}: {error:+.2e}"));
             if error.abs() > largest.0 {
                 largest = (error.abs(), format!("h/L = {ratio}, Vs = {vs}"));
             }
         }
+        let fall = (errors[0] / errors[1]).abs();
+        let order = fall.ln() / (thick / thin).ln();
+        orders.push(format!("{fall:.1}-fold at Vs = {vs} (order {order:.2} in h/L)"));
     }
     Ok(row(
         "eq. qsimp",
         "for h/L ≲ 0.2: Q_plate ≈ φm Vs h + (2/5) φm^{3/2} (s/μT0)^{1/2} h^{5/2}",
         "relative error (Q_qsimp − Q_plate)/Q_plate against the exact flux of eq. qplate (general solver)",
-        format!("{}; the error falls about tenfold with h: first order in h/L", report.join("; ")),
-        Status::Approximation { max_error: largest.0, at: largest.1 },
+        format!(
+            "{}; from h/L = {thick} to {thin} the error falls {}; the largest is {} the {:.0} % of an \
+             approximation",
+            report.join("; "),
+            orders.join(" and "),
+            within(largest.0),
+            100.0 * APPROXIMATE
+        ),
+        approximation(largest.0, largest.1, "eq. qsimp for h/L ≲ 0.2"),
         false,
     ))
 }

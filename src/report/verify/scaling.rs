@@ -2,8 +2,8 @@
 //! L ~ Q^{2/5}, the Bagnold-like region near the surface and the exponential tail.
 
 use super::support::{
-    default_theta, derivative, paper_closure_flow, paper_heap_integral, richardson, row, stencil, verdict,
-    Check, Status,
+    approximation, derivative, paper_closure_flow, paper_heap_integral, relative, richardson, row, stencil,
+    verdict, within, worst, Check, Status, APPROXIMATE,
 };
 use crate::analytic::heap::{self, Heap};
 use crate::error::Result;
@@ -26,10 +26,12 @@ pub(super) fn angle_range(p: &Params) -> Result<Check> {
     let signs = s(low - d) < 0.0 && s(low + d) > 0.0 && k(high - d) > 0.0 && k(high + d) < 0.0;
     let error = (s_root - low).abs().max((k_root - high).abs());
     let computed = format!(
-        "θmin = {:.10}°, θmax = {:.10}° (μ = 0.36, μN/μT = 4.7); roots of s and K by Brent off by \
+        "θmin = {:.10}°, θmax = {:.10}° (μ = {}, μN/μT = {}); roots of s and K by Brent off by \
          {error:.1e} rad; flows at ±1e-9 rad inside: {inside}, errors outside: {outside}; sign changes: {signs}",
         low.to_degrees(),
-        high.to_degrees()
+        high.to_degrees(),
+        p.mu,
+        p.dilatancy
     );
     let status = if inside && outside && signs {
         verdict(error, 1e-14, "θ range", &format!("{error:.1e}"))
@@ -47,11 +49,13 @@ pub(super) fn angle_range(p: &Params) -> Result<Check> {
     ))
 }
 
-/// L ~ Q^{2/5}: the local exponent d ln L/d ln Q across the angle range.
+/// L ~ Q^{2/5}: the local exponent d ln L/d ln Q across the angle range, against 2/5 over
+/// the angles "not close to θmin", taken as the upper three quarters of (θmin, θmax).
 pub(super) fn thickness_flux_scaling(p: &Params) -> Result<Check> {
     let (low, high) = (heap::theta_min(p)?, heap::theta_max(p)?);
+    let not_close = 0.25;
     let mut report = Vec::new();
-    let mut largest = (0.0, 0.0);
+    let mut exponents = Vec::new();
     for fraction in [0.01, 0.1, 0.25, 0.5, 0.75, 0.9, 0.99, 0.999] {
         let theta = low + fraction * (high - low);
         let step = 0.01 * f64::min(fraction, 1.0 - fraction) * (high - low);
@@ -59,24 +63,42 @@ pub(super) fn thickness_flux_scaling(p: &Params) -> Result<Check> {
         let ln_q = |t: f64| Ok(Heap::new(p, t)?.flux().ln());
         let exponent = derivative(ln_l, theta, step)? / derivative(ln_q, theta, step)?;
         report.push(format!("{:.1}%: {exponent:.3}", 100.0 * fraction));
-        if fraction >= 0.25 && (exponent - 0.4).abs() > largest.0 {
-            largest = ((exponent - 0.4).abs(), theta);
-        }
+        exponents.push((fraction, exponent, relative(exponent, 0.4)));
     }
+    let (largest, at) = worst(exponents.iter().filter(|e| e.0 >= not_close).map(|e| (e.2, e.0)));
+    // The smallest sampled fraction from which on every exponent is within the tolerance.
+    let from = exponents.iter().rev().take_while(|e| e.2 <= APPROXIMATE).last().map(|e| e.0);
+    let (first, last) = (exponents[0], exponents[exponents.len() - 1]);
     Ok(row(
         "L ~ Q^(2/5)",
         "\"our model predicts L ~ (Q_heap)^{2/5} when θ is not close to θmin\"",
         "local exponent d ln L/d ln Q by Richardson differences in θ (eqs. ltetha, qheap), at fractions of \
-         (θmin, θmax); the deviation from 2/5 is taken over fractions ≥ 25%",
-        format!("{}: 0 as θ → θmin, 2/5 only as θ → θmax (K → 0 dominates s)", report.join(", ")),
-        Status::Approximation { max_error: largest.0, at: format!("θ = {:.2}°", largest.1.to_degrees()) },
+         (θmin, θmax); the relative deviation from 2/5 is taken over fractions ≥ 25%",
+        format!(
+            "{}: from {:.3} at {:.1}% to {:.3} at {:.1}%; within {:.0} % of 2/5 {}",
+            report.join(", "),
+            first.1,
+            100.0 * first.0,
+            last.1,
+            100.0 * last.0,
+            100.0 * APPROXIMATE,
+            from.map_or("at no sampled angle".to_string(), |f| format!(
+                "from {:.1}% of the range on",
+                100.0 * f
+            ))
+        ),
+        approximation(
+            largest,
+            format!("θ = {:.2}° ({:.1}% of the range)", (low + at * (high - low)).to_degrees(), 100.0 * at),
+            "L ~ Q^{2/5} away from θmin",
+        ),
         false,
     ))
 }
 
-/// The Bagnold-like region near the surface: V(0) − V(z) ∝ z^{3/2}.
-pub(super) fn bagnold_region(p: &Params) -> Result<Check> {
-    let theta = default_theta();
+/// The Bagnold-like region near the surface: V(0) − V(z) ∝ z^{3/2}, the local exponent
+/// against 3/2 for z/L ≤ 0.2.
+pub(super) fn bagnold_region(p: &Params, theta: f64) -> Result<Check> {
     let heap = Heap::new(p, theta)?;
     let l = heap.thickness();
     // V(0) − V(z) ∝ ∫ from φm to φ(z), positive pieces from the surface side (eq. vprof).
@@ -84,33 +106,44 @@ pub(super) fn bagnold_region(p: &Params) -> Result<Check> {
         let gap = heap.compaction(t.exp() * l)?.gap;
         Ok(paper_heap_integral(p, 1, gap, p.delta()).value.ln())
     };
+    let (region, bagnold) = (0.2, 1.5);
     let mut report = Vec::new();
-    let mut at_edge = 0.0;
+    let mut exponents = Vec::new();
     for ratio in [1e-3, 1e-2, 0.05, 0.1, 0.2, 0.5, 1.0] {
         let exponent = derivative(drop, f64::ln(ratio), 0.05)?;
         report.push(format!("z/L = {ratio}: {exponent:.4}"));
-        if ratio == 0.2 {
-            at_edge = exponent;
-        }
+        exponents.push((ratio, exponent));
     }
+    let inside = exponents.iter().filter(|e| e.0 <= region);
+    let (largest, at) = worst(inside.map(|&(ratio, e)| (relative(e, bagnold), ratio)));
+    let monotone = exponents.windows(2).all(|w| w[1].1 < w[0].1);
+    let (top, top_exponent) = exponents[0];
     Ok(row(
         "Bagnold region z/L ≲ 0.2",
         "a Bagnold-like region of inverse concavity for z/L ≲ 0.2 (V(0) − V ∝ z^{3/2})",
         "local exponent d ln(V(0) − V(z))/d ln z, V(0) − V by tanh-sinh of eq. vprof's integrand from φm to φ(z)",
-        format!("{}: → 3/2 at the surface", report.join(", ")),
-        Status::Approximation { max_error: (at_edge - 1.5).abs(), at: "z/L = 0.2".into() },
+        format!(
+            "{}: the exponent {} towards the surface, {top_exponent:.4} at z/L = {top} ({:.1e} from 3/2); \
+             over z/L ≤ {region} it is {} the {:.0} % of an approximation",
+            report.join(", "),
+            if monotone { "rises monotonically" } else { "does not rise monotonically" },
+            relative(top_exponent, bagnold),
+            within(largest),
+            100.0 * APPROXIMATE
+        ),
+        approximation(largest, format!("z/L = {at}"), "V(0) − V ∝ z^{3/2} for z/L ≲ 0.2"),
         false,
     ))
 }
 
-/// The exponential tail: V ∝ z^{1/2} e^{−z/L} deep down.
-pub(super) fn exponential_tail(p: &Params) -> Result<Check> {
-    let theta = default_theta();
+/// The exponential tail: −L d ln V/dz against 1 (the e-folding of the compaction) for
+/// z/L ≥ 2, and the algebraic prefactor that remains.
+pub(super) fn exponential_tail(p: &Params, theta: f64) -> Result<Check> {
     let closure = PaperClosure::new(*p)?;
     let flow = paper_closure_flow(&closure, theta)?;
     let l = Heap::new(p, theta)?.thickness();
     let mut report = Vec::new();
-    let mut at_two = 0.0;
+    let mut rates = Vec::new();
     for ratio in [2.0, 5.0, 10.0, 20.0] {
         let h = 0.05 * ratio * l;
         let profile = flow.profile(&stencil(ratio * l, h))?;
@@ -119,16 +152,23 @@ pub(super) fn exponential_tail(p: &Params) -> Result<Check> {
         // The algebraic prefactor: d ln(V e^{z/L})/d ln z.
         let prefactor = (1.0 - rate) * ratio;
         report.push(format!("z/L = {ratio}: −L d ln V/dz = {rate:.4}, prefactor exponent {prefactor:.3}"));
-        if ratio == 2.0 {
-            at_two = rate;
-        }
+        rates.push((ratio, (rate - 1.0).abs(), prefactor));
     }
+    let (largest, at) = worst(rates.iter().map(|r| (r.1, r.0)));
+    let from = rates.iter().rev().take_while(|r| r.1 <= APPROXIMATE).last().map(|r| r.0);
+    let (deepest, _, prefactor) = rates[rates.len() - 1];
     Ok(row(
         "exponential tail z/L ≳ 2",
         "the relative velocity profile is exponential-like for z/L ≳ 2",
-        "local decay rate −L d ln V/dz on the general solver's profile (Richardson differences)",
-        format!("{}: V ∝ z^{{1/2}} e^{{−z/L}}, exponential with an algebraic prefactor", report.join("; ")),
-        Status::Approximation { max_error: (at_two - 1.0).abs(), at: "z/L = 2 (rate vs 1)".into() },
+        "local decay rate −L d ln V/dz on the general solver's profile (Richardson differences), against 1",
+        format!(
+            "{}: the rate is within {:.0} % of 1/L {}; what remains is an algebraic prefactor z^a, \
+             a = {prefactor:.3} at z/L = {deepest}",
+            report.join("; "),
+            100.0 * APPROXIMATE,
+            from.map_or("at no sampled depth".to_string(), |z| format!("from z/L = {z} on"))
+        ),
+        approximation(largest, format!("z/L = {at} (rate vs 1)"), "exponential-like, rate 1/L, for z/L ≳ 2"),
         false,
     ))
 }

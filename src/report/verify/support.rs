@@ -6,6 +6,7 @@
 //! Tested by the unit tests below (rounding, sixth order of the derivative) and through every
 //! row of `tests/verify.rs`.
 
+use crate::analytic::heap;
 use crate::error::Result;
 use crate::model::{Closure, Compaction, PaperClosure, Params};
 use crate::numeric::free_surface::FreeSurface;
@@ -93,9 +94,107 @@ pub struct Check {
     pub expected_to_hold: bool,
 }
 
-/// The default angle of the free-surface rows, 25°.
-pub(super) fn default_theta() -> f64 {
-    25f64.to_radians()
+/// The angle of the free-surface rows when it lies in (θmin, θmax), in degrees.
+pub(super) const PREFERRED_THETA_DEGREES: f64 = 25.0;
+
+/// The tolerance of every fit and scaling the paper offers as approximate ("can be fitted
+/// by", "≈", "∼", "-like"): the largest error, relative to the quantity's scale, at most 10 %.
+pub(super) const APPROXIMATE: f64 = 0.10;
+
+/// The parameters a report is computed under, and the angle of its free-surface rows:
+/// θ = 25° when θmin < 25° < θmax, else the middle of (θmin, θmax), which the rows then say.
+pub(super) struct Setting {
+    /// The model parameters, validated.
+    pub(super) params: Params,
+    /// θ of the free-surface rows (radians).
+    pub(super) theta: f64,
+    /// Empty at 25°; otherwise which angle was used and why, the start of a row's prose.
+    theta_note: String,
+}
+
+impl Setting {
+    /// The setting of `params`: validated, θ chosen as above.
+    pub(super) fn new(params: &Params) -> Result<Self> {
+        params.validate()?;
+        let (low, high) = (heap::theta_min(params)?, heap::theta_max(params)?);
+        let preferred = PREFERRED_THETA_DEGREES.to_radians();
+        if low < preferred && preferred < high {
+            return Ok(Setting { params: *params, theta: preferred, theta_note: String::new() });
+        }
+        let theta = 0.5 * (low + high);
+        let theta_note = format!(
+            "θ = {:.4}°, the middle of (θmin, θmax) = ({:.4}°, {:.4}°), since {PREFERRED_THETA_DEGREES}° is \
+             outside it; ",
+            theta.to_degrees(),
+            low.to_degrees(),
+            high.to_degrees()
+        );
+        Ok(Setting { params: *params, theta, theta_note })
+    }
+
+    /// A row computed at [`Setting::theta`], its prose prefixed with the angle when not 25°.
+    pub(super) fn at_theta(&self, mut check: Check) -> Check {
+        check.computed = format!("{}{}", self.theta_note, check.computed);
+        check
+    }
+}
+
+/// An input of a row: `preferred` when `valid` for the parameters at hand, else `fallback`,
+/// with a note for the row's prose (empty when `preferred` is used).
+///
+/// The fixed inputs of the rows (φ0 = 0.6, P = 3, φw = 0.55, …) fit the default parameters;
+/// other parameters may put them outside their range, and then the row says what it used.
+pub(super) fn pick(name: &str, preferred: f64, valid: bool, fallback: f64, range: &str) -> (f64, String) {
+    if valid {
+        (preferred, String::new())
+    } else {
+        (fallback, format!("{name} = {fallback:.6} ({name} = {preferred} is outside {range}); "))
+    }
+}
+
+/// Half a unit of the last digit of a number printed with `decimals` decimals, with a few
+/// ulps of slack so that exactly half a unit counts as printing that digit.
+pub(super) fn half_unit(decimals: i32) -> f64 {
+    0.5 * 10f64.powi(-decimals) * (1.0 + 4.0 * f64::EPSILON)
+}
+
+/// Whether `value` prints as `printed` with `decimals` decimals: |value − printed| ≤ ½·10^−decimals.
+pub(super) fn rounds_to(value: f64, printed: f64, decimals: i32) -> bool {
+    (value - printed).abs() <= half_unit(decimals)
+}
+
+/// "rounds" or "does not round", for the prose of a printed-number row.
+pub(super) fn rounds_text(rounds: bool) -> &'static str {
+    if rounds {
+        "rounds"
+    } else {
+        "does not round"
+    }
+}
+
+/// "within" or "outside", for the prose of an approximation row.
+pub(super) fn within(max_error: f64) -> &'static str {
+    if max_error.is_finite() && max_error <= APPROXIMATE {
+        "within"
+    } else {
+        "outside"
+    }
+}
+
+/// A fit or scaling the paper offers as approximate: [`Status::Approximation`] when its
+/// largest error is within [`APPROXIMATE`], else [`Status::Disagrees`] with the error.
+pub(super) fn approximation(max_error: f64, at: String, claim: &str) -> Status {
+    if max_error.is_finite() && max_error <= APPROXIMATE {
+        Status::Approximation { max_error, at }
+    } else {
+        Status::Disagrees {
+            paper: claim.to_string(),
+            computed: format!(
+                "max error {max_error:.2e} at {at}, above the {:.0} % of an approximation",
+                100.0 * APPROXIMATE
+            ),
+        }
+    }
 }
 
 /// 10^⌈log10 e⌉, with a floor of 1e-16 (a measured zero).
@@ -264,6 +363,28 @@ mod tests {
         assert_eq!(round_up_to_power_of_ten(3e-15), 1e-14);
         assert_eq!(round_up_to_power_of_ten(1e-14), 1e-14);
         assert_eq!(round_up_to_power_of_ten(0.0), 1e-16);
+    }
+
+    #[test]
+    fn printed_numbers_round_on_both_sides_of_half_a_unit() {
+        assert!(rounds_to(1.3887, 1.4, 1) && rounds_to(1.449, 1.4, 1) && rounds_to(1.35, 1.4, 1));
+        assert!(!rounds_to(1.451, 1.4, 1) && !rounds_to(1.349, 1.4, 1) && !rounds_to(2.1365, 1.4, 1));
+        assert!(!rounds_to(f64::NAN, 1.4, 1));
+    }
+
+    #[test]
+    fn approximations_within_ten_percent_only() {
+        assert!(matches!(approximation(0.0999, "x".into(), "c"), Status::Approximation { .. }));
+        assert!(matches!(approximation(0.1001, "x".into(), "c"), Status::Disagrees { .. }));
+        assert!(matches!(approximation(f64::NAN, "x".into(), "c"), Status::Disagrees { .. }));
+    }
+
+    #[test]
+    fn inputs_fall_back_and_say_so() {
+        assert_eq!(pick("φw", 0.55, true, 0.6, "(φm, φ*)"), (0.55, String::new()));
+        let (value, note) = pick("φw", 0.55, false, 0.6, "(φm, φ*)");
+        assert_eq!(value, 0.6);
+        assert!(note.contains("φw = 0.55 is outside (φm, φ*)"), "{note}");
     }
 
     #[test]
