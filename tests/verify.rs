@@ -170,9 +170,15 @@ fn the_printed_flux_coefficient_is_compared_with_1_4() {
     // φm = 0.9, φM = 0.98: Γ(5/2) Li_{5/2}(Δ/φM)/Δ = 1.37664873283644256… (mpmath, 40 digits),
     // which prints as 1.4: the verdict flips.
     let p = Params { phi_m: 0.9, phi_max: 0.98, ..Params::default() };
-    let row = find(&verify::run_with(&p).expect("the report runs"), "printed 1.4").clone();
+    let checks = verify::run_with(&p).expect("the report runs");
+    let row = find(&checks, "printed 1.4");
     assert!(row.computed.contains("1.37665 (series), which rounds to 1.4"), "{}", row.computed);
     assert_eq!(row.status, Status::Holds { tolerance: 0.1 });
+    // The rows' fixed inputs outside this dense range are replaced, and the rows say so.
+    let chute = &find(&checks, "eq. velochute").computed;
+    assert!(chute.contains("(φw = 0.55 is outside (φm, φ*))"), "{chute}");
+    let plane = &find(&checks, "P(S)").computed;
+    assert!(plane.contains("(φ0 = 0.6 is outside (φm, φM))"), "{plane}");
 }
 
 #[test]
@@ -277,6 +283,13 @@ fn the_cli_takes_the_parameters() {
         .expect("granshear runs");
     assert_eq!(bad.status.code(), Some(2));
     assert!(bad.stdout.is_empty());
+    // The report checks the paper's closure: a linear-friction closure is refused, not ignored.
+    let loose = std::process::Command::new(env!("CARGO_BIN_EXE_granshear"))
+        .args(["verify", "--mu-loose", "0.3"])
+        .output()
+        .expect("granshear runs");
+    assert_eq!(loose.status.code(), Some(2));
+    assert!(loose.stdout.is_empty() && String::from_utf8_lossy(&loose.stderr).contains("--mu-loose"));
 }
 
 #[test]
