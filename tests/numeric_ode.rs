@@ -1,5 +1,8 @@
 //! Tests of `granshear::numeric::ode` (DOP853) against closed forms and mpmath
-//! references (`tests/data/ode_reference.json`, written by `tools/reference/ode.py`).
+//! references (`tests/data/ode_reference.json`, written by `tools/reference/ode.py`),
+//! and of its step-size control against E. Hairer's `dop853.f` itself: the same
+//! accepted and rejected steps and right-hand-side evaluations on nine runs
+//! (`tests/data/dop853_counts.json`, see `tools/reference/README.md`).
 //!
 //! Error measure: at each output point, `‖y − y_ref‖∞ / max(‖y_ref‖∞, floor)`, i.e.
 //! relative to the size of the state there. `floor` is 0 except where the solution
@@ -527,4 +530,105 @@ fn an_interval_of_one_ulp_is_crossed_in_one_step() {
     let sol = d.solve(|_x, y: &State<1>| State::<1>::new(y[0]), x0, State::<1>::new(1.0), &[x1]).unwrap();
     let want = (x1 - x0).exp();
     assert!((sol.y[0][0] - want).abs() <= 2.0 * f64::EPSILON, "{} vs {want}", sol.y[0][0]);
+}
+
+/// One run of Hairer's `dop853.f` (`tests/data/dop853_counts.json`; how it was made is
+/// in the file and in `tools/reference/README.md`).
+#[derive(Deserialize)]
+struct HairerCase {
+    name: String,
+    problem: String,
+    x0: f64,
+    x_end: f64,
+    y0: Vec<f64>,
+    rtol: f64,
+    atol: f64,
+    initial_step: Option<f64>,
+    nfcn: u32,
+    nstep: u32,
+    naccpt: u32,
+    nrejct: u32,
+    rejected_before_first_accept: u32,
+    y_end: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct HairerRuns {
+    cases: Vec<HairerCase>,
+}
+
+/// The Arenstorf orbit of Hairer's `dr_dop853.f`, written as its `FAREN`.
+fn arenstorf(_x: f64, y: &State<4>) -> State<4> {
+    let mu = 0.012277471;
+    let mu1 = 1.0 - mu;
+    let r1 = (y[0] + mu) * (y[0] + mu) + y[1] * y[1];
+    let r1 = r1 * r1.sqrt();
+    let r2 = (y[0] - mu1) * (y[0] - mu1) + y[1] * y[1];
+    let r2 = r2 * r2.sqrt();
+    State::<4>::new(
+        y[2],
+        y[3],
+        y[0] + 2.0 * y[3] - mu1 * (y[0] + mu) / r1 - mu * (y[0] - mu1) / r2,
+        y[1] - 2.0 * y[2] - mu1 * y[1] / r1 - mu * y[1] / r2,
+    )
+}
+
+/// Runs one case with only `x_end` as output point, so that, like the Fortran with
+/// `IOUT = 0`, no step computes the dense output's extra stages.
+fn run_hairer_case<const N: usize, F>(case: &HairerCase, f: F) -> (Solution<N>, Vec<f64>)
+where
+    F: FnMut(f64, &State<N>) -> State<N>,
+{
+    let d = Dop853 { rtol: case.rtol, atol: case.atol, initial_step: case.initial_step, ..Dop853::default() };
+    let y0 = State::<N>::from_column_slice(&case.y0);
+    let sol = d.solve(f, case.x0, y0, &[case.x_end]).unwrap_or_else(|e| panic!("{}: {e}", case.name));
+    let y_end = sol.y[0].iter().copied().collect();
+    (sol, y_end)
+}
+
+#[test]
+fn step_and_evaluation_counts_equal_hairers_dop853() {
+    let runs: HairerRuns = serde_json::from_str(include_str!("data/dop853_counts.json"))
+        .expect("tests/data/dop853_counts.json must parse");
+    assert!(runs.cases.len() >= 9);
+    for case in &runs.cases {
+        // The end values agree to what rounding differences can do: the arithmetic
+        // is the Fortran's up to the order of operations (e.g. `(Σ aⱼkⱼ)·h` against
+        // `h·(Σ aⱼkⱼ)`), so each step differs by ulps, which the flow then carries to
+        // the end. Measured: ≤ 1.1e-15 relative on y' = −y and the logistic pair;
+        // ≤ 2.3e-10 on the Arenstorf orbit, whose close approach to the moon amplifies
+        // perturbations ~10⁴-fold (a local error of rtol = 1e-7 ends as a global error
+        // of 7e-4 in y₃), so its bound is 1e-9.
+        let (((evaluations, steps, rejected), y_end), tolerance) = match case.problem.as_str() {
+            "arenstorf" => (counts(run_hairer_case::<4, _>(case, arenstorf)), 1e-9),
+            "exp_decay" => (counts(run_hairer_case::<1, _>(case, |_x, y: &State<1>| -y)), 1e-14),
+            "logistic_sqrt" => (
+                counts(run_hairer_case::<2, _>(case, |z: f64, y: &State<2>| {
+                    State::<2>::new(y[0] * (1.0 - y[0]), -(z * y[0]).sqrt())
+                })),
+                1e-14,
+            ),
+            other => panic!("{}: unknown problem {other}", case.name),
+        };
+        let name = &case.name;
+        // Same controller, same step sequence: every attempt is accepted or rejected
+        // alike. dop853.f leaves rejections before the first accepted step out of
+        // NREJCT; `rejected` counts them.
+        assert_eq!(steps, case.naccpt, "{name}: accepted steps");
+        assert_eq!(steps + rejected, case.nstep, "{name}: attempted steps");
+        assert_eq!(rejected, case.nrejct + case.rejected_before_first_accept, "{name}: rejected steps");
+        // dop853.f adds 2 to NFCN for f(x0) and HINIT's Euler step even when WORK(7)
+        // supplies the first step and HINIT is skipped.
+        let calls = case.nfcn - u32::from(case.initial_step.is_some());
+        assert_eq!(evaluations, calls, "{name}: right-hand-side evaluations");
+        let scale = case.y_end.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        assert_eq!(y_end.len(), case.y_end.len(), "{name}: dimension");
+        for (i, (&got, &want)) in y_end.iter().zip(&case.y_end).enumerate() {
+            assert!((got - want).abs() <= tolerance * scale, "{name}: y[{i}] = {got} vs Fortran {want}");
+        }
+    }
+}
+
+fn counts<const N: usize>((sol, y_end): (Solution<N>, Vec<f64>)) -> ((u32, u32, u32), Vec<f64>) {
+    ((sol.evaluations, sol.steps, sol.rejected), y_end)
 }

@@ -38,6 +38,18 @@
 //!   ([`Dop853::solve_until`]).
 //!
 //! # How it was tested
+//! * Same steps as Hairer's `dop853.f` (compiled with gfortran, default controller
+//!   settings, stiffness test off): on the Arenstorf orbit of his `dr_dop853.f` at
+//!   `rtol = atol = 1e-7, 1e-10, 1e-13` and with a given first step, on `y' = −y`
+//!   forward and backward and on `φ' = φ(1−φ)`, `V' = −√(zφ)`, the numbers of
+//!   accepted steps, of all attempted steps and of evaluations are the Fortran's
+//!   exactly (e.g. Arenstorf at 1e-7: 83 accepted, 33 rejected, 1361 evaluations;
+//!   `tests/data/dop853_counts.json`). Only the bookkeeping differs: `dop853.f`
+//!   leaves rejections before the first accepted step out of `NREJCT` (here 32, not
+//!   33), and adds one to `NFCN` for the unused `HINIT` call when the first step is
+//!   given; [`Solution::rejected`] and [`Solution::evaluations`] count what happened.
+//!   The end values agree to 1e-15 relative (2e-10 on the Arenstorf orbit, which
+//!   amplifies the rounding differences of a different order of operations).
 //! * The coefficient tables satisfy all 200 order conditions of order ≤ 8 (and fail
 //!   some of order 9); the embedded error formulas vanish on trees of order ≤ 5 and
 //!   ≤ 3; the dense output satisfies every condition of order ≤ 7 at several `s`, and
