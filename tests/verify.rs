@@ -9,7 +9,7 @@
 mod common;
 
 use granshear::analytic::heap;
-use granshear::numeric::free_surface::small_h_error;
+use granshear::flows::plate::small_h_error;
 use granshear::report::verify::{self, Check, Status};
 use granshear::Params;
 
