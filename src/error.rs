@@ -111,6 +111,17 @@ pub enum Error {
         /// The missing input's code name.
         name: &'static str,
     },
+    /// An input was given that the quantity, profile or scene does not read: refused, so
+    /// that a value the user meant to matter is never silently ignored.
+    #[error("{consumer} does not use the input{} {} (it reads: {reads})", if .unused.len() > 1 { "s" } else { "" }, .unused.join(", "))]
+    UnusedInput {
+        /// What was asked for (`heap-thickness`, `profile heap`, `scene "…"`).
+        consumer: String,
+        /// The code names of the inputs given that it does not read.
+        unused: Vec<&'static str>,
+        /// The inputs it does read, comma separated (or `nothing`).
+        reads: String,
+    },
     /// A quantity name that granshear does not know.
     #[error("unknown quantity `{name}`; known quantities: {known}")]
     UnknownQuantity {

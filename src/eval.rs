@@ -23,116 +23,7 @@ use crate::numeric::gravity::{self as general_gravity, GravityShear, ShearState}
 use crate::numeric::quad::Integral;
 use serde::Serialize;
 
-/// An input a quantity may need (code names of MODEL.md).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Input {
-    /// θ, the inclination (radians).
-    Theta,
-    /// z, the coordinate across the flow.
-    Z,
-    /// h, the layer thickness or gap.
-    H,
-    /// Vs, the slip velocity on a plate.
-    Vs,
-    /// φ0, the compaction at rest (plane shear; upper plate with gravity).
-    Phi0,
-    /// S, the shear stress.
-    S,
-    /// P, the pressure load (chute).
-    P,
-    /// φw, the wall compaction (chute).
-    PhiW,
-    /// Q, an imposed flux.
-    Q,
-    /// φ(0), the top compaction of a moving profile (gravity).
-    PhiTop,
-}
-
-impl Input {
-    /// The input's code name (`theta`, `phi_w`, …), as in MODEL.md and the JSON output.
-    ///
-    /// ```
-    /// assert_eq!(granshear::eval::Input::PhiW.name(), "phi_w");
-    /// ```
-    pub fn name(self) -> &'static str {
-        match self {
-            Input::Theta => "theta",
-            Input::Z => "z",
-            Input::H => "h",
-            Input::Vs => "vs",
-            Input::Phi0 => "phi0",
-            Input::S => "s",
-            Input::P => "p",
-            Input::PhiW => "phi_w",
-            Input::Q => "q",
-            Input::PhiTop => "phi_top",
-        }
-    }
-}
-
-/// The inputs given for one evaluation; quantities read only those they need.
-///
-/// ```
-/// let inputs = granshear::eval::Inputs { z: Some(2.0), ..Default::default() };
-/// assert_eq!(inputs.get(granshear::eval::Input::Z), Some(2.0));
-/// ```
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Inputs {
-    /// θ (radians).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub theta: Option<f64>,
-    /// z.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub z: Option<f64>,
-    /// h.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub h: Option<f64>,
-    /// Vs.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub vs: Option<f64>,
-    /// φ0.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub phi0: Option<f64>,
-    /// S.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub s: Option<f64>,
-    /// P.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub p: Option<f64>,
-    /// φw.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub phi_w: Option<f64>,
-    /// Q.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub q: Option<f64>,
-    /// φ(0) of a moving profile.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub phi_top: Option<f64>,
-}
-
-impl Inputs {
-    /// The value of one input, if given.
-    ///
-    /// ```
-    /// use granshear::eval::{Input, Inputs};
-    /// assert_eq!(Inputs::default().get(Input::Theta), None);
-    /// ```
-    pub fn get(&self, input: Input) -> Option<f64> {
-        match input {
-            Input::Theta => self.theta,
-            Input::Z => self.z,
-            Input::H => self.h,
-            Input::Vs => self.vs,
-            Input::Phi0 => self.phi0,
-            Input::S => self.s,
-            Input::P => self.p,
-            Input::PhiW => self.phi_w,
-            Input::Q => self.q,
-            Input::PhiTop => self.phi_top,
-        }
-    }
-}
+pub use crate::model::inputs::{Input, Inputs, Unit};
 
 /// The result of one evaluation.
 ///
@@ -163,7 +54,7 @@ impl Evaluation {
 }
 
 macro_rules! quantities {
-    ($( $variant:ident = $name:literal, [$($input:ident),*], $angle:literal, $summary:literal; )*) => {
+    ($( $variant:ident = $name:literal, [$($input:ident),*], $unit:ident, $summary:literal; )*) => {
         /// A named quantity of the model.
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         pub enum Quantity {
@@ -193,13 +84,24 @@ macro_rules! quantities {
                 match self { $(Quantity::$variant => &[$(Input::$input),*],)* }
             }
 
+            /// The unit of its value (an angle is radians in the library, degrees in the CLI).
+            ///
+            /// ```
+            /// use granshear::eval::{Quantity, Unit};
+            /// assert_eq!(Quantity::HeapFlux.unit(), Unit::Flux);
+            /// assert_eq!(Quantity::PlaneShearRate.unit().cli(), "√(g/D)");
+            /// ```
+            pub fn unit(self) -> Unit {
+                match self { $(Quantity::$variant => Unit::$unit,)* }
+            }
+
             /// Whether its value is an angle (radians in the library, degrees in the CLI).
             ///
             /// ```
             /// assert!(granshear::eval::Quantity::ThetaMax.is_angle());
             /// ```
             pub fn is_angle(self) -> bool {
-                match self { $(Quantity::$variant => $angle,)* }
+                self.unit() == Unit::Angle
             }
 
             /// One line saying what it is.
@@ -215,39 +117,39 @@ macro_rules! quantities {
 }
 
 quantities! {
-    ThetaMin = "theta-min", [], true, "θmin = atan μ, the lowest flowing angle";
-    ThetaMax = "theta-max", [], true, "θmax = atan(μ + μT/μN), the highest stationary angle";
-    HeapThickness = "heap-thickness", [Theta], false, "L(θ), thickness of the flowing layer (eq. ltetha)";
-    HeapPhi = "heap-phi", [Theta, Z], false, "φ_heap(z), compaction at depth z (eq. plog)";
-    HeapVelocityFit = "heap-velocity-fit", [Theta, Z], false, "V/V(0) by the paper's fit (eq. vsimpl)";
-    HeapVelocityCoefficient = "heap-velocity-coefficient", [], false, "∫(F/μT)^½ F′ dφ/φ with F0 = μT0 = 1 (eq. vheap), exact series";
-    HeapFluxCoefficient = "heap-flux-coefficient", [], false, "∫(F³/μT)^½ F′ dφ/φ with F0 = μT0 = 1 (eq. qheap), exact series";
-    HeapSurfaceVelocity = "heap-surface-velocity", [Theta], false, "V_heap(0), free-surface velocity (eq. vheap)";
-    HeapFlux = "heap-flux", [Theta], false, "Q_heap, grain volume flux (eq. qheap)";
-    HeapVelocity = "heap-velocity", [Theta, Z], false, "V_heap(z), exact velocity at depth z (eq. vprof)";
-    PlateFluxSmallH = "plate-flux-small-h", [Theta, H, Vs], false, "Q_plate for h/L ≲ 0.2 (eq. qsimp)";
-    PlateFlux = "plate-flux", [Theta, H, Vs], false, "Q_plate, exact flux of a core layer h (eq. qplate)";
-    PlateSlidingAngle = "plate-sliding-angle", [Theta, Q], true, "α with Q_heap(θ + α) = Q (immature sliding)";
-    PlanePressure = "plane-pressure", [Phi0, S], false, "P(S), plate pressure without gravity";
-    PlaneShearRate = "plane-shear-rate", [Phi0, S], false, "dV/dz, uniform shear rate without gravity (0 at rest)";
-    PlaneFriction = "plane-friction", [Phi0, S], false, "S/P, effective friction without gravity";
-    GravityStaticLength = "gravity-static-length", [], false, "L0 = F0/φM, static compaction length";
-    GravityMovingLength = "gravity-moving-length", [], false, "L = L0/(1 + μ μN/μT), moving compaction length";
-    GravityPhiStar = "gravity-phi-star", [S], false, "φ* with S = μF(φ*)";
-    GravityStaticPhi = "gravity-static-phi", [Phi0, Z], false, "φ0(z), static profile through φ0(0)";
-    GravityMovingPhi = "gravity-moving-phi", [PhiTop, Z], false, "φ(z), moving profile through φ(0)";
-    GravityPhiTopUniform = "gravity-phi-top-uniform", [H, Phi0], false, "φ(0) by mass conservation if the whole layer moves (closed form)";
-    GravityPhiTop = "gravity-phi-top", [H, Phi0, S], false, "φ(0) by mass conservation, with localization";
-    GravityPhiBottom = "gravity-phi-bottom", [H, Phi0, S], false, "φ(h) at the lower plate, with localization";
-    GravityLocalizationDepth = "gravity-localization-depth", [H, Phi0, S], false, "depth where the shear stops (null if none)";
-    GravityVelocityDrop = "gravity-velocity-drop", [H, Phi0, S], false, "V(0) − V(h)";
-    ChutePhiStar = "chute-phi-star", [P], false, "φ*, plug compaction, P = F(φ*)";
-    ChutePlugHalfWidth = "chute-plug-half-width", [P], false, "z* = μF(φ*)/φ*, plug half-width";
-    ChuteLayerLength = "chute-layer-length", [], false, "L* = μT F0/(μN φM), shear-layer length";
-    ChuteLayerWidth = "chute-layer-width", [P, PhiW], false, "zw − z*, shear-layer width from φw";
-    ChutePhi = "chute-phi", [P, Z], false, "φ(z) from the mid-plane (eq. eq:phic)";
-    ChuteVelocityFit = "chute-velocity-fit", [P, PhiW, Z], false, "(V − Vw)/(Vplug − Vw) by the paper's fit (eq. eq:fit)";
-    ChuteVelocityJump = "chute-velocity-jump", [P, PhiW], false, "Vplug − Vw across the shear layer";
+    ThetaMin = "theta-min", [], Angle, "θmin = atan μ, the lowest flowing angle";
+    ThetaMax = "theta-max", [], Angle, "θmax = atan(μ + μT/μN), the highest stationary angle";
+    HeapThickness = "heap-thickness", [Theta], Length, "L(θ), thickness of the flowing layer (eq. ltetha)";
+    HeapPhi = "heap-phi", [Theta, Z], One, "φ_heap(z), compaction at depth z (eq. plog)";
+    HeapVelocityFit = "heap-velocity-fit", [Theta, Z], One, "V/V(0) by the paper's fit (eq. vsimpl)";
+    HeapVelocityCoefficient = "heap-velocity-coefficient", [], One, "∫(F/μT)^½ F′ dφ/φ with F0 = μT0 = 1 (eq. vheap), exact series";
+    HeapFluxCoefficient = "heap-flux-coefficient", [], One, "∫(F³/μT)^½ F′ dφ/φ with F0 = μT0 = 1 (eq. qheap), exact series";
+    HeapSurfaceVelocity = "heap-surface-velocity", [Theta], Velocity, "V_heap(0), free-surface velocity (eq. vheap)";
+    HeapFlux = "heap-flux", [Theta], Flux, "Q_heap, grain volume flux (eq. qheap)";
+    HeapVelocity = "heap-velocity", [Theta, Z], Velocity, "V_heap(z), exact velocity at depth z (eq. vprof)";
+    PlateFluxSmallH = "plate-flux-small-h", [Theta, H, Vs], Flux, "Q_plate for h/L ≲ 0.2 (eq. qsimp)";
+    PlateFlux = "plate-flux", [Theta, H, Vs], Flux, "Q_plate, exact flux of a core layer h (eq. qplate)";
+    PlateSlidingAngle = "plate-sliding-angle", [Theta, Q], Angle, "α with Q_heap(θ + α) = Q (immature sliding)";
+    PlanePressure = "plane-pressure", [Phi0, S], Stress, "P(S), plate pressure without gravity";
+    PlaneShearRate = "plane-shear-rate", [Phi0, S], ShearRate, "dV/dz, uniform shear rate without gravity (0 at rest)";
+    PlaneFriction = "plane-friction", [Phi0, S], One, "S/P, effective friction without gravity";
+    GravityStaticLength = "gravity-static-length", [], Length, "L0 = F0/φM, static compaction length";
+    GravityMovingLength = "gravity-moving-length", [], Length, "L = L0/(1 + μ μN/μT), moving compaction length";
+    GravityPhiStar = "gravity-phi-star", [S], One, "φ* with S = μF(φ*)";
+    GravityStaticPhi = "gravity-static-phi", [Phi0, Z], One, "φ0(z), static profile through φ0(0)";
+    GravityMovingPhi = "gravity-moving-phi", [PhiTop, Z], One, "φ(z), moving profile through φ(0)";
+    GravityPhiTopUniform = "gravity-phi-top-uniform", [H, Phi0], One, "φ(0) by mass conservation if the whole layer moves (closed form)";
+    GravityPhiTop = "gravity-phi-top", [H, Phi0, S], One, "φ(0) by mass conservation, with localization";
+    GravityPhiBottom = "gravity-phi-bottom", [H, Phi0, S], One, "φ(h) at the lower plate, with localization";
+    GravityLocalizationDepth = "gravity-localization-depth", [H, Phi0, S], Length, "depth where the shear stops (null if none)";
+    GravityVelocityDrop = "gravity-velocity-drop", [H, Phi0, S], Velocity, "V(0) − V(h)";
+    ChutePhiStar = "chute-phi-star", [P], One, "φ*, plug compaction, P = F(φ*)";
+    ChutePlugHalfWidth = "chute-plug-half-width", [P], Length, "z* = μF(φ*)/φ*, plug half-width";
+    ChuteLayerLength = "chute-layer-length", [], Length, "L* = μT F0/(μN φM), shear-layer length";
+    ChuteLayerWidth = "chute-layer-width", [P, PhiW], Length, "zw − z*, shear-layer width from φw";
+    ChutePhi = "chute-phi", [P, Z], One, "φ(z) from the mid-plane (eq. eq:phic)";
+    ChuteVelocityFit = "chute-velocity-fit", [P, PhiW, Z], One, "(V − Vw)/(Vplug − Vw) by the paper's fit (eq. eq:fit)";
+    ChuteVelocityJump = "chute-velocity-jump", [P, PhiW], Velocity, "Vplug − Vw across the shear layer";
 }
 
 impl Quantity {
@@ -316,7 +218,8 @@ impl Quantity {
 /// (closed forms of the paper's closure where they exist).
 ///
 /// A missing input is an [`Error::MissingInput`]; an input outside its range an
-/// [`Error::OutOfRange`] that names it.
+/// [`Error::OutOfRange`] that names it; an input given that the quantity does not read an
+/// [`Error::UnusedInput`].
 ///
 /// ```
 /// use granshear::{Params, Error, eval::{evaluate, Inputs, Quantity}};
@@ -347,6 +250,7 @@ pub fn evaluate_with(
     options: &Options,
 ) -> Result<Evaluation> {
     params.validate()?;
+    refuse_unused(quantity.name().to_string(), inputs, quantity.inputs())?;
     match options.mu_loose {
         Some(mu_loose) => {
             numeric(quantity, &LinearFrictionClosure::new(*params, mu_loose, params.mu)?, inputs)
@@ -356,6 +260,25 @@ pub fn evaluate_with(
         }
         None => analytic(quantity, params, inputs),
     }
+}
+
+/// An [`Error::UnusedInput`] naming every input given that `reads` does not contain.
+///
+/// ```
+/// use granshear::{Error, eval::{refuse_unused, Input, Inputs}};
+/// let inputs = Inputs { theta: Some(0.4), p: Some(3.0), z: Some(9.0), ..Inputs::default() };
+/// let err = refuse_unused("heap-thickness".into(), &inputs, &[Input::Theta]).unwrap_err();
+/// assert!(matches!(err, Error::UnusedInput { ref unused, .. } if unused == &["z", "p"]));
+/// ```
+pub fn refuse_unused(consumer: String, inputs: &Inputs, reads: &[Input]) -> Result<()> {
+    let unused: Vec<&'static str> =
+        inputs.given().filter(|(i, _)| !reads.contains(i)).map(|(i, _)| i.name()).collect();
+    if unused.is_empty() {
+        return Ok(());
+    }
+    let names: Vec<&str> = reads.iter().map(|i| i.name()).collect();
+    let reads = if names.is_empty() { "nothing".to_string() } else { names.join(", ") };
+    Err(Error::UnusedInput { consumer, unused, reads })
 }
 
 fn required(quantity: Quantity, inputs: &Inputs, input: Input) -> Result<f64> {

@@ -1,6 +1,7 @@
-//! The CLI: JSON shape, exit codes, and nothing on stdout on error.
+//! The CLI: JSON shape, exit codes, nothing on stdout on error, unused inputs refused,
+//! quiet closed pipes, one-line write failures, shortest round-trip numbers.
 
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
 
 fn granshear(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_granshear")).args(args).output().expect("the binary runs")
@@ -16,6 +17,8 @@ fn eval_json_has_the_documented_fields() {
     }
     assert_eq!(v["quantity"], "heap-thickness");
     assert_eq!(v["inputs"]["theta"], 25.0);
+    assert_eq!(v["unit"], "D");
+    assert_eq!(v["closure"], serde_json::json!({"kind": "paper"}));
     assert!(v["value"].as_f64().unwrap() > 1.0 / 0.65);
 }
 
@@ -73,4 +76,167 @@ fn eval_repeat_adds_seconds_per_call_and_keeps_the_value() {
     let t = b["seconds_per_call"].as_f64().unwrap();
     assert!(t > 0.0 && t < 1.0, "{t}");
     assert_eq!(granshear(&["eval", "heap-flux", "--theta", "25", "--repeat", "0"]).status.code(), Some(2));
+    // Timing without a place to report it is refused, not silently done.
+    let plain = granshear(&["eval", "heap-flux", "--theta", "25", "--repeat", "10"]);
+    assert_eq!(plain.status.code(), Some(2));
+    assert!(plain.stdout.is_empty());
+}
+
+fn stderr_of(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).to_string()
+}
+
+/// Exit 2, nothing on stdout, one line on stderr of at most 200 characters containing `needle`.
+fn assert_one_line_error(args: &[&str], needle: &str) {
+    let out = granshear(args);
+    let err = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(out.stdout.is_empty(), "{args:?}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    assert!(err.trim_end().chars().count() <= 200, "{args:?}: {} chars: {err}", err.chars().count());
+    assert!(err.contains(needle), "{args:?}: {err} should contain {needle}");
+}
+
+#[test]
+fn unused_inputs_are_refused_by_name() {
+    assert_one_line_error(&["eval", "heap-thickness", "--theta", "25", "--p", "3", "--z", "9"], " p");
+    assert_one_line_error(&["eval", "theta-min", "--h", "3"], "h");
+    assert_one_line_error(&["profile", "heap", "--theta", "25", "--h", "3"], "h");
+    assert_one_line_error(
+        &["profile", "gravity", "--h", "10", "--phi0", "0.6", "--s", "2", "--depth", "2"],
+        "depth",
+    );
+    // No profile reads z: the flag is not offered at all.
+    let out = granshear(&["profile", "heap", "--z", "1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn a_negative_infinity_is_a_value_named_in_the_error() {
+    assert_one_line_error(&["eval", "heap-thickness", "--theta", "-inf"], "theta = -inf");
+    assert_one_line_error(&["eval", "plane-pressure", "--phi0", "0.55", "--s", "-inf"], "s = -inf");
+}
+
+#[test]
+fn an_unknown_quantity_is_one_short_line_with_suggestions() {
+    assert_one_line_error(&["eval", "heap-thicknes"], "heap-thickness");
+    assert_one_line_error(&["eval", &"x".repeat(300)], "granshear quantities");
+}
+
+#[test]
+fn a_non_finite_value_is_an_error_naming_the_quantity() {
+    assert_one_line_error(&["eval", "heap-flux", "--theta", "25", "--f0", "1e308"], "heap-flux = inf");
+}
+
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_granshear"))
+        .args(["profile", "heap", "--theta", "25", "--points", "100000"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    let mut first = [0u8; 16];
+    std::io::Read::read_exact(&mut stdout, &mut first).unwrap();
+    drop(stdout); // the reader goes away, as `| head -1` does
+    let out = child.wait_with_output().unwrap();
+    assert!(matches!(out.status.code(), Some(0 | 141)), "{:?}", out.status);
+    assert!(out.stderr.is_empty(), "{}", stderr_of(&out));
+    assert_eq!(&first, b"z,phi,gap,veloci");
+}
+
+#[test]
+fn a_failed_write_is_one_line_and_a_non_zero_exit() {
+    let full = std::fs::File::options().write(true).open("/dev/full").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_granshear"))
+        .args(["eval", "heap-flux", "--theta", "25"])
+        .stdout(full)
+        .output()
+        .unwrap();
+    let err = stderr_of(&out);
+    assert!(!out.status.success() && out.status.code() != Some(101), "{:?}", out.status);
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("cannot write"), "{err}");
+}
+
+#[test]
+fn numbers_are_printed_in_shortest_round_trip_form_with_an_exponent_when_shorter() {
+    let out = granshear(&["profile", "heap", "--theta", "25", "--points", "3", "--depth", "200"]);
+    assert!(out.status.success(), "{}", stderr_of(&out));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let last = text.lines().last().unwrap();
+    let gap: &str = last.split(',').nth(2).unwrap();
+    assert!(gap.contains('e') && gap.len() < 30, "{last}");
+    for cell in text.lines().skip(1).flat_map(|l| l.split(',')) {
+        let x: f64 = cell.parse().unwrap();
+        assert!(x.is_finite());
+        let (plain, exponent) = (format!("{x}"), format!("{x:e}"));
+        assert_eq!(cell.len(), plain.len().min(exponent.len()), "{cell}");
+    }
+}
+
+#[test]
+fn the_closure_flag_selects_the_linear_friction_closure() {
+    let args = ["eval", "heap-flux", "--theta", "25", "--json"];
+    let paper = granshear(&[&args[..], &["--closure", "paper"]].concat());
+    let by_flag = granshear(&[&args[..], &["--closure", "linear-friction", "--mu-loose", "0.3"]].concat());
+    let alone = granshear(&[&args[..], &["--mu-loose", "0.3"]].concat());
+    let (paper, by_flag, alone): (serde_json::Value, serde_json::Value, serde_json::Value) = (
+        serde_json::from_slice(&paper.stdout).unwrap(),
+        serde_json::from_slice(&by_flag.stdout).unwrap(),
+        serde_json::from_slice(&alone.stdout).unwrap(),
+    );
+    assert_eq!(by_flag["value"], alone["value"]);
+    assert_ne!(by_flag["value"], paper["value"]);
+    assert_eq!(
+        by_flag["closure"],
+        serde_json::json!({"kind": "linear-friction", "mu_loose": 0.3, "mu_dense": 0.36})
+    );
+    assert_one_line_error(
+        &["eval", "heap-flux", "--theta", "25", "--closure", "linear-friction"],
+        "--mu-loose",
+    );
+    assert_one_line_error(
+        &["eval", "heap-flux", "--theta", "25", "--closure", "paper", "--mu-loose", "0.3"],
+        "--mu-loose",
+    );
+}
+
+#[test]
+fn json_units_are_the_quantities_own() {
+    for (args, unit) in [
+        (&["eval", "theta-max", "--json"][..], "deg"),
+        (&["eval", "heap-flux", "--theta", "25", "--json"], "D√(gD)"),
+        (&["eval", "heap-surface-velocity", "--theta", "25", "--json"], "√(gD)"),
+        (&["eval", "plane-pressure", "--phi0", "0.55", "--s", "1", "--json"], "ρgD"),
+        (&["eval", "plane-shear-rate", "--phi0", "0.55", "--s", "1", "--json"], "√(g/D)"),
+        (&["eval", "heap-phi", "--theta", "25", "--z", "1", "--json"], "1"),
+    ] {
+        let out = granshear(args);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["unit"], unit, "{args:?}");
+    }
+}
+
+#[test]
+fn profile_json_is_equal_length_columns_and_meta() {
+    let out = granshear(&[
+        "profile", "gravity", "--h", "10", "--phi0", "0.6", "--s", "2", "--points", "17", "--format", "json",
+    ]);
+    assert!(out.status.success(), "{}", stderr_of(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let columns = doc["columns"].as_object().unwrap();
+    let names: Vec<&str> = columns.keys().map(String::as_str).collect();
+    assert_eq!(names, ["z", "phi", "gap", "velocity", "tau_xz", "tau_zz"]);
+    assert!(columns.values().all(|c| c.as_array().unwrap().len() == 17), "{doc}");
+    let meta = &doc["meta"];
+    for key in ["method", "velocity_error", "evaluations", "warnings", "params", "inputs", "closure", "flow"]
+    {
+        assert!(meta.get(key).is_some(), "meta lacks {key}: {meta}");
+    }
+    assert_eq!(meta["flow"], "gravity");
+    assert_eq!(meta["inputs"], serde_json::json!({"h": 10.0, "phi0": 0.6, "s": 2.0}));
+    assert_eq!(meta["closure"]["kind"], "paper");
 }

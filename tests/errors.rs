@@ -3,8 +3,8 @@
 use granshear::eval::{evaluate, Input, Inputs, Quantity};
 use granshear::{Error, Params};
 
-/// Inputs valid for every quantity at the default parameters.
-fn valid_inputs(quantity: Quantity) -> Inputs {
+/// Values valid for every quantity at the default parameters.
+fn valid_values(quantity: Quantity) -> Inputs {
     let plane_shear =
         matches!(quantity, Quantity::PlanePressure | Quantity::PlaneShearRate | Quantity::PlaneFriction);
     Inputs {
@@ -21,21 +21,19 @@ fn valid_inputs(quantity: Quantity) -> Inputs {
     }
 }
 
+/// The inputs `quantity` reads, at valid values (an input it does not read is refused).
+fn valid_inputs(quantity: Quantity) -> Inputs {
+    let all = valid_values(quantity);
+    let mut inputs = Inputs::default();
+    for &input in quantity.inputs() {
+        *inputs.slot_mut(input) = all.get(input);
+    }
+    inputs
+}
+
 fn with(inputs: Inputs, input: Input, value: Option<f64>) -> Inputs {
     let mut i = inputs;
-    let slot = match input {
-        Input::Theta => &mut i.theta,
-        Input::Z => &mut i.z,
-        Input::H => &mut i.h,
-        Input::Vs => &mut i.vs,
-        Input::Phi0 => &mut i.phi0,
-        Input::S => &mut i.s,
-        Input::P => &mut i.p,
-        Input::PhiW => &mut i.phi_w,
-        Input::Q => &mut i.q,
-        Input::PhiTop => &mut i.phi_top,
-    };
-    *slot = value;
+    *i.slot_mut(input) = value;
     i
 }
 
@@ -157,4 +155,33 @@ fn phi_star_without_friction_names_mu() {
 fn unknown_quantity_lists_the_known_ones() {
     let e = Quantity::from_name("heap-thicknes").unwrap_err();
     assert!(e.to_string().contains("heap-thickness"));
+}
+
+#[test]
+fn every_input_a_quantity_does_not_read_is_refused_by_name() {
+    for &q in Quantity::ALL {
+        for input in Input::ALL.into_iter().filter(|i| !q.inputs().contains(i)) {
+            let inputs = with(valid_inputs(q), input, valid_values(q).get(input));
+            match evaluate(q, &Params::default(), &inputs) {
+                Err(Error::UnusedInput { unused, .. }) => assert_eq!(unused, [input.name()], "{}", q.name()),
+                other => panic!("{} with the unused {}: {other:?}", q.name(), input.name()),
+            }
+        }
+    }
+}
+
+#[test]
+fn unused_inputs_are_all_named_in_one_line() {
+    let inputs = Inputs { theta: Some(0.45), p: Some(3.0), z: Some(9.0), ..Inputs::default() };
+    let e = evaluate(Quantity::HeapThickness, &Params::default(), &inputs).unwrap_err();
+    assert_eq!(e.to_string(), "heap-thickness does not use the inputs z, p (it reads: theta)");
+}
+
+#[test]
+fn profiles_refuse_inputs_their_flow_does_not_read() {
+    use granshear::eval::Options;
+    use granshear::report::profile::{flow_profile, Flow};
+    let inputs = Inputs { theta: Some(0.45), z: Some(1.0), ..Inputs::default() };
+    let e = flow_profile(Flow::Heap, &Params::default(), &Options::default(), &inputs, 5, 3.0).unwrap_err();
+    assert!(matches!(e, Error::UnusedInput { ref unused, .. } if unused == &["z"]), "{e}");
 }

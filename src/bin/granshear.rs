@@ -1,13 +1,28 @@
 //! `granshear`: the command line over the library. Angles are taken and printed in degrees.
 //!
-//! Every library error becomes one line on stderr and exit code 2, with nothing on stdout.
+//! Every failure is one line on stderr (at most 200 characters) with nothing on stdout:
+//! exit code 2 for invalid or unused inputs, non-finite results and library errors; 1 when
+//! `verify` finds a check that fails; 74 when stdout cannot be written (e.g. `> /dev/full`);
+//! 141, quietly, when the reader closes the pipe (`| head`). The input and parameter flags
+//! are built from the library's tables (`granshear::model::inputs`).
 
+// The binary's own modules sit in `src/bin/granshear/` (a crate root resolves modules
+// beside itself, hence the paths).
+#[path = "granshear/flags.rs"]
+mod flags;
+#[path = "granshear/output.rs"]
+mod output;
+
+use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser, Subcommand};
-use granshear::eval::{evaluate_with, Inputs, Method, Options, Quantity};
-use granshear::report::profile::{flow_profile, Flow, ProfileFormat};
+use flags::{EvalReads, InputFlags, ParamFlags, ProfileReads};
+use granshear::eval::{evaluate_with, Input, Method, Options, Quantity};
+use granshear::numeric::profile::Profile;
+use granshear::report::profile::{flow_profile, Flow};
 use granshear::report::verify;
 use granshear::{Error, Params};
-use serde_json::json;
+use output::{number, Failure};
+use serde_json::{json, Value};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -44,7 +59,7 @@ enum Command {
         #[arg(long, default_value = "reports")]
         out: std::path::PathBuf,
     },
-    /// List every quantity with the inputs it needs.
+    /// List every quantity with the inputs it needs and its unit.
     Quantities {
         /// Print the README's Markdown table instead.
         #[arg(long)]
@@ -54,33 +69,49 @@ enum Command {
     Verify,
 }
 
-/// The model parameters, defaults from MODEL.md (3D set).
+/// The closure: `--closure` and its parameter `--mu-loose`.
 #[derive(Args)]
-struct ParamArgs {
-    /// φm, loosest compaction with a contact network.
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
-    phi_m: f64,
-    /// φM, random close packing.
-    #[arg(long, default_value_t = 0.65, allow_negative_numbers = true)]
-    phi_max: f64,
-    /// F0, scale of the contact stress.
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
-    f0: f64,
-    /// μT0, scale of the Bagnold shear coefficient.
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
-    mu_t0: f64,
-    /// μ, Coulomb friction.
-    #[arg(long, default_value_t = 0.36, allow_negative_numbers = true)]
-    mu: f64,
-    /// μN/μT, dilatancy ratio.
-    #[arg(long, default_value_t = 4.7, allow_negative_numbers = true)]
-    dilatancy: f64,
-    /// μ(φm): use the linear-friction closure from μ(φm) to μ(φM) = --mu (general path).
-    #[arg(long, allow_negative_numbers = true)]
+struct ClosureFlags {
+    /// The closure: paper (eq. eq:FmuT) or linear-friction (μ from --mu-loose at φm to --mu at φM).
+    #[arg(long, value_enum)]
+    closure: Option<ClosureArg>,
+    /// μ(φm) of the linear-friction closure; given alone, it selects that closure.
+    #[arg(long, allow_hyphen_values = true)]
     mu_loose: Option<f64>,
-    /// analytic (closed forms where they exist) or numeric (the general path).
-    #[arg(long, value_enum, default_value_t = MethodArg::Analytic)]
-    method: MethodArg,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum ClosureArg {
+    Paper,
+    LinearFriction,
+}
+
+impl ClosureFlags {
+    /// The closure chosen, as the library's options take it today: `None` for the paper's
+    /// closure, `Some(μ(φm))` for the linear-friction one. The one place that reads the two
+    /// flags (when `ClosureSpec` lands: Paper → `ClosureSpec::Paper`, `Some(x)` →
+    /// `ClosureSpec::LinearFriction { mu_loose: x }`).
+    fn chosen(&self) -> Result<Option<f64>, Failure> {
+        match (self.closure, self.mu_loose) {
+            (None | Some(ClosureArg::LinearFriction), Some(mu_loose)) => Ok(Some(mu_loose)),
+            (None | Some(ClosureArg::Paper), None) => Ok(None),
+            (Some(ClosureArg::Paper), Some(_)) => Err(Failure::Usage(
+                "--mu-loose is a parameter of --closure linear-friction, not of the paper's closure"
+                    .to_string(),
+            )),
+            (Some(ClosureArg::LinearFriction), None) => {
+                Err(Failure::Usage("--closure linear-friction needs --mu-loose, its μ(φm)".to_string()))
+            }
+        }
+    }
+}
+
+/// The closure as every JSON output records it.
+fn closure_json(mu_loose: Option<f64>, params: &Params) -> Value {
+    match mu_loose {
+        None => json!({"kind": "paper"}),
+        Some(mu_loose) => json!({"kind": "linear-friction", "mu_loose": mu_loose, "mu_dense": params.mu}),
+    }
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -89,89 +120,25 @@ enum MethodArg {
     Numeric,
 }
 
-impl ParamArgs {
-    fn options(&self) -> Options {
-        let method = match self.method {
-            MethodArg::Analytic => Method::Analytic,
-            MethodArg::Numeric => Method::Numeric,
-        };
-        Options { method, mu_loose: self.mu_loose }
-    }
-}
-
-impl ParamArgs {
-    fn params(&self) -> Result<Params, Error> {
-        Params::new(self.phi_m, self.phi_max, self.f0, self.mu_t0, self.mu, self.dilatancy)
-    }
-}
-
-/// The flow inputs; each quantity reads those it needs.
-#[derive(Args)]
-struct InputArgs {
-    /// θ, inclination in degrees.
-    #[arg(long, allow_negative_numbers = true)]
-    theta: Option<f64>,
-    /// z, coordinate across the flow (grain diameters).
-    #[arg(long, allow_negative_numbers = true)]
-    z: Option<f64>,
-    /// h, layer thickness or gap (grain diameters).
-    #[arg(long, allow_negative_numbers = true)]
-    h: Option<f64>,
-    /// Vs, slip velocity on the plate (√(gD)).
-    #[arg(long, allow_negative_numbers = true)]
-    vs: Option<f64>,
-    /// φ0, compaction at rest.
-    #[arg(long, allow_negative_numbers = true)]
-    phi0: Option<f64>,
-    /// S, shear stress (ρgD).
-    #[arg(long, allow_negative_numbers = true)]
-    s: Option<f64>,
-    /// P, pressure load (ρgD).
-    #[arg(long, allow_negative_numbers = true)]
-    p: Option<f64>,
-    /// φw, wall compaction.
-    #[arg(long, allow_negative_numbers = true)]
-    phi_w: Option<f64>,
-    /// Q, imposed flux (D√(gD)).
-    #[arg(long, allow_negative_numbers = true)]
-    q: Option<f64>,
-    /// φ(0), top compaction of a moving profile.
-    #[arg(long, allow_negative_numbers = true)]
-    phi_top: Option<f64>,
-}
-
-impl InputArgs {
-    /// The library's inputs: θ converted to radians.
-    fn inputs(&self) -> Inputs {
-        Inputs {
-            theta: self.theta.map(f64::to_radians),
-            z: self.z,
-            h: self.h,
-            vs: self.vs,
-            phi0: self.phi0,
-            s: self.s,
-            p: self.p,
-            phi_w: self.phi_w,
-            q: self.q,
-            phi_top: self.phi_top,
-        }
-    }
-}
-
 #[derive(Args)]
 struct EvalArgs {
     /// The quantity's name, e.g. heap-thickness.
     quantity: String,
     #[command(flatten)]
-    params: ParamArgs,
+    params: ParamFlags,
     #[command(flatten)]
-    inputs: InputArgs,
+    closure: ClosureFlags,
+    /// analytic (closed forms where they exist) or numeric (the general path).
+    #[arg(long, value_enum, default_value_t = MethodArg::Analytic)]
+    method: MethodArg,
+    #[command(flatten)]
+    inputs: InputFlags<EvalReads>,
     /// Print one JSON object instead of the bare value.
     #[arg(long)]
     json: bool,
     /// Evaluate N times in-process and add `seconds_per_call` (median over batches) to the
-    /// JSON; a rough timing for scripts, not a benchmark (those are `cargo bench`).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    /// JSON (needs --json); a rough timing for scripts, not a benchmark (`cargo bench`).
+    #[arg(long, requires = "json", value_parser = clap::value_parser!(u32).range(1..))]
     repeat: Option<u32>,
 }
 
@@ -195,25 +162,38 @@ fn seconds_per_call(repeat: u32, mut f: impl FnMut() -> Result<(), Error>) -> Re
     Ok(times[times.len() / 2])
 }
 
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum FormatArg {
+    /// Comma-separated, one header row.
+    Csv,
+    /// `{"columns": {name: [values…]}, "meta": {…}}`.
+    Json,
+}
+
 #[derive(Args)]
 struct ProfileArgs {
     /// The flow.
-    #[arg(value_enum)]
-    flow: Flow,
+    #[arg(value_parser = PossibleValuesParser::new(Flow::ALL.map(Flow::name)))]
+    flow: String,
     #[command(flatten)]
-    params: ParamArgs,
+    params: ParamFlags,
     #[command(flatten)]
-    inputs: InputArgs,
+    closure: ClosureFlags,
+    #[command(flatten)]
+    inputs: InputFlags<ProfileReads>,
     /// Number of grid points.
     #[arg(long, default_value_t = 101)]
     points: usize,
-    /// Depth of the heap profile in units of L(θ) (heap only; the heap has no bottom).
-    #[arg(long, default_value_t = 5.0)]
-    depth: f64,
+    /// Depth of the heap profile in units of L(θ) (heap only; the heap has no bottom) [default: 5].
+    #[arg(long, allow_hyphen_values = true)]
+    depth: Option<f64>,
     /// Output format.
-    #[arg(long, value_enum, default_value_t = ProfileFormat::Csv)]
-    format: ProfileFormat,
+    #[arg(long, value_enum, default_value_t = FormatArg::Csv)]
+    format: FormatArg,
 }
+
+/// The heap profile's default depth, in units of L(θ).
+const DEFAULT_HEAP_DEPTH: f64 = 5.0;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -221,20 +201,33 @@ fn main() -> ExitCode {
         Command::Eval(args) => run_eval(&args),
         Command::Profile(args) => run_profile(&args),
         Command::Scene { file, out } => run_scene(&file, &out),
-        Command::Reproduce { scenes, out } => {
-            granshear::report::reproduce::reproduce(&scenes, &out).map(|w| listing(&w.files))
-        }
+        Command::Reproduce { scenes, out } => granshear::report::reproduce::reproduce(&scenes, &out)
+            .map(|w| listing(&w.files))
+            .map_err(Failure::from),
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
         Command::Verify => return run_verify(),
     };
     match result {
-        Ok(text) => {
-            println!("{text}");
-            ExitCode::SUCCESS
-        }
-        Err(error) => {
-            eprintln!("granshear: {error}");
-            ExitCode::from(2)
+        Ok(text) => emit(&text, ExitCode::SUCCESS),
+        Err(failure) => fail(&failure),
+    }
+}
+
+/// One line on stderr and exit 2.
+fn fail(failure: &Failure) -> ExitCode {
+    output::note(&output::one_line(&failure.to_string(), output::MAX_ERROR_CHARS - "granshear: ".len()));
+    ExitCode::from(2)
+}
+
+/// Prints `text` and exits with `code`; a closed pipe exits quietly, a failed write with
+/// one line.
+fn emit(text: &str, code: ExitCode) -> ExitCode {
+    match output::print(text) {
+        Ok(()) => code,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::from(output::EXIT_CLOSED_PIPE),
+        Err(e) => {
+            output::note(&output::one_line(&format!("cannot write the output: {e}"), 180));
+            ExitCode::from(output::EXIT_WRITE_FAILED)
         }
     }
 }
@@ -243,29 +236,46 @@ fn main() -> ExitCode {
 fn run_verify() -> ExitCode {
     match verify::run() {
         Ok(checks) => {
-            print!("{}", verify::render_table(&checks));
             let failed = verify::failures(&checks);
             for check in &failed {
-                eprintln!("granshear: verify: {} failed: {}", check.label, check.status.text());
+                output::note(&format!("verify: {} failed: {}", check.label, check.status.text()));
             }
-            if failed.is_empty() {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::from(1)
-            }
+            let code = if failed.is_empty() { ExitCode::SUCCESS } else { ExitCode::from(1) };
+            emit(&verify::render_table(&checks), code)
         }
-        Err(error) => {
-            eprintln!("granshear: {error}");
-            ExitCode::from(2)
-        }
+        Err(error) => fail(&Failure::Model(error)),
     }
 }
 
-fn run_eval(args: &EvalArgs) -> Result<String, Error> {
+/// `value` if finite, else a [`Failure::NotFinite`] naming `what`.
+fn finite(what: impl FnOnce() -> String, value: f64) -> Result<f64, Failure> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Failure::NotFinite { what: what(), value })
+    }
+}
+
+fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
     let quantity = Quantity::from_name(&args.quantity)?;
     let params = args.params.params()?;
-    let (inputs, options) = (args.inputs.inputs(), args.params.options());
+    let mu_loose = args.closure.chosen()?;
+    let method = match args.method {
+        MethodArg::Analytic => Method::Analytic,
+        MethodArg::Numeric => Method::Numeric,
+    };
+    let options = Options { method, mu_loose };
+    let inputs = args.inputs.library();
     let evaluation = evaluate_with(quantity, &params, &inputs, &options)?;
+    let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };
+    let value = evaluation.value.map(to_cli_units);
+    if let Some(v) = value {
+        finite(|| quantity.name().to_string(), v)?;
+    }
+    let estimate = evaluation.error_estimate.map(to_cli_units);
+    if let Some(e) = estimate {
+        finite(|| format!("the error estimate of {}", quantity.name()), e)?;
+    }
     let timing = match args.repeat {
         Some(n) => Some(seconds_per_call(n, || {
             std::hint::black_box(evaluate_with(quantity, &params, std::hint::black_box(&inputs), &options)?);
@@ -273,33 +283,21 @@ fn run_eval(args: &EvalArgs) -> Result<String, Error> {
         })?),
         None => None,
     };
-    let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };
-    let value = evaluation.value.map(to_cli_units);
     if !args.json {
         for warning in &evaluation.warnings {
-            eprintln!("granshear: warning: {warning}");
+            output::note(&format!("warning: {warning}"));
         }
-        return Ok(value.map_or_else(|| "none".to_string(), |v| v.to_string()));
-    }
-    // The inputs echo what was given, in CLI units (θ in degrees).
-    let mut inputs =
-        serde_json::to_value(granshear::eval::Inputs { theta: args.inputs.theta, ..args.inputs.inputs() })
-            .map_err(|e| Error::NoSolution(e.to_string()))?;
-    if let Some(map) = inputs.as_object_mut() {
-        map.retain(|name, _| quantity.inputs().iter().any(|i| i.name() == name));
+        return Ok(value.map_or_else(|| "none".to_string(), number));
     }
     let mut object = json!({
         "quantity": quantity.name(),
         "value": value,
-        "unit": if quantity.is_angle() { "degree" } else { "dimensionless" },
-        "inputs": inputs,
+        "unit": quantity.unit().cli(),
+        "inputs": args.inputs.given,
         "params": params,
-        "closure": match args.params.mu_loose {
-            None => json!("paper"),
-            Some(mu_loose) => json!({"linear_friction": {"mu_loose": mu_loose, "mu_dense": params.mu}}),
-        },
+        "closure": closure_json(mu_loose, &params),
         "method": evaluation.method,
-        "error_estimate": evaluation.error_estimate.map(to_cli_units),
+        "error_estimate": estimate,
         "warnings": evaluation.warnings,
     });
     if let (Some(map), Some(seconds)) = (object.as_object_mut(), timing) {
@@ -309,17 +307,76 @@ fn run_eval(args: &EvalArgs) -> Result<String, Error> {
     Ok(object.to_string())
 }
 
-fn run_profile(args: &ProfileArgs) -> Result<String, Error> {
+fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
+    let flow = Flow::from_name(&args.flow)?;
     let params = args.params.params()?;
-    let options = args.params.options();
-    let profile = flow_profile(args.flow, &params, &options, &args.inputs.inputs(), args.points, args.depth)?;
-    for warning in &profile.warnings {
-        eprintln!("granshear: warning: {warning}");
+    let mu_loose = args.closure.chosen()?;
+    let options = Options { mu_loose, ..Options::default() };
+    let depth = match (flow, args.depth) {
+        (Flow::Heap, depth) => depth.unwrap_or(DEFAULT_HEAP_DEPTH),
+        (_, None) => 0.0,
+        (_, Some(_)) => {
+            let reads: Vec<&str> = flow.inputs().iter().map(|i| i.name()).collect();
+            return Err(Failure::Model(Error::UnusedInput {
+                consumer: format!("profile {}", flow.name()),
+                unused: vec!["depth"],
+                reads: reads.join(", "),
+            }));
+        }
+    };
+    let profile = flow_profile(flow, &params, &options, &args.inputs.library(), args.points, depth)?;
+    let columns = columns(&profile);
+    for (name, values) in &columns {
+        for (k, &v) in values.iter().enumerate() {
+            finite(|| format!("profile {}: {name} at z = {}", flow.name(), number(profile.z[k])), v)?;
+        }
     }
-    Ok(args.format.render(&profile).trim_end().to_string())
+    finite(|| format!("profile {}: velocity_error", flow.name()), profile.velocity_error)?;
+    for warning in &profile.warnings {
+        output::note(&format!("warning: {warning}"));
+    }
+    Ok(match args.format {
+        FormatArg::Csv => {
+            let header: Vec<&str> = columns.iter().map(|(name, _)| *name).collect();
+            let rows = (0..profile.z.len())
+                .map(|k| columns.iter().map(|(_, values)| number(values[k])).collect::<Vec<_>>().join(","));
+            std::iter::once(header.join(",")).chain(rows).collect::<Vec<_>>().join("\n")
+        }
+        FormatArg::Json => {
+            let columns: serde_json::Map<String, Value> =
+                columns.iter().map(|(name, values)| (name.to_string(), json!(values))).collect();
+            let mut meta = json!({
+                "flow": flow.name(),
+                "method": flow.method(),
+                "velocity_error": profile.velocity_error,
+                "evaluations": profile.evaluations,
+                "warnings": profile.warnings,
+                "params": params,
+                "inputs": args.inputs.given,
+                "closure": closure_json(mu_loose, &params),
+                "points": args.points,
+            });
+            if let (Some(map), Flow::Heap) = (meta.as_object_mut(), flow) {
+                map.insert("depth".to_string(), json!(depth));
+            }
+            json!({"columns": columns, "meta": meta}).to_string()
+        }
+    })
 }
 
-fn run_scene(file: &std::path::Path, out: &std::path::Path) -> Result<String, Error> {
+/// The profile's columns, named as in the CSV header.
+fn columns(profile: &Profile) -> [(&'static str, &[f64]); 6] {
+    [
+        ("z", &profile.z),
+        ("phi", &profile.phi),
+        ("gap", &profile.gap),
+        ("velocity", &profile.velocity),
+        ("tau_xz", &profile.tau_xz),
+        ("tau_zz", &profile.tau_zz),
+    ]
+}
+
+fn run_scene(file: &std::path::Path, out: &std::path::Path) -> Result<String, Failure> {
     let scene = granshear::report::reproduce::load_scene(file)?;
     let (_, written) = granshear::report::reproduce::write_scenes(std::slice::from_ref(&scene), out)?;
     Ok(listing(&written.files))
@@ -330,15 +387,16 @@ fn listing(files: &[std::path::PathBuf]) -> String {
 }
 
 fn list_quantities(markdown: bool) -> String {
+    let flag = |i: &Input| format!("--{}", i.spec().flag);
     let rows = Quantity::ALL.iter().map(|q| {
-        let inputs =
-            q.inputs().iter().map(|i| format!("--{}", i.name().replace('_', "-"))).collect::<Vec<_>>();
+        let inputs = q.inputs().iter().map(flag).collect::<Vec<_>>().join(" ");
+        let unit = q.unit().cli();
         if markdown {
-            format!("| `{}` | {} | {} |", q.name(), inputs.join(" "), q.summary())
+            format!("| `{}` | {inputs} | {unit} | {} |", q.name(), q.summary())
         } else {
-            format!("{:<28} {:<24} {}", q.name(), inputs.join(" "), q.summary())
+            format!("{:<28} {:<24} {:<7} {}", q.name(), inputs, unit, q.summary())
         }
     });
-    let header = if markdown { "| quantity | inputs | what it is |\n|---|---|---|\n" } else { "" };
+    let header = if markdown { "| quantity | inputs | unit | what it is |\n|---|---|---|---|\n" } else { "" };
     format!("{header}{}", rows.collect::<Vec<_>>().join("\n"))
 }

@@ -6,9 +6,12 @@
 //!   packing, u = φM − φ, so that formulas singular at φM keep their digits.
 //! - [`Closure`]: the four functions of φ of eqs. (tzz) and (txz) — F, μ, μT, μN — that the
 //!   general numeric solvers accept; [`PaperClosure`] is the paper's choice (eq. eq:FmuT).
+//! - [`inputs`]: the table of flow inputs and parameters (name, symbol, unit, range) that
+//!   the CLI, scenes and eval are built from.
 
 mod closure;
 mod compaction;
+pub mod inputs;
 mod params;
 
 pub use closure::{Closure, LinearFrictionClosure, PaperClosure};

@@ -1,8 +1,13 @@
-//! `granshear profile FLOW`: one flow's z ↦ (φ, u, V, τxz, τzz) on a grid, as CSV or JSON.
+//! `granshear profile FLOW`: one flow's z ↦ (φ, u, V, τxz, τzz) on a grid.
+//!
+//! [`Flow`] names the flows, the inputs each reads ([`Flow::inputs`]; any other input given
+//! is an [`Error::UnusedInput`]) and how each is computed; [`flow_profile`] computes one.
+//! The CLI prints it as CSV or JSON (the formats belong to the binary, so that the library
+//! carries no CLI type). Tested by the doctests and by `tests/cli.rs`.
 
 use crate::analytic::plane::PlaneShear;
 use crate::error::{check, Error, Range, Result};
-use crate::eval::{Input, Inputs, Options};
+use crate::eval::{refuse_unused, Input, Inputs, Options};
 use crate::model::{Closure, LinearFrictionClosure, PaperClosure, Params};
 use crate::numeric::chute::ChuteSolver;
 use crate::numeric::free_surface::FreeSurface;
@@ -10,7 +15,7 @@ use crate::numeric::gravity::GravityShear;
 use crate::numeric::profile::{uniform_grid, Profile};
 
 /// The flows that have a profile.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Flow {
     /// Heap: z = depth below the free surface, down to `depth`·L(θ). Needs θ.
     Heap,
@@ -24,30 +29,77 @@ pub enum Flow {
     Chute,
 }
 
-/// How to print a profile.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum ProfileFormat {
-    /// Comma-separated, one header row.
-    Csv,
-    /// One JSON object of columns.
-    Json,
-}
+impl Flow {
+    /// Every flow with a profile.
+    pub const ALL: [Flow; 5] = [Flow::Heap, Flow::Plate, Flow::Plane, Flow::Gravity, Flow::Chute];
 
-impl ProfileFormat {
-    /// The profile in this format.
+    /// Its name on the CLI and in the JSON output.
     ///
     /// ```
-    /// use granshear::{Params, eval::{Inputs, Options}, report::profile::{flow_profile, Flow, ProfileFormat}};
-    /// let inputs = Inputs { theta: Some(0.45), ..Inputs::default() };
-    /// let profile = flow_profile(Flow::Heap, &Params::default(), &Options::default(), &inputs, 5, 3.0)?;
-    /// assert!(ProfileFormat::Json.render(&profile).starts_with("{\"z\":[0.0,"));
+    /// assert_eq!(granshear::report::profile::Flow::Gravity.name(), "gravity");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Flow::Heap => "heap",
+            Flow::Plate => "plate",
+            Flow::Plane => "plane",
+            Flow::Gravity => "gravity",
+            Flow::Chute => "chute",
+        }
+    }
+
+    /// The flow of a name.
+    ///
+    /// ```
+    /// use granshear::report::profile::Flow;
+    /// assert_eq!(Flow::from_name("chute")?, Flow::Chute);
+    /// assert!(Flow::from_name("silo").is_err());
     /// # Ok::<(), granshear::Error>(())
     /// ```
-    pub fn render(self, profile: &Profile) -> String {
+    pub fn from_name(name: &str) -> Result<Flow> {
+        Flow::ALL.into_iter().find(|f| f.name() == name).ok_or_else(|| Error::Unavailable {
+            quantity: format!("profile {name}"),
+            reason: format!("no such flow; flows: {}", Flow::ALL.map(Flow::name).join(", ")),
+        })
+    }
+
+    /// The inputs its profile reads; any other input given is refused.
+    ///
+    /// ```
+    /// use granshear::{eval::Input, report::profile::Flow};
+    /// assert_eq!(Flow::Heap.inputs(), &[Input::Theta]);
+    /// ```
+    pub fn inputs(self) -> &'static [Input] {
         match self {
-            ProfileFormat::Csv => profile.to_csv(),
-            ProfileFormat::Json => serde_json::to_string(profile).unwrap_or_default(),
+            Flow::Heap => &[Input::Theta],
+            Flow::Plate => &[Input::Theta, Input::H, Input::Vs],
+            Flow::Plane => &[Input::Phi0, Input::S, Input::H],
+            Flow::Gravity => &[Input::H, Input::Phi0, Input::S],
+            Flow::Chute => &[Input::P, Input::PhiW],
         }
+    }
+
+    /// How its profile is computed, for the JSON output's `meta.method`.
+    ///
+    /// ```
+    /// assert!(granshear::report::profile::Flow::Heap.method().contains("DOP853"));
+    /// ```
+    pub fn method(self) -> &'static str {
+        match self {
+            Flow::Heap | Flow::Plate => "numeric: DOP853 on eq. dens, cumulative quadrature on eq. velo",
+            Flow::Plane => "closed form (section Without gravity)",
+            Flow::Gravity => {
+                "numeric: mass conservation by Brent, moving and static laws, running integral for V"
+            }
+            Flow::Chute => "numeric: DOP853 on eq. denschute, running integral on eq. velochute",
+        }
+    }
+}
+
+impl std::str::FromStr for Flow {
+    type Err = Error;
+    fn from_str(name: &str) -> Result<Flow> {
+        Flow::from_name(name)
     }
 }
 
@@ -71,6 +123,7 @@ pub fn flow_profile(
     depth: f64,
 ) -> Result<Profile> {
     params.validate()?;
+    refuse_unused(format!("profile {}", flow.name()), inputs, flow.inputs())?;
     check("points", points as f64, Range::closed(2.0, 1e7), "")?;
     if flow == Flow::Plane && options.mu_loose.is_some() {
         return Err(Error::Unavailable {
@@ -96,9 +149,10 @@ fn profile_for<C: Closure>(
     depth: f64,
 ) -> Result<Profile> {
     let need = |input: Input| {
-        inputs
-            .get(input)
-            .ok_or_else(|| Error::MissingInput { quantity: format!("profile {flow:?}"), name: input.name() })
+        inputs.get(input).ok_or_else(|| Error::MissingInput {
+            quantity: format!("profile {}", flow.name()),
+            name: input.name(),
+        })
     };
     let grid = |end: f64| uniform_grid(0.0, end, points);
     match flow {

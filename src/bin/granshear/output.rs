@@ -1,0 +1,141 @@
+//! What the CLI writes, and how it fails: numbers in shortest round-trip form, one-line
+//! errors of at most [`MAX_ERROR_CHARS`] characters, and stdout written through one locked
+//! handle so that a closed pipe ends the run quietly instead of panicking.
+
+use granshear::eval::Quantity;
+use granshear::Error;
+use std::fmt;
+use std::io::Write;
+
+/// The longest error line printed (longer messages are cut at a word with `…`).
+pub const MAX_ERROR_CHARS: usize = 200;
+
+/// Exit code of a write to stdout that failed for a reason other than a closed pipe
+/// (`EX_IOERR` of sysexits.h).
+pub const EXIT_WRITE_FAILED: u8 = 74;
+
+/// Exit code when the reader closed the pipe (128 + SIGPIPE, as a shell reports it).
+pub const EXIT_CLOSED_PIPE: u8 = 141;
+
+/// Why a command failed; printed as one line on stderr with exit code 2.
+#[derive(Debug)]
+pub enum Failure {
+    /// The library refused the inputs or could not compute.
+    Model(Error),
+    /// Flags that contradict each other.
+    Usage(String),
+    /// A value that is not finite (an overflow or NaN); never printed as a result.
+    NotFinite {
+        /// What it is (`heap-flux`, `profile heap: velocity at z = 3`).
+        what: String,
+        /// The value.
+        value: f64,
+    },
+}
+
+impl From<Error> for Failure {
+    fn from(error: Error) -> Self {
+        Failure::Model(error)
+    }
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Failure::Model(Error::UnknownQuantity { name, .. }) => {
+                write!(f, "unknown quantity `{}`", one_line(name, 40))?;
+                let near = similar_quantities(name);
+                if !near.is_empty() {
+                    write!(f, "; did you mean {}?", near.join(", "))?;
+                }
+                write!(f, " (`granshear quantities` lists all {})", Quantity::ALL.len())
+            }
+            Failure::Model(error) => write!(f, "{error}"),
+            Failure::Usage(message) => write!(f, "{message}"),
+            Failure::NotFinite { what, value } => write!(
+                f,
+                "{what} = {value} is not finite (overflow or an undefined result at these inputs); \
+                 nothing printed"
+            ),
+        }
+    }
+}
+
+/// Up to four quantities whose name shares the first word of `name` or contains it.
+fn similar_quantities(name: &str) -> Vec<&'static str> {
+    let head = name.split('-').next().unwrap_or(name);
+    Quantity::ALL
+        .iter()
+        .map(|q| q.name())
+        .filter(|q| !name.is_empty() && (q.contains(name) || q.split('-').next() == Some(head)))
+        .take(4)
+        .collect()
+}
+
+/// `text` on one line, cut to at most `max` characters at a word boundary, with `…`.
+///
+/// ```ignore
+/// assert_eq!(one_line("a b\nc", 10), "a b c");
+/// ```
+pub fn one_line(text: &str, max: usize) -> String {
+    let flat: String = text.split_whitespace().collect::<Vec<_>>().join(" ");
+    if flat.chars().count() <= max {
+        return flat;
+    }
+    let cut: String = flat.chars().take(max - 1).collect();
+    let at_word = cut.rfind(' ').filter(|&i| i > max / 2).map_or(cut.as_str(), |i| &cut[..i]);
+    format!("{}…", at_word.trim_end_matches([',', ';', ':']))
+}
+
+/// `x` in the shortest form that reads back to the same double: Rust's `{}` (never an
+/// exponent) or `{:e}` (always one), whichever is shorter, plain on a tie; so 0.5 stays
+/// `0.5` and 1e-300 is not 300 zeros.
+pub fn number(x: f64) -> String {
+    let plain = format!("{x}");
+    let exponent = format!("{x:e}");
+    if exponent.len() < plain.len() {
+        exponent
+    } else {
+        plain
+    }
+}
+
+/// Writes `text` and a newline to stdout through one locked, flushed handle.
+pub fn print(text: &str) -> std::io::Result<()> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())?;
+    if !text.ends_with('\n') {
+        out.write_all(b"\n")?;
+    }
+    out.flush()
+}
+
+/// A line on stderr; a failure to write it is ignored (there is nowhere left to report it).
+pub fn note(line: &str) {
+    let _ = writeln!(std::io::stderr().lock(), "granshear: {line}");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_round_trip_in_the_shorter_form() {
+        for (x, want) in
+            [(0.5, "0.5"), (1e-300, "1e-300"), (145.0833, "145.0833"), (1e20, "1e20"), (0.0, "0")]
+        {
+            assert_eq!(number(x), want);
+        }
+        for x in [std::f64::consts::PI * 1e-200, 1.0 / 3.0, 6.02e23, -2.5e-7, f64::MIN_POSITIVE] {
+            assert_eq!(number(x).parse::<f64>().unwrap(), x);
+        }
+    }
+
+    #[test]
+    fn long_lines_are_cut_at_a_word() {
+        let long = "word ".repeat(100);
+        let cut = one_line(&long, 50);
+        assert!(cut.chars().count() <= 50 && cut.ends_with("word…"), "{cut}");
+        assert_eq!(one_line("a b\nc", 10), "a b c");
+    }
+}

@@ -1,0 +1,520 @@
+//! The flow inputs and the model parameters, each defined once.
+//!
+//! Why: the CLI's flags, the scene files' `[inputs]` and `[params]` tables, eval's lookup,
+//! `granshear quantities` and the README's tables all name the same ten inputs and six
+//! parameters. They used to be listed in four places (with the parameter defaults copied
+//! twice); now [`INPUTS`] and [`PARAMETERS`] are the only lists, and everything else is
+//! generated from them: the CLI builds its flags from the rows, scenes look their keys up
+//! in them, and a test checks that [`Inputs`]' serde field names are the table's names.
+//!
+//! What: [`Input`] (one variant per input) with its [`InputSpec`] row — code name, CLI flag,
+//! symbol, [`Unit`], the valid range as the constructors check it, and a one-line
+//! description — and [`Inputs`], the bag of given values (θ in radians). The ranges here
+//! are documentation (what `--help` shows); the checks themselves stay in the flows'
+//! constructors, which know the parameters the bounds depend on.
+//!
+//! Tested by the doctests below, by `inputs_serde_names_are_the_table_names` in this file,
+//! and by `tests/cli.rs` (every flag comes from here) and `tests/errors.rs`.
+//!
+//! ```
+//! use granshear::model::inputs::{Input, Inputs, INPUTS};
+//! assert_eq!(INPUTS.len(), Input::ALL.len());
+//! let mut given = Inputs::default();
+//! given.set(Input::PhiW, 0.55);
+//! assert_eq!(given.given().collect::<Vec<_>>(), vec![(Input::PhiW, 0.55)]);
+//! assert_eq!(Input::PhiW.spec().symbol, "φw");
+//! ```
+
+use super::Params;
+use serde::{Deserialize, Serialize};
+
+/// The unit of an input or quantity, in the model's units (D = g = ρ = 1).
+///
+/// ```
+/// use granshear::model::inputs::Unit;
+/// assert_eq!((Unit::Angle.library(), Unit::Angle.cli()), ("rad", "deg"));
+/// assert_eq!(Unit::Flux.cli(), "D√(gD)");
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Unit {
+    /// An angle: radians in the library, degrees on the CLI.
+    Angle,
+    /// A length, in grain diameters D.
+    Length,
+    /// A velocity, in √(gD).
+    Velocity,
+    /// A stress or pressure, in ρgD.
+    Stress,
+    /// A grain volume flux per unit width, in D√(gD).
+    Flux,
+    /// A shear rate, in √(g/D).
+    ShearRate,
+    /// A pure number (compactions, ratios, friction coefficients).
+    One,
+}
+
+impl Unit {
+    /// The unit of a value as the library takes or returns it.
+    pub fn library(self) -> &'static str {
+        match self {
+            Unit::Angle => "rad",
+            other => other.cli(),
+        }
+    }
+
+    /// The unit as the CLI takes and prints it (and as the JSON's `"unit"` names it).
+    pub fn cli(self) -> &'static str {
+        match self {
+            Unit::Angle => "deg",
+            Unit::Length => "D",
+            Unit::Velocity => "√(gD)",
+            Unit::Stress => "ρgD",
+            Unit::Flux => "D√(gD)",
+            Unit::ShearRate => "√(g/D)",
+            Unit::One => "1",
+        }
+    }
+}
+
+/// One row of the input table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InputSpec {
+    /// The input.
+    pub input: Input,
+    /// Its code name (`theta`, `phi_w`, …), as in MODEL.md, scene files and the JSON output.
+    pub name: &'static str,
+    /// Its CLI flag without the dashes (`phi-w`).
+    pub flag: &'static str,
+    /// Its symbol in the paper's notation (`θ`, `φw`).
+    pub symbol: &'static str,
+    /// Its unit.
+    pub unit: Unit,
+    /// The valid range, as the flows' constructors check it.
+    pub range: &'static str,
+    /// What it is, in one line.
+    pub description: &'static str,
+}
+
+/// An input a quantity, profile or scene may read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Input {
+    /// θ, the inclination.
+    Theta,
+    /// z, the coordinate across the flow.
+    Z,
+    /// h, the layer thickness or gap.
+    H,
+    /// Vs, the slip velocity on a plate.
+    Vs,
+    /// φ0, the compaction at rest.
+    Phi0,
+    /// S, the shear stress.
+    S,
+    /// P, the pressure load.
+    P,
+    /// φw, the wall compaction.
+    PhiW,
+    /// Q, an imposed flux.
+    Q,
+    /// φ(0), the top compaction of a moving profile.
+    PhiTop,
+}
+
+/// Every input, one row each, in the order of [`Input::ALL`].
+pub const INPUTS: &[InputSpec] = &[
+    InputSpec {
+        input: Input::Theta,
+        name: "theta",
+        flag: "theta",
+        symbol: "θ",
+        unit: Unit::Angle,
+        range: "(θmin, θmax): tan θmin = μ, tan θmax = μ + μT/μN",
+        description: "inclination of the free surface (heap, plate)",
+    },
+    InputSpec {
+        input: Input::Z,
+        name: "z",
+        flag: "z",
+        symbol: "z",
+        unit: Unit::Length,
+        range: "[0, ∞); chute: from the mid-plane to the wall",
+        description: "coordinate across the flow (depth, or distance from the mid-plane)",
+    },
+    InputSpec {
+        input: Input::H,
+        name: "h",
+        flag: "h",
+        symbol: "h",
+        unit: Unit::Length,
+        range: "(0, ∞)",
+        description: "layer thickness (plate core) or gap (plane shear)",
+    },
+    InputSpec {
+        input: Input::Vs,
+        name: "vs",
+        flag: "vs",
+        symbol: "Vs",
+        unit: Unit::Velocity,
+        range: "[0, ∞)",
+        description: "slip velocity below the plate's core layer",
+    },
+    InputSpec {
+        input: Input::Phi0,
+        name: "phi0",
+        flag: "phi0",
+        symbol: "φ0",
+        unit: Unit::One,
+        range: "[φm, φM) (with gravity); (φm, φM) (without)",
+        description: "compaction at rest (plane shear; upper plate with gravity)",
+    },
+    InputSpec {
+        input: Input::S,
+        name: "s",
+        flag: "s",
+        symbol: "S",
+        unit: Unit::Stress,
+        range: "[0, ∞); (0, ∞) for φ*",
+        description: "shear stress imposed by the upper plate",
+    },
+    InputSpec {
+        input: Input::P,
+        name: "p",
+        flag: "p",
+        symbol: "P",
+        unit: Unit::Stress,
+        range: "(0, ∞)",
+        description: "pressure load on the chute walls",
+    },
+    InputSpec {
+        input: Input::PhiW,
+        name: "phi_w",
+        flag: "phi-w",
+        symbol: "φw",
+        unit: Unit::One,
+        range: "(φm, φ*), P = F(φ*)",
+        description: "compaction at the chute wall",
+    },
+    InputSpec {
+        input: Input::Q,
+        name: "q",
+        flag: "q",
+        symbol: "Q",
+        unit: Unit::Flux,
+        range: "(Q_heap(θ), ∞)",
+        description: "flux imposed on a plate (immature sliding)",
+    },
+    InputSpec {
+        input: Input::PhiTop,
+        name: "phi_top",
+        flag: "phi-top",
+        symbol: "φ(0)",
+        unit: Unit::One,
+        range: "(0, φM)",
+        description: "top compaction of a moving gravity profile",
+    },
+];
+
+impl Input {
+    /// Every input, in the order of [`INPUTS`].
+    pub const ALL: [Input; 10] = [
+        Input::Theta,
+        Input::Z,
+        Input::H,
+        Input::Vs,
+        Input::Phi0,
+        Input::S,
+        Input::P,
+        Input::PhiW,
+        Input::Q,
+        Input::PhiTop,
+    ];
+
+    /// Its row of [`INPUTS`].
+    ///
+    /// ```
+    /// use granshear::model::inputs::{Input, Unit};
+    /// assert_eq!(Input::Theta.spec().unit, Unit::Angle);
+    /// ```
+    pub fn spec(self) -> &'static InputSpec {
+        // INPUTS is in the order of ALL (checked by a test), so the index is the position.
+        &INPUTS[self as usize]
+    }
+
+    /// The input's code name (`theta`, `phi_w`, …), as in MODEL.md and the JSON output.
+    ///
+    /// ```
+    /// assert_eq!(granshear::eval::Input::PhiW.name(), "phi_w");
+    /// ```
+    pub fn name(self) -> &'static str {
+        self.spec().name
+    }
+
+    /// The input of a code name, if there is one.
+    ///
+    /// ```
+    /// use granshear::model::inputs::Input;
+    /// assert_eq!(Input::from_name("phi_top"), Some(Input::PhiTop));
+    /// assert_eq!(Input::from_name("depth"), None);
+    /// ```
+    pub fn from_name(name: &str) -> Option<Input> {
+        INPUTS.iter().find(|s| s.name == name).map(|s| s.input)
+    }
+}
+
+/// The inputs given for one evaluation (θ in radians).
+///
+/// ```
+/// let inputs = granshear::eval::Inputs { z: Some(2.0), ..Default::default() };
+/// assert_eq!(inputs.get(granshear::eval::Input::Z), Some(2.0));
+/// ```
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Inputs {
+    /// θ (radians).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub theta: Option<f64>,
+    /// z.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub z: Option<f64>,
+    /// h.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub h: Option<f64>,
+    /// Vs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vs: Option<f64>,
+    /// φ0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub phi0: Option<f64>,
+    /// S.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub s: Option<f64>,
+    /// P.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub p: Option<f64>,
+    /// φw.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub phi_w: Option<f64>,
+    /// Q.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub q: Option<f64>,
+    /// φ(0) of a moving profile.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub phi_top: Option<f64>,
+}
+
+impl Inputs {
+    /// The value of one input, if given.
+    ///
+    /// ```
+    /// use granshear::eval::{Input, Inputs};
+    /// assert_eq!(Inputs::default().get(Input::Theta), None);
+    /// ```
+    pub fn get(&self, input: Input) -> Option<f64> {
+        *self.slot(input)
+    }
+
+    /// Gives one input a value.
+    ///
+    /// ```
+    /// use granshear::eval::{Input, Inputs};
+    /// let mut inputs = Inputs::default();
+    /// inputs.set(Input::S, 0.9);
+    /// assert_eq!(inputs.s, Some(0.9));
+    /// ```
+    pub fn set(&mut self, input: Input, value: f64) {
+        *self.slot_mut(input) = Some(value);
+    }
+
+    /// The slot of one input, to give, change or remove its value.
+    ///
+    /// ```
+    /// use granshear::eval::{Input, Inputs};
+    /// let mut inputs = Inputs { h: Some(2.0), ..Inputs::default() };
+    /// *inputs.slot_mut(Input::H) = None;
+    /// assert_eq!(inputs, Inputs::default());
+    /// ```
+    pub fn slot_mut(&mut self, input: Input) -> &mut Option<f64> {
+        match input {
+            Input::Theta => &mut self.theta,
+            Input::Z => &mut self.z,
+            Input::H => &mut self.h,
+            Input::Vs => &mut self.vs,
+            Input::Phi0 => &mut self.phi0,
+            Input::S => &mut self.s,
+            Input::P => &mut self.p,
+            Input::PhiW => &mut self.phi_w,
+            Input::Q => &mut self.q,
+            Input::PhiTop => &mut self.phi_top,
+        }
+    }
+
+    fn slot(&self, input: Input) -> &Option<f64> {
+        match input {
+            Input::Theta => &self.theta,
+            Input::Z => &self.z,
+            Input::H => &self.h,
+            Input::Vs => &self.vs,
+            Input::Phi0 => &self.phi0,
+            Input::S => &self.s,
+            Input::P => &self.p,
+            Input::PhiW => &self.phi_w,
+            Input::Q => &self.q,
+            Input::PhiTop => &self.phi_top,
+        }
+    }
+
+    /// The given inputs and their values, in the order of [`INPUTS`].
+    ///
+    /// ```
+    /// use granshear::eval::{Input, Inputs};
+    /// let inputs = Inputs { p: Some(3.0), theta: Some(0.4), ..Inputs::default() };
+    /// let names: Vec<_> = inputs.given().map(|(i, _)| i.name()).collect();
+    /// assert_eq!(names, ["theta", "p"]);
+    /// ```
+    pub fn given(&self) -> impl Iterator<Item = (Input, f64)> + '_ {
+        Input::ALL.into_iter().filter_map(|i| self.get(i).map(|v| (i, v)))
+    }
+}
+
+/// One row of the parameter table: a field of [`Params`].
+#[derive(Debug, Clone, Copy)]
+pub struct ParamSpec {
+    /// Its code name (`phi_m`, …), as in MODEL.md, scene files and the JSON output.
+    pub name: &'static str,
+    /// Its CLI flag without the dashes (`phi-m`).
+    pub flag: &'static str,
+    /// Its symbol in the paper's notation.
+    pub symbol: &'static str,
+    /// The valid range, as [`Params::validate`] checks it.
+    pub range: &'static str,
+    /// What it is, in one line.
+    pub description: &'static str,
+    /// Reads the field.
+    pub get: fn(&Params) -> f64,
+    /// Writes the field.
+    pub set: fn(&mut Params, f64),
+}
+
+impl ParamSpec {
+    /// The default value, from [`Params::default`] (never copied elsewhere).
+    ///
+    /// ```
+    /// use granshear::model::inputs::PARAMETERS;
+    /// assert_eq!(PARAMETERS[4].name, "mu");
+    /// assert_eq!(PARAMETERS[4].default(), granshear::Params::default().mu);
+    /// ```
+    pub fn default(&self) -> f64 {
+        (self.get)(&Params::default())
+    }
+
+    /// The row of a code name, if there is one.
+    ///
+    /// ```
+    /// assert!(granshear::model::inputs::ParamSpec::from_name("dilatancy").is_some());
+    /// ```
+    pub fn from_name(name: &str) -> Option<&'static ParamSpec> {
+        PARAMETERS.iter().find(|s| s.name == name)
+    }
+}
+
+/// Every parameter of the paper's closure (eq. eq:FmuT), one row each, in the order of the
+/// fields of [`Params`]. All are pure numbers in the model's units (F0 in ρgD).
+pub const PARAMETERS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "phi_m",
+        flag: "phi-m",
+        symbol: "φm",
+        range: "(0, φM)",
+        description: "loosest compaction with a contact network",
+        get: |p| p.phi_m,
+        set: |p, v| p.phi_m = v,
+    },
+    ParamSpec {
+        name: "phi_max",
+        flag: "phi-max",
+        symbol: "φM",
+        range: "(0, 1)",
+        description: "random close packing",
+        get: |p| p.phi_max,
+        set: |p, v| p.phi_max = v,
+    },
+    ParamSpec {
+        name: "f0",
+        flag: "f0",
+        symbol: "F0",
+        range: "(0, ∞)",
+        description: "scale of the contact stress F(φ)",
+        get: |p| p.f0,
+        set: |p, v| p.f0 = v,
+    },
+    ParamSpec {
+        name: "mu_t0",
+        flag: "mu-t0",
+        symbol: "μT0",
+        range: "(0, ∞)",
+        description: "scale of the Bagnold shear coefficient μT(φ)",
+        get: |p| p.mu_t0,
+        set: |p, v| p.mu_t0 = v,
+    },
+    ParamSpec {
+        name: "mu",
+        flag: "mu",
+        symbol: "μ",
+        range: "[0, ∞)",
+        description: "Coulomb friction (μ(φM) of the linear-friction closure)",
+        get: |p| p.mu,
+        set: |p, v| p.mu = v,
+    },
+    ParamSpec {
+        name: "dilatancy",
+        flag: "dilatancy",
+        symbol: "μN/μT",
+        range: "(0, ∞)",
+        description: "Reynolds dilatancy ratio",
+        get: |p| p.dilatancy,
+        set: |p, v| p.dilatancy = v,
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_is_in_the_order_of_all() {
+        for (k, input) in Input::ALL.into_iter().enumerate() {
+            assert_eq!(INPUTS[k].input, input);
+            assert_eq!(INPUTS[k].flag, INPUTS[k].name.replace('_', "-"));
+        }
+    }
+
+    #[test]
+    fn inputs_serde_names_are_the_table_names() {
+        let mut all = Inputs::default();
+        for (k, input) in Input::ALL.into_iter().enumerate() {
+            all.set(input, k as f64);
+        }
+        let json = serde_json::to_value(all).unwrap();
+        let keys: Vec<&str> = json.as_object().unwrap().keys().map(String::as_str).collect();
+        let names: Vec<&str> = INPUTS.iter().map(|s| s.name).collect();
+        assert_eq!(keys, names);
+        for (k, input) in Input::ALL.into_iter().enumerate() {
+            assert_eq!(json[input.name()], k as f64);
+        }
+    }
+
+    #[test]
+    fn parameter_rows_read_and_write_their_own_field() {
+        let serialized = serde_json::to_value(Params::default()).unwrap();
+        let keys: Vec<&str> = serialized.as_object().unwrap().keys().map(String::as_str).collect();
+        let names: Vec<&str> = PARAMETERS.iter().map(|s| s.name).collect();
+        assert_eq!(keys, names);
+        for spec in PARAMETERS {
+            let mut p = Params::default();
+            (spec.set)(&mut p, 123.0);
+            assert_eq!((spec.get)(&p), 123.0);
+            assert_eq!(serde_json::to_value(p).unwrap()[spec.name], 123.0, "{}", spec.name);
+        }
+    }
+}
