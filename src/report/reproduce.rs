@@ -47,20 +47,90 @@ pub fn load_scenes(dir: &Path) -> Result<Vec<SceneFile>> {
     paths.iter().map(|p| load_scene(p)).collect()
 }
 
-/// Computes scenes and writes `<stem>.svg` and `<stem>.csv` for each into `out`.
-pub fn write_scenes(scenes: &[SceneFile], out: &Path) -> Result<(Vec<Computed>, Written)> {
-    let computed = scenes.iter().map(|s| s.scene.compute()).collect::<Result<Vec<_>>>()?;
-    let rendered = computed.iter().map(|c| c.figure.to_svg()).collect::<Result<Vec<_>>>()?;
-    std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
-    let mut files = Vec::new();
-    for ((file, c), svg) in scenes.iter().zip(&computed).zip(&rendered) {
-        for (ext, text) in [("svg", svg.as_str()), ("csv", c.figure.to_csv().as_str())] {
-            let path = out.join(format!("{}.{ext}", file.stem));
-            std::fs::write(&path, text).map_err(|e| io_error(&path, e))?;
-            files.push(path);
+/// A file to write: its path and its whole text.
+pub type FileText = (PathBuf, String);
+
+/// Writes every `(path, text)` or none: each to a temporary name beside its target; then
+/// the files already there are moved aside and the new ones renamed into place. On any
+/// error the new files and temporaries are removed and the old files put back, so the
+/// folder is as it was. (A rename is atomic within one folder: a reader sees each file
+/// whole.)
+pub fn write_all(files: &[FileText]) -> Result<Written> {
+    let beside = |path: &Path, suffix: &str| {
+        let name = path.file_name().map_or_else(|| "out".into(), |n| n.to_string_lossy().to_string());
+        path.with_file_name(format!(".{name}.{}.{suffix}", std::process::id()))
+    };
+    let remove = |paths: &[PathBuf]| {
+        for p in paths {
+            let _ = std::fs::remove_file(p);
+        }
+    };
+    let mut staged: Vec<PathBuf> = Vec::new();
+    for (path, text) in files {
+        let t = beside(path, "tmp");
+        staged.push(t.clone());
+        if let Err(e) = std::fs::write(&t, text) {
+            remove(&staged);
+            return Err(io_error(path, e));
         }
     }
-    Ok((computed, Written { files }))
+    // (target, its old file moved aside, if any), for the files renamed so far.
+    let mut placed: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
+    let undo = |placed: &[(PathBuf, Option<PathBuf>)]| {
+        for (target, old) in placed.iter().rev() {
+            let _ = std::fs::remove_file(target);
+            if let Some(old) = old {
+                let _ = std::fs::rename(old, target);
+            }
+        }
+    };
+    for ((path, _), t) in files.iter().zip(&staged) {
+        let old = if path.is_file() {
+            let aside = beside(path, "old");
+            if let Err(e) = std::fs::rename(path, &aside) {
+                undo(&placed);
+                remove(&staged);
+                return Err(io_error(path, e));
+            }
+            Some(aside)
+        } else {
+            None
+        };
+        if let Err(e) = std::fs::rename(t, path) {
+            if let Some(old) = &old {
+                let _ = std::fs::rename(old, path);
+            }
+            undo(&placed);
+            remove(&staged);
+            return Err(io_error(path, e));
+        }
+        placed.push((path.clone(), old));
+    }
+    for (_, old) in &placed {
+        if let Some(old) = old {
+            let _ = std::fs::remove_file(old);
+        }
+    }
+    Ok(Written { files: files.iter().map(|(p, _)| p.clone()).collect() })
+}
+
+/// Computes scenes and renders `<stem>.svg` and `<stem>.csv` for each, to go into `out`.
+fn render_scenes(scenes: &[SceneFile], out: &Path) -> Result<(Vec<Computed>, Vec<FileText>)> {
+    let computed = scenes.iter().map(|s| s.scene.compute()).collect::<Result<Vec<_>>>()?;
+    let mut files = Vec::new();
+    for (file, c) in scenes.iter().zip(&computed) {
+        files.push((out.join(format!("{}.svg", file.stem)), c.figure.to_svg()?));
+        files.push((out.join(format!("{}.csv", file.stem)), c.figure.to_csv()));
+    }
+    Ok((computed, files))
+}
+
+/// Computes scenes and writes `<stem>.svg` and `<stem>.csv` for each into `out`, all or
+/// nothing ([`write_all`]).
+pub fn write_scenes(scenes: &[SceneFile], out: &Path) -> Result<(Vec<Computed>, Written)> {
+    let (computed, files) = render_scenes(scenes, out)?;
+    std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
+    Ok((computed, write_all(&files)?))
 }
 
 /// The report: figures with captions, parameters, and departures from the paper.
@@ -155,15 +225,15 @@ pub fn performance_section(reports: &Path) -> Result<String> {
 
 /// Runs every scene of `scenes_dir` into `out` and writes `out/REPORT.md` with the
 /// verification table of [`super::verify`] and the [`performance_section`] from the
-/// directory above `scenes_dir`; both are computed before anything is written.
+/// directory above `scenes_dir`; everything is computed before anything is written, and
+/// the files are written all or nothing.
 pub fn reproduce(scenes_dir: &Path, out: &Path) -> Result<Written> {
     let scenes = load_scenes(scenes_dir)?;
     let table = super::verify::render_table(&super::verify::run()?);
     let performance = performance_section(scenes_dir.parent().unwrap_or(Path::new(".")))?;
-    let (computed, mut written) = write_scenes(&scenes, out)?;
-    let path = out.join("REPORT.md");
-    std::fs::write(&path, report_markdown(&scenes, &computed, Some(&table), Some(&performance)))
-        .map_err(|e| io_error(&path, e))?;
-    written.files.push(path);
-    Ok(written)
+    let (computed, mut files) = render_scenes(&scenes, out)?;
+    files
+        .push((out.join("REPORT.md"), report_markdown(&scenes, &computed, Some(&table), Some(&performance))));
+    std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
+    write_all(&files)
 }

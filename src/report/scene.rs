@@ -1,39 +1,55 @@
-//! Scenes: a TOML file describes one figure — the flow, its parameters, an optional sweep,
-//! and the outputs wanted — and [`Scene::compute`] computes exactly those outputs.
+//! Scenes: a TOML file describes one figure — the flow, its parameters, its closure, an
+//! optional sweep, and the outputs wanted — and [`Scene::compute`] computes exactly those
+//! outputs.
 //!
 //! ```toml
 //! title = "Fig. 2: heap velocity and compaction"
 //! caption = "V/V(0) and (φ − φm)/Δ against z/L(θ); the fit of eq. vsimpl dashed."
+//! departures = "…"           # optional: where the figure departs from the paper, and why
 //! flow = "heap"              # heap | plate | gravity | chute
 //! layout = "profiles"        # profiles | sweep | fit-error | plate-ratio
 //! outputs = ["velocity", "velocity_fit", "compaction"]
 //! extent = 5.0               # profiles: z range in the flow's own length (L, L*, h)
-//! points = 201
-//! [params]                   # overrides of MODEL.md's defaults
+//! points = 201               # 2 to 100000
+//! [params]                   # overrides of Params::default(), by code name
 //! mu = 0.36
-//! [inputs]                   # flow inputs, θ in degrees
+//! [closure]                  # optional, default kind = "paper"
+//! kind = "linear-friction"   # paper | linear-friction (μ from mu_loose at φm to mu at φM)
+//! mu_loose = 0.3
+//! [inputs]                   # flow inputs by code name (model::inputs), θ in degrees
 //! theta = 25.0
 //! [sweep]                    # optional: one input over values, or from/to/count
 //! input = "theta"
 //! values = [21.0, 25.0]
 //! ```
 //!
+//! Which layouts each flow has, the outputs each offers, the inputs each reads and the one
+//! it can sweep are the rows of one table ([`LAYOUTS`]); each row is computed by its own
+//! function. An input the row does not read, a sweep over another input, or a value given
+//! both fixed and swept is refused, naming it. With a closure other than the paper's, only
+//! the outputs the general solvers compute are offered (the fits and closed-form
+//! compactions belong to the paper's closure).
+//!
 //! A scene asking for the compaction only runs no velocity quadrature, and a profile is
 //! computed in one sweep (one ODE pass and cumulative quadrature), never one integral per
 //! point from scratch. A malformed scene is an [`Error::Input`] naming the file, the line
-//! and the field.
+//! and the field. Tested by `tests/scenes.rs` and by `granshear reproduce` (byte-identical
+//! reports in CI).
 
 use super::figure::{Figure, Panel, Series};
 use crate::analytic::chute::{self as closed_chute, VerticalChute};
 use crate::analytic::heap::Heap;
 use crate::analytic::plate::Plate;
 use crate::error::{Error, Result};
-use crate::model::{PaperClosure, Params};
+use crate::eval::refuse_unused;
+use crate::model::inputs::{Input, Inputs, ParamSpec};
+use crate::model::{Closure, LinearFrictionClosure, PaperClosure, Params};
 use crate::numeric::chute::ChuteSolver;
 use crate::numeric::free_surface::FreeSurface;
 use crate::numeric::gravity::GravityShear;
 use crate::numeric::profile::uniform_grid;
 use serde::Deserialize;
+use std::collections::BTreeMap;
 
 /// The flow a scene shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -92,30 +108,105 @@ impl Output {
     }
 }
 
-/// Parameter overrides; absent fields keep MODEL.md's defaults.
+/// The closure of a scene's `[closure]` table (to become the library's closure
+/// specification when it lands; the same TOML shape).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ParamOverrides {
-    phi_m: Option<f64>,
-    phi_max: Option<f64>,
-    f0: Option<f64>,
-    mu_t0: Option<f64>,
-    mu: Option<f64>,
-    dilatancy: Option<f64>,
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum SceneClosure {
+    /// The paper's closure (eq. eq:FmuT).
+    #[default]
+    Paper,
+    /// μ linear in φ from `mu_loose` at φm to the parameter μ at φM.
+    LinearFriction {
+        /// μ(φm).
+        mu_loose: f64,
+    },
 }
 
-/// Flow inputs of a scene (θ in degrees).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SceneInputs {
-    theta: Option<f64>,
-    h: Option<f64>,
-    vs: Option<f64>,
-    phi0: Option<f64>,
-    s: Option<f64>,
-    p: Option<f64>,
-    phi_w: Option<f64>,
+/// One row of the scene table: a layout of a flow, what it offers and what it reads.
+#[derive(Debug, Clone, Copy)]
+pub struct LayoutSpec {
+    /// The flow.
+    pub flow: SceneFlow,
+    /// The layout.
+    pub layout: Layout,
+    /// The outputs it can draw.
+    pub outputs: &'static [Output],
+    /// Those of them the general solvers compute, i.e. available with any closure.
+    pub general: &'static [Output],
+    /// The inputs it reads.
+    pub reads: &'static [Input],
+    /// The input it can sweep (one curve per value), if any.
+    pub sweeps: Option<Input>,
 }
+
+/// Every (flow, layout) a scene can ask for.
+pub const LAYOUTS: &[LayoutSpec] = &[
+    LayoutSpec {
+        flow: SceneFlow::Heap,
+        layout: Layout::Profiles,
+        outputs: &[Output::Velocity, Output::VelocityFit, Output::Compaction],
+        general: &[Output::Velocity],
+        reads: &[Input::Theta],
+        sweeps: Some(Input::Theta),
+    },
+    LayoutSpec {
+        flow: SceneFlow::Heap,
+        layout: Layout::Sweep,
+        outputs: &[Output::Flux, Output::Thickness],
+        general: &[],
+        reads: &[Input::Theta],
+        sweeps: Some(Input::Theta),
+    },
+    LayoutSpec {
+        flow: SceneFlow::Heap,
+        layout: Layout::FitError,
+        outputs: &[Output::VelocityFit],
+        general: &[],
+        reads: &[Input::Theta],
+        sweeps: Some(Input::Theta),
+    },
+    LayoutSpec {
+        flow: SceneFlow::Chute,
+        layout: Layout::Profiles,
+        outputs: &[Output::Velocity, Output::VelocityFit, Output::Compaction],
+        general: &[],
+        reads: &[Input::P, Input::PhiW],
+        sweeps: Some(Input::P),
+    },
+    LayoutSpec {
+        flow: SceneFlow::Chute,
+        layout: Layout::FitError,
+        outputs: &[Output::VelocityFit],
+        general: &[],
+        reads: &[Input::P, Input::PhiW],
+        sweeps: Some(Input::P),
+    },
+    LayoutSpec {
+        flow: SceneFlow::Gravity,
+        layout: Layout::Profiles,
+        outputs: &[Output::Velocity, Output::Compaction],
+        general: &[Output::Velocity, Output::Compaction],
+        reads: &[Input::H, Input::Phi0, Input::S],
+        sweeps: Some(Input::S),
+    },
+    LayoutSpec {
+        flow: SceneFlow::Plate,
+        layout: Layout::Profiles,
+        outputs: &[Output::Velocity, Output::Compaction],
+        general: &[Output::Velocity, Output::Compaction],
+        reads: &[Input::Theta, Input::H, Input::Vs],
+        sweeps: None,
+    },
+    LayoutSpec {
+        flow: SceneFlow::Plate,
+        layout: Layout::PlateRatio,
+        outputs: &[Output::Flux],
+        general: &[],
+        reads: &[Input::Theta],
+        sweeps: None,
+    },
+];
 
 /// A swept input: explicit values or `count` equally spaced from `from` to `to`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -143,9 +234,11 @@ pub struct Scene {
     layout: Layout,
     outputs: Vec<Output>,
     #[serde(default)]
-    params: ParamOverrides,
+    params: BTreeMap<String, f64>,
     #[serde(default)]
-    inputs: SceneInputs,
+    closure: SceneClosure,
+    #[serde(default)]
+    inputs: Inputs,
     sweep: Option<Sweep>,
     #[serde(default = "default_points")]
     points: usize,
@@ -191,7 +284,14 @@ impl Scene {
             line: line_of(text, key),
             message,
         };
+        if let Some(unknown) = scene.params.keys().find(|k| ParamSpec::from_name(k).is_none()) {
+            return Err(fail(unknown, format!("params: unknown parameter `{unknown}`")));
+        }
         scene.params().map_err(|e| fail("[params]", format!("params: {e}")))?;
+        if let SceneClosure::LinearFriction { mu_loose } = scene.closure {
+            LinearFrictionClosure::new(scene.params()?, mu_loose, scene.params()?.mu)
+                .map_err(|e| fail("mu_loose", format!("closure: {e}")))?;
+        }
         if scene.outputs.is_empty() {
             return Err(fail("outputs", "outputs: ask for at least one output".to_string()));
         }
@@ -203,44 +303,49 @@ impl Scene {
                 return Err(fail("extent", format!("extent = {extent} must be positive")));
             }
         }
+        let Some(spec) = scene.spec() else {
+            let (flow, layout) =
+                (format!("{:?}", scene.flow).to_lowercase(), format!("{:?}", scene.layout).to_lowercase());
+            return Err(fail("layout", format!("layout `{layout}` is not available for flow `{flow}`")));
+        };
+        let allowed = if scene.closure == SceneClosure::Paper { spec.outputs } else { spec.general };
+        if let Some(bad) = scene.outputs.iter().find(|o| !allowed.contains(o)) {
+            let allowed: Vec<_> = allowed.iter().map(|o| o.name()).collect();
+            let closure = if scene.closure == SceneClosure::Paper { "" } else { " and closure" };
+            let message = format!(
+                "output `{}` is not available for this flow{closure} and layout; allowed: {}",
+                bad.name(),
+                if allowed.is_empty() { "none".to_string() } else { allowed.join(", ") }
+            );
+            return Err(fail("outputs", message));
+        }
+        let consumer = format!("scene {:?}", scene.title);
+        if let Err(e) = refuse_unused(consumer, &scene.inputs, spec.reads) {
+            let key = match &e {
+                Error::UnusedInput { unused, .. } => unused[0],
+                _ => "[inputs]",
+            };
+            return Err(fail(key, format!("inputs: {e}")));
+        }
         if let Some(sweep) = &scene.sweep {
             let values = sweep.values().map_err(|m| fail("[sweep]", m))?;
-            if !["theta", "s", "p", "h"].contains(&sweep.input.as_str()) {
+            let swept = Input::from_name(&sweep.input);
+            if swept.is_none() || swept != spec.sweeps {
+                let can = spec.sweeps.map_or("no input".to_string(), |i| format!("only {}", i.name()));
                 return Err(fail(
                     "input",
-                    format!("sweep input `{}` is not one of theta, s, p, h", sweep.input),
+                    format!("sweep input `{}`: this flow and layout can sweep {can}", sweep.input),
+                ));
+            }
+            if let Some(both) = swept.filter(|&i| scene.inputs.get(i).is_some()) {
+                return Err(fail(
+                    both.name(),
+                    format!("inputs: {} is both fixed and swept; give it in one place", both.name()),
                 ));
             }
             if values.is_empty() {
                 return Err(fail("[sweep]", "sweep: no values".to_string()));
             }
-        }
-        let allowed: &[Output] = match (scene.flow, scene.layout) {
-            (SceneFlow::Heap, Layout::Profiles) | (SceneFlow::Chute, Layout::Profiles) => {
-                &[Output::Velocity, Output::VelocityFit, Output::Compaction]
-            }
-            (SceneFlow::Gravity, Layout::Profiles) | (SceneFlow::Plate, Layout::Profiles) => {
-                &[Output::Velocity, Output::Compaction]
-            }
-            (SceneFlow::Heap, Layout::Sweep) => &[Output::Flux, Output::Thickness],
-            (SceneFlow::Heap, Layout::FitError) | (SceneFlow::Chute, Layout::FitError) => {
-                &[Output::VelocityFit]
-            }
-            (SceneFlow::Plate, Layout::PlateRatio) => &[Output::Flux],
-            (flow, layout) => {
-                let (flow, layout) =
-                    (format!("{flow:?}").to_lowercase(), format!("{layout:?}").to_lowercase());
-                return Err(fail("layout", format!("layout `{layout}` is not available for flow `{flow}`")));
-            }
-        };
-        if let Some(bad) = scene.outputs.iter().find(|o| !allowed.contains(o)) {
-            let allowed: Vec<_> = allowed.iter().map(|o| o.name()).collect();
-            let message = format!(
-                "output `{}` is not available for this flow and layout; allowed: {}",
-                bad.name(),
-                allowed.join(", ")
-            );
-            return Err(fail("outputs", message));
         }
         // A dry run on the cheapest grid catches inputs outside their ranges before any file
         // is written, with the file and the input named.
@@ -255,18 +360,24 @@ impl Scene {
         Ok(scene)
     }
 
-    /// The parameters: MODEL.md's defaults with the scene's overrides, validated.
+    /// The parameters: [`Params::default`] with the scene's overrides, validated.
     pub fn params(&self) -> Result<Params> {
-        let d = Params::default();
-        let o = &self.params;
-        Params::new(
-            o.phi_m.unwrap_or(d.phi_m),
-            o.phi_max.unwrap_or(d.phi_max),
-            o.f0.unwrap_or(d.f0),
-            o.mu_t0.unwrap_or(d.mu_t0),
-            o.mu.unwrap_or(d.mu),
-            o.dilatancy.unwrap_or(d.dilatancy),
-        )
+        let mut params = Params::default();
+        for (name, &value) in &self.params {
+            let spec = ParamSpec::from_name(name).ok_or_else(|| Error::Input {
+                file: format!("scene {:?}", self.title),
+                line: 0,
+                message: format!("params: unknown parameter `{name}`"),
+            })?;
+            (spec.set)(&mut params, value);
+        }
+        params.validate()?;
+        Ok(params)
+    }
+
+    /// The row of [`LAYOUTS`] of this scene's flow and layout, if it has one.
+    fn spec(&self) -> Option<&'static LayoutSpec> {
+        LAYOUTS.iter().find(|s| s.flow == self.flow && s.layout == self.layout)
     }
 
     /// Whether the scene asks for an output.
@@ -274,252 +385,312 @@ impl Scene {
         self.outputs.contains(&output)
     }
 
-    fn need(&self, value: Option<f64>, name: &'static str) -> Result<f64> {
-        value.ok_or_else(|| Error::MissingInput { quantity: format!("scene {:?}", self.title), name })
+    fn need(&self, input: Input) -> Result<f64> {
+        self.inputs.get(input).ok_or_else(|| Error::MissingInput {
+            quantity: format!("scene {:?}", self.title),
+            name: input.name(),
+        })
     }
 
     /// The values of the swept input (θ in degrees), or the single fixed value.
-    fn cases(&self, input: &str, fixed: Option<f64>) -> Result<Vec<f64>> {
+    fn cases(&self, input: Input) -> Result<Vec<f64>> {
         match &self.sweep {
-            Some(sweep) if sweep.input == input => sweep.values().map_err(Error::NoSolution),
-            _ => Ok(vec![self.need(fixed, input_name(input))?]),
+            Some(sweep) if sweep.input == input.name() => sweep.values().map_err(Error::NoSolution),
+            _ => Ok(vec![self.need(input)?]),
         }
     }
 
-    /// Computes the scene's figure, and only what its outputs ask for.
+    /// Computes the scene's figure, and only what its outputs ask for, with its closure.
     pub fn compute(&self) -> Result<Computed> {
         let params = self.params()?;
-        let closure = PaperClosure::new(params)?;
-        let mut evaluations = 0u64;
-        let n = self.points;
-        let grid = |end: f64| uniform_grid(0.0, end, n);
-        let series = |label: String, points: Vec<(f64, f64)>, dashed: bool| Series { label, points, dashed };
-        let panels = match (self.flow, self.layout) {
-            (SceneFlow::Heap, Layout::Profiles) => {
-                let mut curves = Vec::new();
-                for theta in self.cases("theta", self.inputs.theta)? {
-                    let heap = Heap::new(&params, theta.to_radians())?;
-                    let l = heap.thickness();
-                    let zeta = grid(self.extent.unwrap_or(5.0));
-                    let depths: Vec<f64> = zeta.iter().map(|x| x * l).collect();
-                    let tag = format!("θ = {theta}°");
-                    if self.wants(Output::Velocity) {
-                        let profile = FreeSurface::new(&closure, theta.to_radians())?.profile(&depths)?;
-                        evaluations += u64::from(profile.evaluations);
-                        let v0 = profile.velocity[0];
-                        let points = zeta.iter().zip(&profile.velocity).map(|(&x, &v)| (x, v / v0)).collect();
-                        curves.push(series(format!("V/V(0), exact, {tag}"), points, false));
-                    }
-                    if self.wants(Output::VelocityFit) {
-                        let points = zeta
-                            .iter()
-                            .zip(&depths)
-                            .map(|(&x, &z)| Ok((x, heap.velocity_fit(z)?)))
-                            .collect::<Result<_>>()?;
-                        curves.push(series(format!("fit (eq. vsimpl), {tag}"), points, true));
-                    }
-                    if self.wants(Output::Compaction) {
-                        let points = zeta
-                            .iter()
-                            .zip(&depths)
-                            .map(|(&x, &z)| Ok((x, heap.reduced_compaction(z)?)))
-                            .collect::<Result<_>>()?;
-                        curves.push(series(format!("(φ − φm)/(φM − φm), {tag}"), points, false));
-                    }
-                }
-                vec![panel("z/L(θ)", "V/V(0), (φ − φm)/(φM − φm)", curves)]
-            }
-            (SceneFlow::Heap, Layout::Sweep) => {
-                let thetas = self.cases("theta", self.inputs.theta)?;
-                let heaps =
-                    thetas.iter().map(|t| Heap::new(&params, t.to_radians())).collect::<Result<Vec<_>>>()?;
-                let mut curves = Vec::new();
-                if self.wants(Output::Flux) {
-                    let points = thetas.iter().zip(&heaps).map(|(&t, h)| (t, h.flux())).collect();
-                    curves.push(series("Q_heap/(D√(gD))".to_string(), points, false));
-                }
-                if self.wants(Output::Thickness) {
-                    let points = thetas
-                        .iter()
-                        .zip(&heaps)
-                        .map(|(&t, h)| (t, params.phi_max * h.thickness()))
-                        .collect();
-                    curves.push(series("l(θ) = φM L(θ)/D".to_string(), points, false));
-                }
-                vec![Panel { log_y: true, ..panel("θ (degrees)", "Q_heap, l(θ)", curves) }]
-            }
-            (SceneFlow::Heap, Layout::FitError) => {
-                let mut curves = Vec::new();
-                for theta in self.cases("theta", self.inputs.theta)? {
-                    let heap = Heap::new(&params, theta.to_radians())?;
-                    let zeta = grid(self.extent.unwrap_or(5.0));
-                    let depths: Vec<f64> = zeta.iter().map(|x| x * heap.thickness()).collect();
-                    let profile = FreeSurface::new(&closure, theta.to_radians())?.profile(&depths)?;
-                    evaluations += u64::from(profile.evaluations);
-                    let v0 = profile.velocity[0];
-                    let points = zeta
-                        .iter()
-                        .zip(&depths)
-                        .zip(&profile.velocity)
-                        .map(|((&x, &z), &v)| Ok((x, heap.velocity_fit(z)? - v / v0)))
-                        .collect::<Result<_>>()?;
-                    curves.push(series(format!("eq. vsimpl − exact, θ = {theta}°"), points, false));
-                }
-                vec![panel("z/L(θ)", "fit − exact, V/V(0)", curves)]
-            }
-            (SceneFlow::Chute, layout) => {
-                let phi_w = self.need(self.inputs.phi_w, "phi_w")?;
-                let length = closed_chute::layer_length(&params)?;
-                let mut velocity = Vec::new();
-                let mut compaction = Vec::new();
-                for p in self.cases("p", self.inputs.p)? {
-                    let solver = ChuteSolver::new(&closure, p)?;
-                    let fit = VerticalChute::new(&params, p, phi_w)?;
-                    let tag = format!("P/(ρgDF0) = {}", p / params.f0);
-                    let needs_velocity = self.wants(Output::Velocity) || layout == Layout::FitError;
-                    let profile = if needs_velocity { Some(solver.profile(phi_w, n)?) } else { None };
-                    let z: Vec<f64> = grid(fit.wall_position());
-                    if let Some(profile) = &profile {
-                        evaluations += u64::from(profile.evaluations);
-                        let exact: Vec<(f64, f64)> =
-                            z.iter().zip(&profile.velocity).map(|(&x, &v)| (x / length, v)).collect();
-                        if layout == Layout::FitError {
-                            let points = exact
-                                .iter()
-                                .zip(&z)
-                                .map(|(&(x, v), &zz)| Ok((x, fit.velocity_fit(zz)? - v)))
-                                .collect::<Result<_>>()?;
-                            velocity.push(series(format!("eq. eq:fit − exact, {tag}"), points, false));
-                            continue;
-                        }
-                        velocity.push(series(format!("exact, {tag}"), exact, false));
-                    }
-                    if self.wants(Output::VelocityFit) && layout == Layout::Profiles {
-                        let points = z
-                            .iter()
-                            .map(|&zz| Ok((zz / length, fit.velocity_fit(zz)?)))
-                            .collect::<Result<_>>()?;
-                        velocity.push(series(format!("fit (eq. eq:fit), {tag}"), points, true));
-                    }
-                    if self.wants(Output::Compaction) && layout == Layout::Profiles {
-                        let points = z
-                            .iter()
-                            .map(|&zz| {
-                                Ok((
-                                    zz / length,
-                                    closed_chute::compaction(&params, p, zz)?.phi / params.phi_max,
-                                ))
-                            })
-                            .collect::<Result<_>>()?;
-                        compaction.push(series(format!("φ/φM, {tag}"), points, false));
-                    }
-                }
-                let x = "z μN φM/(D μT F0)";
-                let mut panels = Vec::new();
-                if !velocity.is_empty() {
-                    let y = if layout == Layout::FitError {
-                        "fit − exact"
-                    } else {
-                        "(V − Vw)/(Vplug − Vw)"
-                    };
-                    panels.push(panel(x, y, velocity));
-                }
-                if !compaction.is_empty() {
-                    panels.push(panel(x, "φ/φM", compaction));
-                }
-                panels
-            }
-            (SceneFlow::Gravity, _) => {
-                let h = self.need(self.inputs.h, "h")?;
-                let phi0 = self.need(self.inputs.phi0, "phi0")?;
-                let mut velocity = Vec::new();
-                let mut compaction = Vec::new();
-                for s in self.cases("s", self.inputs.s)? {
-                    let profile = GravityShear::new(&closure, h, phi0, s)?.profile(n)?;
-                    evaluations += u64::from(profile.evaluations);
-                    let tag = format!("S/(ρgD) = {s}");
-                    if self.wants(Output::Velocity) {
-                        velocity.push(series(
-                            tag.clone(),
-                            profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect(),
-                            false,
-                        ));
-                    }
-                    if self.wants(Output::Compaction) {
-                        compaction.push(series(
-                            tag,
-                            profile.z.iter().copied().zip(profile.phi.iter().copied()).collect(),
-                            false,
-                        ));
-                    }
-                }
-                let mut panels = Vec::new();
-                if !velocity.is_empty() {
-                    panels.push(panel("z/D (upper plate at 0)", "V/√(gD)", velocity));
-                }
-                if !compaction.is_empty() {
-                    panels.push(panel("z/D (upper plate at 0)", "φ", compaction));
-                }
-                panels
-            }
-            (SceneFlow::Plate, Layout::PlateRatio) => {
-                let theta = self.need(self.inputs.theta, "theta")?;
-                let heap = Heap::new(&params, theta.to_radians())?;
-                let flow = FreeSurface::new(&closure, theta.to_radians())?;
-                let q_heap = heap.flux();
-                let l = heap.thickness();
-                let ratios: Vec<f64> =
-                    uniform_grid(-3.0, 1.0, n).into_iter().map(|e| 10f64.powf(e)).collect();
-                let mut exact = Vec::new();
-                let mut small_h = Vec::new();
-                for &r in &ratios {
-                    let q = flow.plate_flux(r * l, 0.0)?;
-                    evaluations += u64::from(q.evaluations);
-                    exact.push((r, q.value / q_heap));
-                    small_h.push((
-                        r,
-                        Plate::new(&params, theta.to_radians(), r * l, 0.0)?.flux_small_h() / q_heap,
-                    ));
-                }
-                let curves = vec![
-                    series("Q_plate/Q_heap, exact (eq. qplate)".to_string(), exact, false),
-                    series("h^{5/2} law (eq. qsimp)".to_string(), small_h, true),
-                ];
-                vec![Panel {
-                    log_x: true, log_y: true, ..panel("h/L(θ)", "Q_plate/Q_heap (Vs = 0)", curves)
-                }]
-            }
-            (SceneFlow::Heap, Layout::PlateRatio) => {
-                return Err(Error::NoSolution("layout plate-ratio needs flow plate".to_string()))
-            }
-            (SceneFlow::Plate, _) => {
-                let theta = self.need(self.inputs.theta, "theta")?;
-                let h = self.need(self.inputs.h, "h")?;
-                let vs = self.need(self.inputs.vs, "vs")?;
-                let profile = FreeSurface::new(&closure, theta.to_radians())?.plate_profile(&grid(h), vs)?;
-                evaluations += u64::from(profile.evaluations);
-                let mut panels = Vec::new();
-                if self.wants(Output::Velocity) {
-                    let points = profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect();
-                    panels.push(panel(
-                        "z/D (free surface at 0)",
-                        "V/√(gD)",
-                        vec![series("V".to_string(), points, false)],
-                    ));
-                }
-                if self.wants(Output::Compaction) {
-                    let points = profile.z.iter().copied().zip(profile.phi.iter().copied()).collect();
-                    panels.push(panel(
-                        "z/D (free surface at 0)",
-                        "φ",
-                        vec![series("φ".to_string(), points, false)],
-                    ));
-                }
-                panels
+        let panels = match self.closure {
+            SceneClosure::Paper => self.panels(&mut Run::new(params, &PaperClosure::new(params)?, true))?,
+            SceneClosure::LinearFriction { mu_loose } => {
+                let closure = LinearFrictionClosure::new(params, mu_loose, params.mu)?;
+                self.panels(&mut Run::new(params, &closure, false))?
             }
         };
+        let (panels, evaluations) = panels;
         Ok(Computed { figure: Figure { title: self.title.clone(), panels }, evaluations, params })
     }
+
+    /// The panels of this scene's row of [`LAYOUTS`], one function per row, and the closure
+    /// evaluations they cost.
+    fn panels<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<(Vec<Panel>, u64)> {
+        let panels = match (self.flow, self.layout) {
+            (SceneFlow::Heap, Layout::Profiles) => self.heap_profiles(run)?,
+            (SceneFlow::Heap, Layout::Sweep) => self.heap_sweep(run)?,
+            (SceneFlow::Heap, Layout::FitError) => self.heap_fit_error(run)?,
+            (SceneFlow::Chute, Layout::Profiles) => self.chute(run, Layout::Profiles)?,
+            (SceneFlow::Chute, Layout::FitError) => self.chute(run, Layout::FitError)?,
+            (SceneFlow::Gravity, Layout::Profiles) => self.gravity_profiles(run)?,
+            (SceneFlow::Plate, Layout::Profiles) => self.plate_profiles(run)?,
+            (SceneFlow::Plate, Layout::PlateRatio) => self.plate_ratio(run)?,
+            (flow, layout) => {
+                return Err(Error::Unavailable {
+                    quantity: format!("scene {:?}", self.title),
+                    reason: format!("layout {layout:?} is not available for flow {flow:?}"),
+                })
+            }
+        };
+        Ok((panels, run.evaluations))
+    }
+
+    fn grid(&self, end: f64) -> Vec<f64> {
+        uniform_grid(0.0, end, self.points)
+    }
+
+    fn heap_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+        let mut curves = Vec::new();
+        for theta in self.cases(Input::Theta)? {
+            let heap = run.heap(theta)?;
+            let l = match &heap {
+                Some(heap) => heap.thickness(),
+                None => FreeSurface::new(run.closure, theta.to_radians())?.depth_scale(),
+            };
+            let zeta = self.grid(self.extent.unwrap_or(5.0));
+            let depths: Vec<f64> = zeta.iter().map(|x| x * l).collect();
+            let tag = format!("θ = {theta}°");
+            if self.wants(Output::Velocity) {
+                let profile = FreeSurface::new(run.closure, theta.to_radians())?.profile(&depths)?;
+                run.evaluations += u64::from(profile.evaluations);
+                let v0 = profile.velocity[0];
+                let points = zeta.iter().zip(&profile.velocity).map(|(&x, &v)| (x, v / v0)).collect();
+                curves.push(series(format!("V/V(0), exact, {tag}"), points, false));
+            }
+            if self.wants(Output::VelocityFit) {
+                let heap = paper_only(&heap)?;
+                let points = zeta
+                    .iter()
+                    .zip(&depths)
+                    .map(|(&x, &z)| Ok((x, heap.velocity_fit(z)?)))
+                    .collect::<Result<_>>()?;
+                curves.push(series(format!("fit (eq. vsimpl), {tag}"), points, true));
+            }
+            if self.wants(Output::Compaction) {
+                let heap = paper_only(&heap)?;
+                let points = zeta
+                    .iter()
+                    .zip(&depths)
+                    .map(|(&x, &z)| Ok((x, heap.reduced_compaction(z)?)))
+                    .collect::<Result<_>>()?;
+                curves.push(series(format!("(φ − φm)/(φM − φm), {tag}"), points, false));
+            }
+        }
+        Ok(vec![panel("z/L(θ)", "V/V(0), (φ − φm)/(φM − φm)", curves)])
+    }
+
+    fn heap_sweep<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+        let thetas = self.cases(Input::Theta)?;
+        let heaps = thetas.iter().map(|&t| paper_only(&run.heap(t)?).cloned()).collect::<Result<Vec<_>>>()?;
+        let mut curves = Vec::new();
+        if self.wants(Output::Flux) {
+            let points = thetas.iter().zip(&heaps).map(|(&t, h)| (t, h.flux())).collect();
+            curves.push(series("Q_heap/(D√(gD))".to_string(), points, false));
+        }
+        if self.wants(Output::Thickness) {
+            let points =
+                thetas.iter().zip(&heaps).map(|(&t, h)| (t, run.params.phi_max * h.thickness())).collect();
+            curves.push(series("l(θ) = φM L(θ)/D".to_string(), points, false));
+        }
+        Ok(vec![Panel { log_y: true, ..panel("θ (degrees)", "Q_heap, l(θ)", curves) }])
+    }
+
+    fn heap_fit_error<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+        let mut curves = Vec::new();
+        for theta in self.cases(Input::Theta)? {
+            let heap = run.heap(theta)?;
+            let heap = paper_only(&heap)?;
+            let zeta = self.grid(self.extent.unwrap_or(5.0));
+            let depths: Vec<f64> = zeta.iter().map(|x| x * heap.thickness()).collect();
+            let profile = FreeSurface::new(run.closure, theta.to_radians())?.profile(&depths)?;
+            run.evaluations += u64::from(profile.evaluations);
+            let v0 = profile.velocity[0];
+            let points = zeta
+                .iter()
+                .zip(&depths)
+                .zip(&profile.velocity)
+                .map(|((&x, &z), &v)| Ok((x, heap.velocity_fit(z)? - v / v0)))
+                .collect::<Result<_>>()?;
+            curves.push(series(format!("eq. vsimpl − exact, θ = {theta}°"), points, false));
+        }
+        Ok(vec![panel("z/L(θ)", "fit − exact, V/V(0)", curves)])
+    }
+
+    /// The chute's profiles and fit error share the exact profile, so one function draws
+    /// both rows (the layout picks the panels).
+    fn chute<C: Closure>(&self, run: &mut Run<'_, C>, layout: Layout) -> Result<Vec<Panel>> {
+        let params = run.params;
+        let phi_w = self.need(Input::PhiW)?;
+        let length = closed_chute::layer_length(&params)?;
+        let mut velocity = Vec::new();
+        let mut compaction = Vec::new();
+        for p in self.cases(Input::P)? {
+            let solver = ChuteSolver::new(run.closure, p)?;
+            let fit = VerticalChute::new(&params, p, phi_w)?;
+            let tag = format!("P/(ρgDF0) = {}", p / params.f0);
+            let needs_velocity = self.wants(Output::Velocity) || layout == Layout::FitError;
+            let profile = if needs_velocity { Some(solver.profile(phi_w, self.points)?) } else { None };
+            let z: Vec<f64> = self.grid(fit.wall_position());
+            if let Some(profile) = &profile {
+                run.evaluations += u64::from(profile.evaluations);
+                let exact: Vec<(f64, f64)> =
+                    z.iter().zip(&profile.velocity).map(|(&x, &v)| (x / length, v)).collect();
+                if layout == Layout::FitError {
+                    let points = exact
+                        .iter()
+                        .zip(&z)
+                        .map(|(&(x, v), &zz)| Ok((x, fit.velocity_fit(zz)? - v)))
+                        .collect::<Result<_>>()?;
+                    velocity.push(series(format!("eq. eq:fit − exact, {tag}"), points, false));
+                    continue;
+                }
+                velocity.push(series(format!("exact, {tag}"), exact, false));
+            }
+            if self.wants(Output::VelocityFit) && layout == Layout::Profiles {
+                let points =
+                    z.iter().map(|&zz| Ok((zz / length, fit.velocity_fit(zz)?))).collect::<Result<_>>()?;
+                velocity.push(series(format!("fit (eq. eq:fit), {tag}"), points, true));
+            }
+            if self.wants(Output::Compaction) && layout == Layout::Profiles {
+                let points = z
+                    .iter()
+                    .map(|&zz| {
+                        Ok((zz / length, closed_chute::compaction(&params, p, zz)?.phi / params.phi_max))
+                    })
+                    .collect::<Result<_>>()?;
+                compaction.push(series(format!("φ/φM, {tag}"), points, false));
+            }
+        }
+        let x = "z μN φM/(D μT F0)";
+        let mut panels = Vec::new();
+        if !velocity.is_empty() {
+            let y = if layout == Layout::FitError { "fit − exact" } else { "(V − Vw)/(Vplug − Vw)" };
+            panels.push(panel(x, y, velocity));
+        }
+        if !compaction.is_empty() {
+            panels.push(panel(x, "φ/φM", compaction));
+        }
+        Ok(panels)
+    }
+
+    fn gravity_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+        let h = self.need(Input::H)?;
+        let phi0 = self.need(Input::Phi0)?;
+        let mut velocity = Vec::new();
+        let mut compaction = Vec::new();
+        for s in self.cases(Input::S)? {
+            let profile = GravityShear::new(run.closure, h, phi0, s)?.profile(self.points)?;
+            run.evaluations += u64::from(profile.evaluations);
+            let tag = format!("S/(ρgD) = {s}");
+            if self.wants(Output::Velocity) {
+                velocity.push(series(
+                    tag.clone(),
+                    profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect(),
+                    false,
+                ));
+            }
+            if self.wants(Output::Compaction) {
+                compaction.push(series(
+                    tag,
+                    profile.z.iter().copied().zip(profile.phi.iter().copied()).collect(),
+                    false,
+                ));
+            }
+        }
+        let mut panels = Vec::new();
+        if !velocity.is_empty() {
+            panels.push(panel("z/D (upper plate at 0)", "V/√(gD)", velocity));
+        }
+        if !compaction.is_empty() {
+            panels.push(panel("z/D (upper plate at 0)", "φ", compaction));
+        }
+        Ok(panels)
+    }
+
+    fn plate_ratio<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+        let theta = self.need(Input::Theta)?;
+        let heap = run.heap(theta)?;
+        let heap = paper_only(&heap)?;
+        let flow = FreeSurface::new(run.closure, theta.to_radians())?;
+        let q_heap = heap.flux();
+        let l = heap.thickness();
+        let ratios: Vec<f64> =
+            uniform_grid(-3.0, 1.0, self.points).into_iter().map(|e| 10f64.powf(e)).collect();
+        let mut exact = Vec::new();
+        let mut small_h = Vec::new();
+        for &r in &ratios {
+            let q = flow.plate_flux(r * l, 0.0)?;
+            run.evaluations += u64::from(q.evaluations);
+            exact.push((r, q.value / q_heap));
+            small_h
+                .push((r, Plate::new(&run.params, theta.to_radians(), r * l, 0.0)?.flux_small_h() / q_heap));
+        }
+        let curves = vec![
+            series("Q_plate/Q_heap, exact (eq. qplate)".to_string(), exact, false),
+            series("h^{5/2} law (eq. qsimp)".to_string(), small_h, true),
+        ];
+        Ok(vec![Panel { log_x: true, log_y: true, ..panel("h/L(θ)", "Q_plate/Q_heap (Vs = 0)", curves) }])
+    }
+
+    fn plate_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+        let theta = self.need(Input::Theta)?;
+        let h = self.need(Input::H)?;
+        let vs = self.need(Input::Vs)?;
+        let profile = FreeSurface::new(run.closure, theta.to_radians())?.plate_profile(&self.grid(h), vs)?;
+        run.evaluations += u64::from(profile.evaluations);
+        let mut panels = Vec::new();
+        if self.wants(Output::Velocity) {
+            let points = profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect();
+            panels.push(panel(
+                "z/D (free surface at 0)",
+                "V/√(gD)",
+                vec![series("V".to_string(), points, false)],
+            ));
+        }
+        if self.wants(Output::Compaction) {
+            let points = profile.z.iter().copied().zip(profile.phi.iter().copied()).collect();
+            panels.push(panel("z/D (free surface at 0)", "φ", vec![series("φ".to_string(), points, false)]));
+        }
+        Ok(panels)
+    }
+}
+
+/// What one computation shares: the parameters, the closure, whether it is the paper's
+/// (whose closed forms the fits and compactions use), and the evaluations spent so far.
+struct Run<'c, C: Closure> {
+    params: Params,
+    closure: &'c C,
+    paper: bool,
+    evaluations: u64,
+}
+
+impl<'c, C: Closure> Run<'c, C> {
+    fn new(params: Params, closure: &'c C, paper: bool) -> Self {
+        Run { params, closure, paper, evaluations: 0 }
+    }
+
+    /// The paper's closed-form heap at θ (degrees) when the closure is the paper's.
+    fn heap(&self, theta: f64) -> Result<Option<Heap>> {
+        if self.paper {
+            Heap::new(&self.params, theta.to_radians()).map(Some)
+        } else {
+            Ok(None)
+        }
+    }
+}
+
+/// The closed-form heap, or the error for a scene that asks for a paper-only output with
+/// another closure (parsing refuses such scenes first).
+fn paper_only(heap: &Option<Heap>) -> Result<&Heap> {
+    heap.as_ref().ok_or_else(|| Error::Unavailable {
+        quantity: "scene output".to_string(),
+        reason: "it is a closed form of the paper's closure".to_string(),
+    })
+}
+
+fn series(label: String, points: Vec<(f64, f64)>, dashed: bool) -> Series {
+    Series { label, points, dashed }
 }
 
 impl Sweep {
@@ -534,14 +705,4 @@ impl Sweep {
 
 fn panel(x: &str, y: &str, series: Vec<Series>) -> Panel {
     Panel { x_label: x.to_string(), y_label: y.to_string(), log_x: false, log_y: false, series }
-}
-
-/// The static name of a sweepable input.
-fn input_name(input: &str) -> &'static str {
-    match input {
-        "theta" => "theta",
-        "s" => "s",
-        "p" => "p",
-        _ => "h",
-    }
 }
