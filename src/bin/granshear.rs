@@ -67,7 +67,7 @@ enum Command {
     },
     /// Check every equation and printed number of the paper under the given parameters; exit 1
     /// if one expected to hold does not.
-    Verify(Box<ParamArgs>),
+    Verify(Box<VerifyArgs>),
 }
 
 /// The closure: `--closure` and its parameter `--mu-loose`.
@@ -233,17 +233,17 @@ fn emit(text: &str, code: ExitCode) -> ExitCode {
     }
 }
 
+/// `verify`: the parameters only. The report checks the paper's closure, so `--closure`
+/// and `--mu-loose` are not offered (clap refuses them, exit 2).
+#[derive(Args)]
+struct VerifyArgs {
+    #[command(flatten)]
+    params: ParamFlags,
+}
+
 /// Prints the verification table; exit 1 if a check expected to hold fails, 2 on error.
-fn run_verify(args: &ParamArgs) -> ExitCode {
-    // The report is the paper's closure; a linear-friction closure is refused, not ignored.
-    let params = match args.mu_loose {
-        Some(_) => Err(Error::Unavailable {
-            quantity: "verify --mu-loose".into(),
-            reason: "the report checks the paper's closure, which --mu-loose would replace".into(),
-        }),
-        None => args.params(),
-    };
-    match params.and_then(|p| verify::run_with(&p)) {
+fn run_verify(args: &VerifyArgs) -> ExitCode {
+    match args.params.params().and_then(|p| verify::run_with(&p)) {
         Ok(checks) => {
             let failed = verify::failures(&checks);
             for check in &failed {

@@ -7,8 +7,8 @@ use super::support::{
 };
 use crate::analytic::heap::Heap;
 use crate::error::Result;
-use crate::model::{Closure, PaperClosure, Params};
 use crate::flows::plate::small_h_error;
+use crate::model::{Closure, PaperClosure, Params};
 
 /// eq. (qplate): ∫φV dz of the plate's core layer against the printed flux.
 pub(super) fn plate_flux(p: &Params, theta: f64) -> Result<Check> {
