@@ -138,6 +138,16 @@ pub enum Error {
     /// A problem that has no solution for these inputs (e.g. no sign change for a root).
     #[error("no solution: {0}")]
     NoSolution(String),
+    /// Two inputs that each choose the same thing (e.g. the closure) disagree.
+    #[error("{first} and {second} disagree: {detail}")]
+    Conflict {
+        /// The first input's code name.
+        first: &'static str,
+        /// The second input's code name.
+        second: &'static str,
+        /// What each chose.
+        detail: String,
+    },
     /// A malformed input file (scene), with where the problem is.
     #[error("{file}:{line}: {message}")]
     Input {

@@ -16,7 +16,7 @@
 use crate::analytic::{chute, gravity, heap, plane, plate};
 use crate::error::{Error, Result};
 use crate::model::Params;
-use crate::model::{Closure, LinearFrictionClosure, PaperClosure};
+use crate::model::{Closure, ClosureSpec, PaperClosure};
 use crate::numeric::chute::ChuteSolver;
 use crate::numeric::free_surface::{sliding_angle, FreeSurface};
 use crate::numeric::gravity::{self as general_gravity, GravityShear, ShearState};
@@ -279,18 +279,62 @@ pub enum Method {
 
 /// The method and the closure of an evaluation.
 ///
+/// The closure is [`Options::closure`]; the older [`Options::mu_loose`] still works and
+/// means the same as `closure: ClosureSpec::LinearFriction { mu_loose }`. Given both, they
+/// must agree (or `closure` be the default, the paper's, which `mu_loose` then overrides);
+/// otherwise the evaluation is refused with [`Error::Conflict`].
+///
 /// ```
-/// use granshear::eval::{Method, Options};
-/// let options = Options { method: Method::Numeric, mu_loose: Some(0.46) };
-/// assert_ne!(options, Options::default());
+/// use granshear::{Params, Error, eval::{evaluate_with, Inputs, Method, Options, Quantity}};
+/// use granshear::model::ClosureSpec;
+/// let options = Options { method: Method::Numeric, mu_loose: Some(0.46), ..Options::default() };
+/// assert_eq!(options.closure_spec()?, ClosureSpec::LinearFriction { mu_loose: 0.46 });
+/// let both = Options { closure: ClosureSpec::LinearFriction { mu_loose: 0.5 }, ..options };
+/// let inputs = Inputs { theta: Some(0.45), ..Inputs::default() };
+/// let err = evaluate_with(Quantity::HeapFlux, &Params::default(), &inputs, &both).unwrap_err();
+/// assert!(matches!(err, Error::Conflict { first: "closure", second: "mu_loose", .. }));
+/// # Ok::<(), granshear::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Options {
     /// Analytic (default) or numeric.
     pub method: Method,
-    /// With `Some(μ(φm))`, the [`LinearFrictionClosure`] from μ(φm) to μ(φM) = `params.mu`
-    /// instead of the paper's constant μ; every quantity then takes the general path.
+    /// With `Some(μ(φm))`, the [`LinearFrictionClosure`](crate::model::LinearFrictionClosure)
+    /// from μ(φm) to μ(φM) = `params.mu` instead of the paper's constant μ; every quantity
+    /// then takes the general path. Kept for the CLI's `--mu-loose`; see [`Options::closure`].
     pub mu_loose: Option<f64>,
+    /// The closure (default: the paper's). Any closure but the paper's takes the general
+    /// path for every quantity.
+    pub closure: ClosureSpec,
+}
+
+impl Options {
+    /// The closure these options choose, from [`Options::closure`] and
+    /// [`Options::mu_loose`]: `mu_loose` alone means the linear-friction closure; both
+    /// given must name the same one.
+    ///
+    /// ```
+    /// use granshear::{eval::Options, model::ClosureSpec};
+    /// assert_eq!(Options::default().closure_spec()?, ClosureSpec::Paper);
+    /// let same = ClosureSpec::LinearFriction { mu_loose: 0.4 };
+    /// assert_eq!(Options { closure: same, mu_loose: Some(0.4), ..Options::default() }.closure_spec()?, same);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn closure_spec(&self) -> Result<ClosureSpec> {
+        match (self.closure, self.mu_loose) {
+            (spec, None) => Ok(spec),
+            (ClosureSpec::Paper, Some(mu_loose)) => Ok(ClosureSpec::LinearFriction { mu_loose }),
+            (ClosureSpec::LinearFriction { mu_loose: a }, Some(b)) if a == b => Ok(self.closure),
+            (spec, Some(mu_loose)) => Err(Error::Conflict {
+                first: "closure",
+                second: "mu_loose",
+                detail: format!(
+                    "closure = {} ({spec:?}) and mu_loose = {mu_loose} choose different closures; give one",
+                    spec.name()
+                ),
+            }),
+        }
+    }
 }
 
 impl Quantity {
@@ -347,15 +391,14 @@ pub fn evaluate_with(
     options: &Options,
 ) -> Result<Evaluation> {
     params.validate()?;
-    match options.mu_loose {
-        Some(mu_loose) => {
-            numeric(quantity, &LinearFrictionClosure::new(*params, mu_loose, params.mu)?, inputs)
-        }
-        None if options.method == Method::Numeric || !quantity.has_closed_form() => {
-            numeric(quantity, &PaperClosure::new(*params)?, inputs)
-        }
-        None => analytic(quantity, params, inputs),
+    let spec = options.closure_spec()?;
+    if !spec.is_paper() {
+        return numeric(quantity, &spec.build(params)?, inputs);
     }
+    if options.method == Method::Numeric || !quantity.has_closed_form() {
+        return numeric(quantity, &PaperClosure::new(*params)?, inputs);
+    }
+    analytic(quantity, params, inputs)
 }
 
 fn required(quantity: Quantity, inputs: &Inputs, input: Input) -> Result<f64> {
@@ -457,7 +500,7 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
 }
 
 /// The general numeric path for any closure.
-fn numeric<C: Closure>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Result<Evaluation> {
+fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Result<Evaluation> {
     let need = |input: Input| required(quantity, inputs, input);
     let surface = || FreeSurface::new(closure, need(Input::Theta)?);
     let gravity =

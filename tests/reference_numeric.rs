@@ -105,7 +105,7 @@ fn numeric_flow_references() {
                 case.params.mu,
                 "{stem}: mu_dense is not params.mu"
             );
-            Options { method: Method::Numeric, mu_loose: case.mu_loose }
+            Options { method: Method::Numeric, mu_loose: case.mu_loose, ..Options::default() }
         };
         let mut tally = Tally { cases: 0, worst: 0.0, estimated: 0, failures: vec![] };
         check(name, &reference, options, &mut tally);

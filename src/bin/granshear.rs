@@ -95,7 +95,7 @@ impl ParamArgs {
             MethodArg::Analytic => Method::Analytic,
             MethodArg::Numeric => Method::Numeric,
         };
-        Options { method, mu_loose: self.mu_loose }
+        Options { method, mu_loose: self.mu_loose, ..Options::default() }
     }
 }
 

@@ -6,17 +6,21 @@
 //!   packing, u = φM − φ, so that formulas singular at φM keep their digits.
 //! - [`Closure`]: the four functions of φ of eqs. (tzz) and (txz) — F, μ, μT, μN — that the
 //!   general numeric solvers accept; [`PaperClosure`] is the paper's choice (eq. eq:FmuT).
+//! - [`ClosureSpec`]: the closure as serialisable data (kind and own parameters), which
+//!   builds an [`AnyClosure`].
 //! - [`ShearState`]: state shared by the closed form and the general solver of plane shear
 //!   with gravity.
 //!
 //! The model sits above the numeric building blocks and below every flow solver.
 
 mod closure;
+mod closure_spec;
 mod compaction;
 mod params;
 mod shear_state;
 
 pub use closure::{Closure, LinearFrictionClosure, PaperClosure};
+pub use closure_spec::{AnyClosure, ClosureSpec};
 pub use compaction::Compaction;
 pub use params::Params;
 pub(crate) use shear_state::loose_top_warning;

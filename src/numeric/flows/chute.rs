@@ -29,7 +29,7 @@ use crate::numeric::roots::{expand_bracket, Brent};
 /// # Ok::<(), granshear::Error>(())
 /// ```
 #[derive(Debug, Clone)]
-pub struct ChuteSolver<'c, C: Closure> {
+pub struct ChuteSolver<'c, C: Closure + ?Sized> {
     closure: &'c C,
     pressure: f64,
     plug: Compaction,
@@ -44,7 +44,7 @@ pub struct ChuteSolver<'c, C: Closure> {
     pub cumulative: Cumulative,
 }
 
-impl<'c, C: Closure> ChuteSolver<'c, C> {
+impl<'c, C: Closure + ?Sized> ChuteSolver<'c, C> {
     /// Solves F(φ*) = P for the plug (Brent on ln u, so that u* keeps its digits however
     /// close φ* is to φM). P > 0.
     ///

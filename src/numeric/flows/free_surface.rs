@@ -50,7 +50,7 @@ pub struct Compactions {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 #[derive(Debug, Clone)]
-pub struct FreeSurface<'c, C: Closure> {
+pub struct FreeSurface<'c, C: Closure + ?Sized> {
     closure: &'c C,
     theta: f64,
     tan_theta: DoubleDouble,
@@ -65,7 +65,7 @@ pub struct FreeSurface<'c, C: Closure> {
     constant_factors: Option<(f64, f64)>,
 }
 
-impl<'c, C: Closure> FreeSurface<'c, C> {
+impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// The flow at θ (radians), which must lie where every compaction flows:
     /// sup μ < tanθ < inf(μ + μT/μN) ([`Closure::free_surface_tan_range`]).
     ///

@@ -41,7 +41,7 @@ use crate::numeric::roots::{expand_bracket, Brent};
 /// assert!(((star.gap - exact) / exact).abs() < 1e-14);
 /// # Ok::<(), granshear::Error>(())
 /// ```
-pub fn phi_star<C: Closure>(closure: &C, s: f64) -> Result<Option<Compaction>> {
+pub fn phi_star<C: Closure + ?Sized>(closure: &C, s: f64) -> Result<Option<Compaction>> {
     check("s", s, Range::positive_from(0.0), "")?;
     let delta = closure.phi_max() - closure.phi_m();
     if closure.friction(closure.at_gap(0.0)) <= 0.0 {
@@ -107,7 +107,7 @@ pub struct GravityShearSolution {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 #[derive(Debug, Clone)]
-pub struct GravityShear<'c, C: Closure> {
+pub struct GravityShear<'c, C: Closure + ?Sized> {
     closure: &'c C,
     h: f64,
     rest_top: Compaction,
@@ -120,7 +120,7 @@ pub struct GravityShear<'c, C: Closure> {
     pub cumulative: Cumulative,
 }
 
-impl<'c, C: Closure> GravityShear<'c, C> {
+impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
     /// h > 0, φm ≤ φ0(0) < φM, S ≥ 0.
     ///
     /// ```
