@@ -89,7 +89,19 @@ impl fmt::Display for Range {
 }
 
 /// Everything that can go wrong in granshear.
+///
+/// Non-exhaustive: a match needs a wildcard arm, so that new variants can be added.
+///
+/// ```
+/// use granshear::{Error, analytic::heap::Heap, Params};
+/// let err = Heap::new(&Params::default(), 1.0).unwrap_err();
+/// match err {
+///     Error::OutOfRange { name, .. } => assert_eq!(name, "theta"),
+///     other => panic!("{other}"),
+/// }
+/// ```
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// A parameter or input lies outside the range where the model (or the formula) holds.
     #[error("{name} = {} is outside {range}{}", fmt_value(*.value, range.angle), note_suffix(.note))]
@@ -138,6 +150,48 @@ pub enum Error {
     /// A problem that has no solution for these inputs (e.g. no sign change for a root).
     #[error("no solution: {0}")]
     NoSolution(String),
+    /// An input that is finite and in range but unusable as given (e.g. depths out of
+    /// order, a layout that does not fit the flow).
+    #[error("{name}: {reason}")]
+    InvalidInput {
+        /// The input's code name.
+        name: &'static str,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A computation that would leave the floating-point range, naming the input that
+    /// drives it there.
+    #[error("overflow: {detail} (input {name})")]
+    Overflow {
+        /// The input (or search variable) whose value overflows.
+        name: &'static str,
+        /// Where it happened.
+        detail: String,
+    },
+    /// A function handed to a numerical method returned a non-finite value.
+    #[error("{method}: {detail}")]
+    NonFinite {
+        /// The method that met it (e.g. `"Brent"`).
+        method: &'static str,
+        /// Where, with the argument.
+        detail: String,
+    },
+    /// Reading or writing a file failed.
+    #[error("{path}: {message}")]
+    Io {
+        /// The file or folder.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+    /// Drawing a figure failed.
+    #[error("drawing {what}: {message}")]
+    Render {
+        /// The figure (its title or file).
+        what: String,
+        /// The plotting backend's message.
+        message: String,
+    },
     /// Two inputs that each choose the same thing (e.g. the closure) disagree.
     #[error("{first} and {second} disagree: {detail}")]
     Conflict {
@@ -177,6 +231,16 @@ fn note_suffix(note: &str) -> String {
 }
 
 impl Error {
+    /// An [`Error::Io`] for `path` from an I/O error, keeping its message.
+    ///
+    /// ```
+    /// let e = std::fs::read("/no/such/file").map_err(|e| granshear::Error::io("/no/such/file", &e));
+    /// assert!(matches!(e, Err(granshear::Error::Io { .. })));
+    /// ```
+    pub fn io(path: impl std::fmt::Display, source: &std::io::Error) -> Self {
+        Error::Io { path: path.to_string(), message: source.to_string() }
+    }
+
     /// Shorthand for [`Error::OutOfRange`].
     pub fn out_of_range(name: &'static str, value: f64, range: Range, note: impl Into<String>) -> Self {
         Error::OutOfRange { name, value, range, note: note.into() }

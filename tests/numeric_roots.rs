@@ -2,7 +2,8 @@
 //! crate (0.0.8). Run with `--nocapture` to see the comparison table.
 
 use granshear::error::Error;
-use granshear::numeric::roots::{expand_bracket, Brent, Root};
+use granshear::numeric::ode::{Dop853, State};
+use granshear::numeric::roots::{expand_bracket, try_expand_bracket, Brent, Root};
 use roots::{find_root_brent, SimpleConvergency};
 use std::cell::Cell;
 
@@ -128,8 +129,8 @@ fn no_sign_change_is_an_error_naming_bracket_and_values() {
 #[test]
 fn nan_is_an_error() {
     let b = Brent::default();
-    assert!(matches!(b.find(|x| (x - 0.5).sqrt() - 0.1, 0.0, 1.0), Err(Error::NoSolution(_))));
-    assert!(matches!(b.find(|_| f64::NAN, 0.0, 1.0), Err(Error::NoSolution(_))));
+    assert!(matches!(b.find(|x| (x - 0.5).sqrt() - 0.1, 0.0, 1.0), Err(Error::NonFinite { .. })));
+    assert!(matches!(b.find(|_| f64::NAN, 0.0, 1.0), Err(Error::NonFinite { .. })));
     let inside = |x: f64| {
         if (0.4..0.6).contains(&x) {
             f64::NAN
@@ -317,4 +318,27 @@ fn roots_crate_defects_reproduced() {
     println!("roots crate, x^3 - 1e18 with eps 1e-15: {x:?} after {n} evaluations");
     let (x, n) = theirs(|x| (x - 1.0).powi(3), 0.0, 3.0, 1e-15);
     println!("roots crate, (x-1)^3: {:?} after {n} evaluations", x.map(|x| rel_err(x, 1.0)));
+}
+
+/// The root of x ↦ y(1) − c for y′ = y, y(0) = x, by an ODE that cannot finish: the
+/// search must report the ODE's failure (too many steps), not "f is NaN".
+#[test]
+fn a_failing_inner_solve_is_reported_as_itself() {
+    let ode = Dop853 { max_steps: 1, ..Dop853::default() };
+    let end = |x: f64| {
+        let solution = ode.solve(|_t, y: &State<1>| *y, 0.0, State::<1>::new(x), &[1.0])?;
+        Ok(solution.y[0][0] - 2.0)
+    };
+    let err = Brent::default().try_find(end, 0.5, 1.0).expect_err("the ODE fails");
+    assert!(matches!(err, Error::NoConvergence { .. }), "{err}");
+    let err = try_expand_bracket(end, 0.5, 0.1, 2.0, 10).expect_err("the ODE fails");
+    assert!(matches!(err, Error::NoConvergence { .. }), "{err}");
+    // The same solve with room to finish: the root is e^{-1}·2.
+    let ode = Dop853::default();
+    let end = |x: f64| {
+        let solution = ode.solve(|_t, y: &State<1>| *y, 0.0, State::<1>::new(x), &[1.0])?;
+        Ok(solution.y[0][0] - 2.0)
+    };
+    let root = Brent::default().try_find(end, 0.5, 1.0).expect("root");
+    assert!(rel_err(root.value, 2.0 / 1f64.exp()) < 1e-11, "{root:?}");
 }

@@ -142,7 +142,8 @@ impl Brent {
     /// # Errors
     /// * [`Error::OutOfRange`] for a non-finite $a$ or $b$, or a negative or NaN tolerance;
     /// * [`Error::NoSolution`] when $f$ has the same sign at both ends (the message gives
-    ///   the bracket and both values), or when $f$ returns NaN (at an end or inside).
+    ///   the bracket and both values);
+    /// * [`Error::NonFinite`] when $f$ returns NaN (at an end or inside).
     ///
     /// Running out of `max_evaluations` is not an error: the result has
     /// `converged == false` and the bracket reached.
@@ -166,12 +167,9 @@ impl Brent {
             evaluations,
             converged: true,
         };
-        let nan_at = |x: f64| {
-            Error::NoSolution(format!(
-                "f is NaN at x = {x} while searching a root in [{}, {}]",
-                a.min(b),
-                a.max(b)
-            ))
+        let nan_at = |x: f64| Error::NonFinite {
+            method: "Brent",
+            detail: format!("f is NaN at x = {x} while searching a root in [{}, {}]", a.min(b), a.max(b)),
         };
 
         let mut fa = f(a);
@@ -274,6 +272,22 @@ impl Brent {
             }
         }
     }
+
+    /// [`Brent::find`] for a function that can fail: the first error of `f` is returned
+    /// as it is (a failed ODE step stays a failed ODE step), not as "f is NaN". Where `f`
+    /// succeeds, the search and its result are those of [`Brent::find`].
+    ///
+    /// ```
+    /// use granshear::{Error, numeric::roots::Brent};
+    /// let b = Brent::default();
+    /// assert!((b.try_find(|x| Ok(x - 0.25), 0.0, 1.0)?.value - 0.25).abs() < 1e-15);
+    /// let failing = |x: f64| if x > 0.5 { Err(Error::NoSolution("inner".into())) } else { Ok(x - 0.75) };
+    /// assert_eq!(b.try_find(failing, 0.0, 1.0).unwrap_err(), Error::NoSolution("inner".into()));
+    /// # Ok::<(), Error>(())
+    /// ```
+    pub fn try_find<F: FnMut(f64) -> Result<f64, Error>>(&self, f: F, a: f64, b: f64) -> Result<Root, Error> {
+        keeping_inner_error(f, |g| self.find(g, a, b))
+    }
 }
 
 /// Grows a bracket from `start` until $f$ changes sign: tries
@@ -288,7 +302,8 @@ impl Brent {
 /// # Errors
 /// * [`Error::OutOfRange`] for a non-finite `start`, a zero or non-finite `step`, or
 ///   `growth` not in $[1, \infty)$;
-/// * [`Error::NoSolution`] when $f$ returns NaN, or the next point overflows;
+/// * [`Error::NonFinite`] when $f$ returns NaN; [`Error::Overflow`] when the next point
+///   overflows;
 /// * [`Error::NoConvergence`] when `max_steps` pass without a sign change.
 ///
 /// ```
@@ -315,7 +330,10 @@ pub fn expand_bracket<F: FnMut(f64) -> f64>(
         ));
     }
     crate::error::check("growth", growth, Range::closed_open(1.0, f64::INFINITY), "")?;
-    let nan_at = |x: f64| Error::NoSolution(format!("f is NaN at x = {x} while expanding a bracket"));
+    let nan_at = |x: f64| Error::NonFinite {
+        method: "bracket expansion",
+        detail: format!("f is NaN at x = {x} while expanding a bracket"),
+    };
     let (mut x0, mut f0) = (start, f(start));
     if f0 == 0.0 {
         return Ok((start, start));
@@ -327,9 +345,10 @@ pub fn expand_bracket<F: FnMut(f64) -> f64>(
     for _ in 0..max_steps {
         let x1 = x0 + h;
         if !x1.is_finite() {
-            return Err(Error::NoSolution(format!(
-                "no sign change of f between {start} and {x0}: the next point overflows"
-            )));
+            return Err(Error::Overflow {
+                name: "x",
+                detail: format!("no sign change of f between {start} and {x0}: the next point overflows"),
+            });
         }
         let f1 = f(x1);
         if f1 == 0.0 {
@@ -350,4 +369,42 @@ pub fn expand_bracket<F: FnMut(f64) -> f64>(
             "no sign change of f between {start} and {x0} in {max_steps} steps (f = {f0:e} there)"
         ),
     })
+}
+
+/// [`expand_bracket`] for a function that can fail: the first error of `f` is returned as
+/// it is, not as "f is NaN"; where `f` succeeds, the same bracket.
+///
+/// ```
+/// use granshear::{Error, numeric::roots::try_expand_bracket};
+/// let f = |x: f64| if x > 3.0 { Err(Error::NoSolution("inner".into())) } else { Ok(10.0 - x) };
+/// assert_eq!(try_expand_bracket(f, 1.0, 1.0, 2.0, 60).unwrap_err(), Error::NoSolution("inner".into()));
+/// ```
+pub fn try_expand_bracket<F: FnMut(f64) -> Result<f64, Error>>(
+    f: F,
+    start: f64,
+    step: f64,
+    growth: f64,
+    max_steps: u32,
+) -> Result<(f64, f64), Error> {
+    keeping_inner_error(f, |g| expand_bracket(g, start, step, growth, max_steps))
+}
+
+/// Runs `search` on `f` with each failure of `f` turned into NaN (which every search
+/// here stops at), and returns `f`'s first error instead of the search's if there was one.
+fn keeping_inner_error<T, F: FnMut(f64) -> Result<f64, Error>>(
+    mut f: F,
+    search: impl FnOnce(&mut dyn FnMut(f64) -> f64) -> Result<T, Error>,
+) -> Result<T, Error> {
+    let mut inner = None;
+    let result = search(&mut |x| match f(x) {
+        Ok(value) => value,
+        Err(e) => {
+            inner.get_or_insert(e);
+            f64::NAN
+        }
+    });
+    match (result, inner) {
+        (Err(_), Some(e)) => Err(e),
+        (result, _) => result,
+    }
 }

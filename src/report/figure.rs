@@ -56,7 +56,10 @@ fn bounds(values: impl Iterator<Item = f64>, log: bool) -> Result<(f64, f64)> {
         .filter(|v| v.is_finite() && (!log || *v > 0.0))
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
     if !(low.is_finite() && high.is_finite()) {
-        return Err(Error::NoSolution("a figure panel has no finite points to draw".to_string()));
+        return Err(Error::Render {
+            what: "a panel".to_string(),
+            message: "no finite points to draw".to_string(),
+        });
     }
     if log {
         return Ok((low / 1.5, high * 1.5));
@@ -102,8 +105,9 @@ impl Figure {
         let width = 640 * self.panels.len().max(1) as u32;
         {
             let root = SVGBackend::with_string(&mut svg, (width, 460)).into_drawing_area();
-            draw(&root, self).map_err(|e| Error::NoSolution(format!("drawing {}: {e}", self.title)))?;
-            root.present().map_err(|e| Error::NoSolution(format!("drawing {}: {e}", self.title)))?;
+            draw(&root, self)
+                .map_err(|e| Error::Render { what: self.title.clone(), message: e.to_string() })?;
+            root.present().map_err(|e| Error::Render { what: self.title.clone(), message: e.to_string() })?;
         }
         Ok(svg)
     }

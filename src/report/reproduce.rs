@@ -25,7 +25,7 @@ pub struct Written {
 }
 
 fn io_error(path: &Path, e: std::io::Error) -> Error {
-    Error::Input { file: path.display().to_string(), line: 0, message: e.to_string() }
+    Error::io(path.display(), &e)
 }
 
 /// Reads and validates one scene file.

@@ -229,7 +229,10 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
             check("z", z, Range::closed_open(0.0, f64::INFINITY), "")?;
         }
         if depths.windows(2).any(|w| w[1] < w[0]) {
-            return Err(Error::NoSolution("depths must be sorted increasingly".to_string()));
+            return Err(Error::InvalidInput {
+                name: "depths",
+                reason: "must be sorted increasingly".to_string(),
+            });
         }
         let phi_max = self.closure.phi_max();
         let rate = |_z: f64, y: &State<1>| {
@@ -470,7 +473,7 @@ pub fn sliding_angle(
         }
     }
     let log_q = q.ln();
-    let f = |t: f64| heap_flux(t).map_or(f64::NAN, |v| v.ln() - log_q);
-    let root = Brent { rel_tol: 4.0 * f64::EPSILON, ..Brent::default() }.find(f, theta, high)?;
+    let f = |t: f64| heap_flux(t).map(|v| v.ln() - log_q);
+    let root = Brent { rel_tol: 4.0 * f64::EPSILON, ..Brent::default() }.try_find(f, theta, high)?;
     Ok(crate::numeric::roots::Root { value: root.value - theta, ..root })
 }

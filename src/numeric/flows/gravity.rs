@@ -285,6 +285,9 @@ impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
         // which is returned with a warning, never clamped.
         let phi_max = cl.phi_max();
         let spent = std::cell::Cell::new(0u32);
+        // The first failure of the ODE inside the balance: the searches see NaN there and
+        // stop, and this, not "f is NaN", is what the caller gets.
+        let failure = std::cell::Cell::new(None);
         let excess = |y: f64| {
             let top = from_log_odds(phi_max, y);
             // φ(0) = 0 is the limit of an empty layer, whose deficit is φM h. The bracket
@@ -297,9 +300,13 @@ impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
                     spent.set(spent.get() + evals);
                     deficit - static_deficit
                 }
-                Err(_) => f64::NAN,
+                Err(e) => {
+                    failure.set(failure.take().or(Some(e)));
+                    f64::NAN
+                }
             }
         };
+        let root_cause = |e: Error| failure.take().unwrap_or(e);
         let start = log_odds(self.rest_top);
         let lowest = star.map(log_odds);
         // The moving profile through φ0(0) compacts faster than the resting one, so its
@@ -315,13 +322,15 @@ impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
         } else {
             expand_bracket(excess, start, 0.25, 1.5, 60)
         };
-        let (a, b) =
-            bracket.map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
+        let (a, b) = bracket
+            .map_err(|e| root_cause(Error::NoSolution(format!("no top compaction conserves mass: {e}"))))?;
         let (a, b) = match lowest {
             Some(low) => (a.max(low), b.max(low)),
             None => (a, b),
         };
-        let root = Brent { rel_tol: 1e-15, ..Brent::default() }.find(excess, a.min(b), a.max(b))?;
+        let root = Brent { rel_tol: 1e-15, ..Brent::default() }
+            .find(excess, a.min(b), a.max(b))
+            .map_err(root_cause)?;
         let top = from_log_odds(phi_max, root.value);
         // What the ODE's tolerance leaves in the deficits, rtol relative (4 times, for both
         // deficits and margin), carried to y through the balance's slope, measured by a
