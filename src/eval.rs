@@ -13,14 +13,20 @@
 //! # Ok::<(), granshear::Error>(())
 //! ```
 
-use crate::analytic::{chute, gravity, heap, plane, plate};
+use crate::analytic::{chute, gravity, heap};
 use crate::error::{Error, Result};
+use crate::flows::chute::{plug_half_width_estimate, ChuteFlow};
+use crate::flows::gravity::{GravityFlow, GravitySolution};
+use crate::flows::heap::HeapFlow;
+use crate::flows::plane::PlaneFlow;
+use crate::flows::plate::PlateFlow;
+use crate::flows::Estimate;
 use crate::model::Params;
+use crate::model::ShearState;
 use crate::model::{Closure, ClosureSpec, PaperClosure};
 use crate::numeric::chute::ChuteSolver;
 use crate::numeric::free_surface::{sliding_angle, FreeSurface};
-use crate::numeric::gravity::{self as general_gravity, GravityShear, ShearState};
-use crate::numeric::quad::Integral;
+use crate::numeric::gravity as general_gravity;
 use serde::Serialize;
 
 /// An input a quantity may need (code names of MODEL.md).
@@ -160,6 +166,47 @@ impl Evaluation {
     fn closed_form(value: f64, method: &'static str) -> Self {
         Evaluation { value: Some(value), method, error_estimate: None, warnings: Vec::new() }
     }
+
+    /// A problem type's [`Estimate`], warning when its method fell short of its tolerance.
+    fn estimated(estimate: Estimate, method: &'static str) -> Self {
+        let mut warnings = Vec::new();
+        if !estimate.converged {
+            warnings.push(format!(
+                "quadrature did not reach its tolerance after {} evaluations",
+                estimate.evaluations
+            ));
+        }
+        Evaluation { value: Some(estimate.value), method, error_estimate: estimate.error_estimate, warnings }
+    }
+
+    /// φ(0), φ(h), the localization depth or the velocity drop of a solved gravity layer,
+    /// with its warnings and the note that a layer at rest did not move.
+    fn gravity(quantity: Quantity, solution: GravitySolution, method: &'static str) -> Self {
+        let mut warnings = solution.warnings;
+        if solution.state == ShearState::Static {
+            warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
+        }
+        let estimate = match quantity {
+            Quantity::GravityPhiTop => Some(solution.phi_top),
+            Quantity::GravityPhiBottom => Some(solution.phi_bottom),
+            Quantity::GravityLocalizationDepth => solution.localization_depth,
+            _ => solution.velocity_drop,
+        };
+        Evaluation {
+            value: estimate.map(|e| e.value),
+            method,
+            error_estimate: estimate.and_then(|e| e.error_estimate),
+            warnings,
+        }
+    }
+}
+
+/// The closed form of a problem built for the paper's closure (always there).
+fn paper<T>(closed: Option<T>) -> Result<T> {
+    closed.ok_or_else(|| Error::Unavailable {
+        quantity: "closed form".to_string(),
+        reason: "the closure is not the paper's".to_string(),
+    })
 }
 
 macro_rules! quantities {
@@ -382,6 +429,12 @@ pub fn evaluate(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<
 /// let numeric = evaluate_with(Quantity::HeapFlux, &p, &inputs, &options)?;
 /// assert!((numeric.value.unwrap() / exact - 1.0).abs() < 1e-12);
 /// assert!(numeric.error_estimate.is_some());
+/// // A root by Brent says so, and its bracket bounds the error against the closed form.
+/// let s = Inputs { s: Some(0.9), ..Inputs::default() };
+/// let star = evaluate_with(Quantity::GravityPhiStar, &p, &s, &options)?;
+/// let exact = evaluate(Quantity::GravityPhiStar, &p, &s)?.value.unwrap();
+/// assert!(star.method.contains("Brent"));
+/// assert!((star.value.unwrap() - exact).abs() <= star.error_estimate.unwrap());
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn evaluate_with(
@@ -409,8 +462,11 @@ fn required(quantity: Quantity, inputs: &Inputs, input: Input) -> Result<f64> {
 
 fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Evaluation> {
     let need = |input: Input| required(quantity, inputs, input);
+    let paper_closure = ClosureSpec::Paper;
     let heap = || heap::Heap::new(params, need(Input::Theta)?);
-    let plane = || plane::PlaneShear::new(params, need(Input::Phi0)?, need(Input::S)?);
+    let heap_flow = || paper(HeapFlow::new(params, paper_closure, need(Input::Theta)?)?.closed_form());
+    let plane =
+        || paper(PlaneFlow::new(params, paper_closure, need(Input::Phi0)?, need(Input::S)?)?.closed_form());
     let closed = Evaluation::closed_form;
     Ok(match quantity {
         Quantity::ThetaMin => closed(heap::theta_min(params)?, "closed form: tan(theta_min) = mu"),
@@ -427,16 +483,25 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
             closed(heap::flux_coefficient(params)?, "exact series: Gamma(5/2) Li_{5/2}(x)/Delta")
         }
         Quantity::HeapSurfaceVelocity => {
-            closed(heap()?.surface_velocity(), "closed form (eq. vheap), exact series")
+            Evaluation::estimated(heap_flow()?.surface_velocity, "closed form (eq. vheap), exact series")
         }
-        Quantity::HeapFlux => closed(heap()?.flux(), "closed form (eq. qheap), exact series"),
-        Quantity::PlateFluxSmallH => closed(
-            plate::Plate::new(params, need(Input::Theta)?, need(Input::H)?, need(Input::Vs)?)?.flux_small_h(),
-            "small-h form (eq. qsimp)",
-        ),
-        Quantity::PlanePressure => closed(plane()?.pressure(), "closed form: P(S) (section Without gravity)"),
-        Quantity::PlaneShearRate => closed(plane()?.shear_rate(), "closed form (section Without gravity)"),
-        Quantity::PlaneFriction => closed(plane()?.friction(), "closed form: S/P (section Without gravity)"),
+        Quantity::HeapFlux => {
+            Evaluation::estimated(heap_flow()?.flux, "closed form (eq. qheap), exact series")
+        }
+        Quantity::PlateFluxSmallH => {
+            let (theta, h, vs) = (need(Input::Theta)?, need(Input::H)?, need(Input::Vs)?);
+            let plate = paper(PlateFlow::new(params, paper_closure, theta, h, vs)?.closed_form())?;
+            Evaluation::estimated(plate.flux, "small-h form (eq. qsimp)")
+        }
+        Quantity::PlanePressure => {
+            Evaluation::estimated(plane()?.pressure, "closed form: P(S) (section Without gravity)")
+        }
+        Quantity::PlaneShearRate => {
+            Evaluation::estimated(plane()?.shear_rate, "closed form (section Without gravity)")
+        }
+        Quantity::PlaneFriction => {
+            Evaluation::estimated(plane()?.friction, "closed form: S/P (section Without gravity)")
+        }
         Quantity::GravityStaticLength => {
             closed(gravity::static_length(params)?, "closed form: L0 = F0/phi_M")
         }
@@ -459,19 +524,10 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
             "closed form: mass conservation of two logistic profiles",
         ),
         Quantity::GravityPhiTop | Quantity::GravityPhiBottom | Quantity::GravityLocalizationDepth => {
-            let layer = gravity::layer(params, need(Input::H)?, need(Input::Phi0)?, need(Input::S)?)?;
+            let (h, phi0, s) = (need(Input::H)?, need(Input::Phi0)?, need(Input::S)?);
+            let solution = paper(GravityFlow::new(params, paper_closure, h, phi0, s)?.closed_form())??;
             let method = "closed-form masses of the logistic profiles, Brent on ln u(0)";
-            let value = match quantity {
-                Quantity::GravityPhiTop => Some(layer.phi_top.phi),
-                Quantity::GravityPhiBottom => Some(layer.phi_bottom.phi),
-                _ => layer.localization_depth,
-            };
-            let mut warnings: Vec<String> =
-                crate::model::loose_top_warning(layer.phi_top.phi, params.phi_m).into_iter().collect();
-            if layer.state == ShearState::Static {
-                warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
-            }
-            Evaluation { value, method, error_estimate: None, warnings }
+            Evaluation::gravity(quantity, solution, method)
         }
         Quantity::ChutePhiStar => {
             closed(chute::plug_compaction(params, need(Input::P)?)?.phi, "closed form: P = F(phi*)")
@@ -482,10 +538,10 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
         Quantity::ChuteLayerLength => {
             closed(chute::layer_length(params)?, "closed form: L* = muT F0/(muN phi_M)")
         }
-        Quantity::ChuteLayerWidth => closed(
-            chute::VerticalChute::new(params, need(Input::P)?, need(Input::PhiW)?)?.layer_width(),
-            "closed form: shear-layer width",
-        ),
+        Quantity::ChuteLayerWidth => {
+            let flow = ChuteFlow::new(params, paper_closure, need(Input::P)?, need(Input::PhiW)?)?;
+            Evaluation::estimated(paper(flow.closed_form())?.layer_width, "closed form: shear-layer width")
+        }
         Quantity::ChutePhi => closed(
             chute::compaction(params, need(Input::P)?, need(Input::Z)?)?.phi,
             "closed form (eq. eq:phic)",
@@ -503,25 +559,21 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
 fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Result<Evaluation> {
     let need = |input: Input| required(quantity, inputs, input);
     let surface = || FreeSurface::new(closure, need(Input::Theta)?);
+    let heap = || HeapFlow::with_closure(closure, need(Input::Theta)?)?.solve();
     let gravity =
-        || GravityShear::new(closure, need(Input::H)?, need(Input::Phi0)?, need(Input::S)?)?.solve();
+        || GravityFlow::with_closure(closure, need(Input::H)?, need(Input::Phi0)?, need(Input::S)?)?.solve();
     let chute = || ChuteSolver::new(closure, need(Input::P)?);
-    let integral = |i: Integral, method: &'static str| {
-        let mut warnings = Vec::new();
-        if !i.converged {
-            warnings
-                .push(format!("quadrature did not reach its tolerance after {} evaluations", i.evaluations));
-        }
-        Evaluation { value: Some(i.value), method, error_estimate: Some(i.error_estimate), warnings }
-    };
+    let chute_flow = || ChuteFlow::with_closure(closure, need(Input::P)?, need(Input::PhiW)?)?.solve();
+    let integral =
+        |i: crate::numeric::quad::Integral, method: &'static str| Evaluation::estimated(i.into(), method);
     let solved = |value: Option<f64>, error: Option<f64>, method: &'static str, warnings: Vec<String>| {
         Evaluation { value, method, error_estimate: error, warnings }
     };
-    let rooted = |value: f64, method: &'static str| Evaluation::closed_form(value, method);
+    let bounds = |value: f64, method: &'static str| Evaluation::closed_form(value, method);
     Ok(match quantity {
-        Quantity::ThetaMin => rooted(closure.free_surface_tan_range().0.atan(), "closure bounds: sup mu"),
+        Quantity::ThetaMin => bounds(closure.free_surface_tan_range().0.atan(), "closure bounds: sup mu"),
         Quantity::ThetaMax => {
-            rooted(closure.free_surface_tan_range().1.atan(), "closure bounds: inf(mu + muT/muN)")
+            bounds(closure.free_surface_tan_range().1.atan(), "closure bounds: inf(mu + muT/muN)")
         }
         Quantity::HeapPhi => {
             let found = surface()?.compactions(&[need(Input::Z)?])?;
@@ -534,13 +586,16 @@ fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs
             "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo",
         ),
         Quantity::HeapSurfaceVelocity => {
-            integral(surface()?.surface_velocity(), "numeric: tanh-sinh on eq. vheap")
+            Evaluation::estimated(heap()?.surface_velocity, "numeric: tanh-sinh on eq. vheap")
         }
-        Quantity::HeapFlux => integral(surface()?.flux(), "numeric: tanh-sinh on eq. qheap"),
-        Quantity::PlateFlux => integral(
-            surface()?.plate_flux(need(Input::H)?, need(Input::Vs)?)?,
-            "numeric: DOP853 for phi(h), tanh-sinh on eq. qplate",
-        ),
+        Quantity::HeapFlux => Evaluation::estimated(heap()?.flux, "numeric: tanh-sinh on eq. qheap"),
+        Quantity::PlateFlux => {
+            let (theta, h, vs) = (need(Input::Theta)?, need(Input::H)?, need(Input::Vs)?);
+            Evaluation::estimated(
+                PlateFlow::with_closure(closure, theta, h, vs)?.solve()?.flux,
+                "numeric: DOP853 for phi(h), tanh-sinh on eq. qplate",
+            )
+        }
         Quantity::PlateSlidingAngle => {
             let theta_max = closure.free_surface_tan_range().1.atan();
             let flux = |t: f64| Ok(FreeSurface::new(closure, t)?.flux().value);
@@ -550,44 +605,37 @@ fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs
             let estimate = root.error_estimate + 4.0 * f64::EPSILON * (theta + root.value);
             solved(Some(root.value), Some(estimate), "numeric: Brent on Q_heap(theta + alpha) = Q", vec![])
         }
-        Quantity::GravityPhiStar => rooted(
-            general_gravity::phi_star(closure, need(Input::S)?)?.map_or(closure.phi_max(), |c| c.phi),
-            "numeric: Brent on S = mu F(phi*)",
-        ),
+        Quantity::GravityPhiStar => {
+            let method = "numeric: Brent on S = mu F(phi*)";
+            match general_gravity::phi_star_estimated(closure, need(Input::S)?)? {
+                Some((star, error)) => solved(Some(star.phi), Some(error), method, vec![]),
+                // Without friction at φM the layer always moves: φ* = φM exactly.
+                None => bounds(closure.phi_max(), method),
+            }
+        }
         Quantity::GravityPhiTop
         | Quantity::GravityPhiBottom
         | Quantity::GravityLocalizationDepth
-        | Quantity::GravityVelocityDrop => {
-            let solution = gravity()?;
-            let mut warnings = solution.warnings.clone();
-            if solution.state == ShearState::Static {
-                warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
-            }
-            let method = "numeric: Brent on mass conservation, DOP853 on the moving and static laws";
-            match quantity {
-                Quantity::GravityPhiTop => {
-                    solved(Some(solution.phi_top.phi), Some(solution.phi_top_error), method, warnings)
-                }
-                Quantity::GravityPhiBottom => {
-                    solved(Some(solution.phi_bottom.phi), Some(solution.phi_bottom_error), method, warnings)
-                }
-                Quantity::GravityLocalizationDepth => {
-                    let estimate = solution.localization_depth.map(|_| solution.localization_depth_error);
-                    solved(solution.localization_depth, estimate, method, warnings)
-                }
-                _ => {
-                    solved(Some(solution.velocity_drop), Some(solution.velocity_drop_error), method, warnings)
-                }
-            }
+        | Quantity::GravityVelocityDrop => Evaluation::gravity(
+            quantity,
+            gravity()?,
+            "numeric: Brent on mass conservation, DOP853 on the moving and static laws",
+        ),
+        Quantity::ChutePhiStar => {
+            let chute = chute()?;
+            solved(Some(chute.plug().phi), Some(chute.plug_error()), "numeric: Brent on P = F(phi*)", vec![])
         }
-        Quantity::ChutePhiStar => rooted(chute()?.plug().phi, "numeric: Brent on P = F(phi*)"),
-        Quantity::ChutePlugHalfWidth => rooted(chute()?.plug_half_width(), "numeric: z* = mu P/phi*"),
+        Quantity::ChutePlugHalfWidth => Evaluation::estimated(
+            plug_half_width_estimate(&chute()?),
+            "numeric: Brent on P = F(phi*), z* = mu P/phi*",
+        ),
         Quantity::ChuteLayerWidth => {
-            integral(chute()?.layer_width(need(Input::PhiW)?)?, "numeric: tanh-sinh on eq. denschute")
+            Evaluation::estimated(chute_flow()?.layer_width, "numeric: tanh-sinh on eq. denschute")
         }
-        Quantity::ChuteVelocityJump => {
-            integral(chute()?.velocity_jump(need(Input::PhiW)?)?, "numeric: tanh-sinh on eq. velochute")
-        }
+        Quantity::ChuteVelocityJump => match chute_flow()?.velocity_jump {
+            Some(jump) => Evaluation::estimated(jump, "numeric: tanh-sinh on eq. velochute"),
+            None => return Err(Error::NoSolution("the chute's general solve gave no velocity jump".into())),
+        },
         _ => {
             return Err(Error::Unavailable {
                 quantity: quantity.name().to_string(),

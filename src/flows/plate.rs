@@ -1,9 +1,72 @@
-//! The rough inclined plate: a layer of height h on a plate at θ sliding at Vs.
+//! The rough inclined plate (section 2.2): a core layer of height h on a plate at θ
+//! sliding at Vs, as one problem. The paper's closed form is the small-h flux (eq. qsimp),
+//! an approximation; the general solve integrates the exact flux (eq. qplate).
 
+use super::Estimate;
 use crate::analytic::plate::Plate as ClosedPlate;
-use crate::error::Result;
-use crate::model::{PaperClosure, Params};
+use crate::error::{check, Range, Result};
+use crate::model::{AnyClosure, Closure, ClosureSpec, PaperClosure, Params};
 use crate::numeric::free_surface::FreeSurface;
+
+/// A plate at θ with a core layer of height h sliding at Vs, for a closure.
+///
+/// ```
+/// use granshear::{Params, flows::plate::PlateFlow, model::ClosureSpec};
+/// let plate = PlateFlow::new(&Params::default(), ClosureSpec::Paper, 0.45, 0.05, 0.0)?;
+/// let (small_h, exact) = (plate.closed_form().unwrap().flux, plate.solve()?.flux);
+/// assert!((small_h.value / exact.value - 1.0).abs() < 0.05); // eq. qsimp holds for h ≪ L
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct PlateFlow<C: Closure = AnyClosure> {
+    closure: C,
+    theta: f64,
+    h: f64,
+    vs: f64,
+    closed: Option<ClosedPlate>,
+}
+
+/// What a plate gives: its flux.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct PlateSolution {
+    /// Q_plate: by eq. qsimp from the closed form, by eq. qplate from the general solve.
+    pub flux: Estimate,
+}
+
+impl PlateFlow<AnyClosure> {
+    /// θ in the closure's stationary range, h > 0, Vs ≥ 0.
+    ///
+    /// ```
+    /// use granshear::{Params, flows::plate::PlateFlow, model::ClosureSpec};
+    /// assert!(PlateFlow::new(&Params::default(), ClosureSpec::Paper, 0.45, -1.0, 0.0).is_err());
+    /// ```
+    pub fn new(params: &Params, spec: ClosureSpec, theta: f64, h: f64, vs: f64) -> Result<Self> {
+        let closed = if spec.is_paper() { Some(ClosedPlate::new(params, theta, h, vs)?) } else { None };
+        let flow = PlateFlow::with_closure(spec.build(params)?, theta, h, vs)?;
+        Ok(PlateFlow { closed, ..flow })
+    }
+}
+
+impl<C: Closure> PlateFlow<C> {
+    /// Any closure (no closed form).
+    pub fn with_closure(closure: C, theta: f64, h: f64, vs: f64) -> Result<Self> {
+        FreeSurface::new(&closure, theta)?;
+        check("h", h, Range::positive_from(0.0), "")?;
+        check("vs", vs, Range::at_least(0.0), "")?;
+        Ok(PlateFlow { closure, theta, h, vs, closed: None })
+    }
+
+    /// The small-h flux (eq. qsimp), for the paper's closure.
+    pub fn closed_form(&self) -> Option<PlateSolution> {
+        self.closed.map(|plate| PlateSolution { flux: Estimate::exact(plate.flux_small_h()) })
+    }
+
+    /// The exact flux (eq. qplate): DOP853 for φ(h), tanh-sinh for the integral.
+    pub fn solve(&self) -> Result<PlateSolution> {
+        let flux = FreeSurface::new(&self.closure, self.theta)?.plate_flux(self.h, self.vs)?;
+        Ok(PlateSolution { flux: flux.into() })
+    }
+}
 
 /// The relative error of the small-h flux (eq. qsimp) against the exact plate flux
 /// (eq. qplate) for the paper's closure: (Q_qsimp − Q_plate)/Q_plate.

@@ -240,3 +240,60 @@ impl Closure for LinearFrictionClosure {
         (self.mu_loose.max(self.mu_dense), self.mu_loose.min(self.mu_dense) + ratio)
     }
 }
+
+/// A borrowed closure is a closure, so that a problem type that owns its closure (see
+/// `crate::flows`) can also be given `&closure` or `&dyn Closure`. Every method forwards,
+/// overrides included.
+///
+/// ```
+/// use granshear::{Params, model::{Closure, PaperClosure}};
+/// let paper = PaperClosure::new(Params::default())?;
+/// let by_ref: &dyn Closure = &paper;
+/// assert_eq!(by_ref.free_surface_tan_range(), paper.free_surface_tan_range());
+/// assert_eq!(Closure::shear_mobility(&by_ref, paper.at_gap(1e-3)), paper.shear_mobility(paper.at_gap(1e-3)));
+/// # Ok::<(), granshear::Error>(())
+/// ```
+impl<T: Closure + ?Sized> Closure for &T {
+    fn phi_m(&self) -> f64 {
+        (**self).phi_m()
+    }
+    fn phi_max(&self) -> f64 {
+        (**self).phi_max()
+    }
+    fn contact_stress(&self, c: Compaction) -> f64 {
+        (**self).contact_stress(c)
+    }
+    fn contact_stress_slope(&self, c: Compaction) -> f64 {
+        (**self).contact_stress_slope(c)
+    }
+    fn friction(&self, c: Compaction) -> f64 {
+        (**self).friction(c)
+    }
+    fn friction_slope(&self, c: Compaction) -> f64 {
+        (**self).friction_slope(c)
+    }
+    fn shear_coefficient(&self, c: Compaction) -> f64 {
+        (**self).shear_coefficient(c)
+    }
+    fn shear_mobility(&self, c: Compaction) -> f64 {
+        (**self).shear_mobility(c)
+    }
+    fn dilatancy(&self, c: Compaction) -> f64 {
+        (**self).dilatancy(c)
+    }
+    fn dilatancy_slope(&self, c: Compaction) -> f64 {
+        (**self).dilatancy_slope(c)
+    }
+    fn constant_friction_and_dilatancy(&self) -> Option<(f64, f64)> {
+        (**self).constant_friction_and_dilatancy()
+    }
+    fn normal_coefficient(&self, c: Compaction) -> f64 {
+        (**self).normal_coefficient(c)
+    }
+    fn at_gap(&self, gap: f64) -> Compaction {
+        (**self).at_gap(gap)
+    }
+    fn free_surface_tan_range(&self) -> (f64, f64) {
+        (**self).free_surface_tan_range()
+    }
+}

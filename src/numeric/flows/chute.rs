@@ -76,9 +76,35 @@ impl<'c, C: Closure + ?Sized> ChuteSolver<'c, C> {
         Ok(ChuteSolver { closure, pressure, plug, plug_gap_error, quadrature, ode, cumulative })
     }
 
+    /// The closure.
+    pub fn closure(&self) -> &C {
+        self.closure
+    }
+
+    /// The wall pressure P.
+    pub fn pressure(&self) -> f64 {
+        self.pressure
+    }
+
     /// The plug compaction φ*.
     pub fn plug(&self) -> Compaction {
         self.plug
+    }
+
+    /// An estimate of the absolute error of φ* (equal to that of u* = φM − φ*): Brent's
+    /// bracket and the rounding of P, plus an ulp of φM for φ = φM − u.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::chute::ChuteSolver};
+    /// let p = Params::default();
+    /// let closure = PaperClosure::new(p)?;
+    /// let chute = ChuteSolver::new(&closure, 3.0)?;
+    /// let exact = p.phi_max - p.gap_at_contact_stress(3.0);
+    /// assert!((chute.plug().phi - exact).abs() <= chute.plug_error());
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn plug_error(&self) -> f64 {
+        self.plug_gap_error + 2.0 * f64::EPSILON * self.closure.phi_max()
     }
 
     /// z* = μ(φ*) P/φ*.
@@ -101,7 +127,7 @@ impl<'c, C: Closure + ?Sized> ChuteSolver<'c, C> {
         ((self.pressure - cl.contact_stress(c)) / cl.normal_coefficient(c)).max(0.0).sqrt()
     }
 
-    fn check_wall(&self, phi_w: f64) -> Result<Compaction> {
+    pub(crate) fn check_wall(&self, phi_w: f64) -> Result<Compaction> {
         let wall = Compaction::from_phi(self.closure.phi_max(), phi_w);
         if !(phi_w > self.closure.phi_m() && wall.gap > self.plug.gap) {
             let range = Range::open(self.closure.phi_m(), self.plug.phi);

@@ -42,6 +42,21 @@ use crate::numeric::roots::{expand_bracket, Brent};
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn phi_star<C: Closure + ?Sized>(closure: &C, s: f64) -> Result<Option<Compaction>> {
+    Ok(phi_star_estimated(closure, s)?.map(|(star, _)| star))
+}
+
+/// [`phi_star`] with an estimate of the absolute error of φ*: Brent's bracket in ln u
+/// carried to u (δu = u δ ln u), plus the rounding of φ = φM − u (an ulp of φM).
+///
+/// ```
+/// use granshear::{Params, model::PaperClosure, numeric::gravity::phi_star_estimated};
+/// let p = Params::default();
+/// let (star, error) = phi_star_estimated(&PaperClosure::new(p)?, 0.9)?.unwrap();
+/// let exact = p.phi_max - p.gap_at_contact_stress(0.9 / p.mu);
+/// assert!((star.phi - exact).abs() <= error && error < 1e-14);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn phi_star_estimated<C: Closure + ?Sized>(closure: &C, s: f64) -> Result<Option<(Compaction, f64)>> {
     check("s", s, Range::positive_from(0.0), "")?;
     let delta = closure.phi_max() - closure.phi_m();
     if closure.friction(closure.at_gap(0.0)) <= 0.0 {
@@ -53,7 +68,8 @@ pub fn phi_star<C: Closure + ?Sized>(closure: &C, s: f64) -> Result<Option<Compa
     };
     let (a, b) = expand_bracket(threshold, delta.ln(), -1.0, 2.0, 64)?;
     let root = Brent::default().find(threshold, a, b)?;
-    Ok(Some(closure.at_gap(root.value.exp())))
+    let star = closure.at_gap(root.value.exp());
+    Ok(Some((star, star.gap * root.error_estimate.abs() + 2.0 * f64::EPSILON * closure.phi_max())))
 }
 
 /// ln(u/φ), the log-odds of a compaction: linear in z along a logistic profile.

@@ -1,0 +1,96 @@
+//! The vertical chute (section 3): grains between two walls under wall pressure P, with
+//! wall compaction φw, as one problem.
+
+use super::Estimate;
+use crate::analytic::chute::VerticalChute;
+use crate::error::Result;
+use crate::model::{AnyClosure, Closure, ClosureSpec, Params};
+use crate::numeric::chute::ChuteSolver;
+
+/// A chute under pressure P with wall compaction φw, for a closure.
+///
+/// ```
+/// use granshear::{Params, flows::chute::ChuteFlow, model::ClosureSpec};
+/// let chute = ChuteFlow::new(&Params::default(), ClosureSpec::Paper, 3.0, 0.55)?;
+/// let (exact, general) = (chute.closed_form().unwrap(), chute.solve()?);
+/// assert!((general.layer_width.value / exact.layer_width.value - 1.0).abs() < 1e-12);
+/// assert!(exact.velocity_jump.is_none() && general.velocity_jump.is_some());
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct ChuteFlow<C: Closure = AnyClosure> {
+    closure: C,
+    pressure: f64,
+    phi_w: f64,
+    closed: Option<VerticalChute>,
+}
+
+/// What a chute gives.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ChuteSolution {
+    /// φ*, the plug compaction (P = F(φ*)).
+    pub plug_compaction: Estimate,
+    /// z* = μF(φ*)/φ*, the plug half-width.
+    pub plug_half_width: Estimate,
+    /// zw − z*, the shear-layer width.
+    pub layer_width: Estimate,
+    /// Vplug − Vw, from the general solve only (no closed form).
+    pub velocity_jump: Option<Estimate>,
+}
+
+impl ChuteFlow<AnyClosure> {
+    /// P > 0 and φm < φw < φ*.
+    ///
+    /// ```
+    /// use granshear::{Params, flows::chute::ChuteFlow, model::ClosureSpec};
+    /// assert!(ChuteFlow::new(&Params::default(), ClosureSpec::Paper, 3.0, 0.7).is_err());
+    /// ```
+    pub fn new(params: &Params, spec: ClosureSpec, pressure: f64, phi_w: f64) -> Result<Self> {
+        let closed = if spec.is_paper() { Some(VerticalChute::new(params, pressure, phi_w)?) } else { None };
+        let flow = ChuteFlow::with_closure(spec.build(params)?, pressure, phi_w)?;
+        Ok(ChuteFlow { closed, ..flow })
+    }
+}
+
+impl<C: Closure> ChuteFlow<C> {
+    /// Any closure (no closed form).
+    pub fn with_closure(closure: C, pressure: f64, phi_w: f64) -> Result<Self> {
+        ChuteSolver::new(&closure, pressure)?.check_wall(phi_w)?;
+        Ok(ChuteFlow { closure, pressure, phi_w, closed: None })
+    }
+
+    /// The closed forms of the paper's closure.
+    pub fn closed_form(&self) -> Option<ChuteSolution> {
+        self.closed.map(|chute| ChuteSolution {
+            plug_compaction: Estimate::exact(chute.plug().phi),
+            plug_half_width: Estimate::exact(chute.plug_half_width()),
+            layer_width: Estimate::exact(chute.layer_width()),
+            velocity_jump: None,
+        })
+    }
+
+    /// The general solve: Brent on P = F(φ*), tanh-sinh on eqs. denschute and velochute.
+    pub fn solve(&self) -> Result<ChuteSolution> {
+        let solver = self.general()?;
+        Ok(ChuteSolution {
+            plug_compaction: Estimate::estimated(solver.plug().phi, solver.plug_error(), 0),
+            plug_half_width: plug_half_width_estimate(&solver),
+            layer_width: solver.layer_width(self.phi_w)?.into(),
+            velocity_jump: Some(solver.velocity_jump(self.phi_w)?.into()),
+        })
+    }
+
+    /// The general solver underneath, for profiles.
+    pub fn general(&self) -> Result<ChuteSolver<'_, C>> {
+        ChuteSolver::new(&self.closure, self.pressure)
+    }
+}
+
+/// z* = μ(φ*) P/φ* with the error that φ*'s carries, |dz*/dφ| δφ* with
+/// dz*/dφ = P (μ′/φ − μ/φ²), plus 4 ulps of z* for its own rounding.
+pub(crate) fn plug_half_width_estimate<C: Closure + ?Sized>(solver: &ChuteSolver<'_, C>) -> Estimate {
+    let (cl, plug, width) = (solver.closure(), solver.plug(), solver.plug_half_width());
+    let slope = (cl.friction_slope(plug) / plug.phi - cl.friction(plug) / (plug.phi * plug.phi)).abs();
+    let error = solver.pressure() * slope * solver.plug_error() + 4.0 * f64::EPSILON * width;
+    Estimate::estimated(width, error, 0)
+}
