@@ -4,6 +4,17 @@
 //! Lagrée & Lhuillier, *Stationary shear flows of dense granular materials: a tentative
 //! continuum modelling*.
 //!
+//! A heap's compaction and velocity profile, in five lines:
+//!
+//! ```
+//! use granshear::prelude::*;
+//! let heap = HeapFlow::new(&Params::default(), ClosureSpec::Paper, 25f64.to_radians())?;
+//! let profile = heap.free_surface()?.profile(&[0.0, 1.0, 2.0, 4.0, 8.0])?;
+//! println!("{}", profile.to_csv()); // z, φ, u = φM − φ, V, τxz, τzz
+//! # assert!(profile.velocity[0] > profile.velocity[4]);
+//! # Ok::<(), granshear::Error>(())
+//! ```
+//!
 //! The model keeps two fields, the compaction φ(z) and the velocity V(z), between the
 //! loosest contact network φm and random close packing φM. The granular stress is a
 //! rate-independent contact part ρgD F(φ) (compressive), a Coulomb friction μ(φ), and
@@ -17,17 +28,27 @@
 //!
 //! ## Where each flow lives
 //!
-//! | flow | closed forms | inputs |
-//! |---|---|---|
-//! | heap (free surface, V → 0 deep down) | [`analytic::heap`] | θ |
-//! | rough inclined plate | [`analytic::plate`] | θ, h, Vs |
-//! | plane shear without gravity | [`analytic::plane`] | φ0, S |
-//! | plane shear with gravity | [`analytic::gravity`] | h, φ0(0), S |
-//! | vertical chute | [`analytic::chute`] | P, φw |
+//! | flow | problem type | closed forms | general closure | inputs |
+//! |---|---|---|---|---|
+//! | heap (free surface, V → 0 deep down) | [`flows::heap`] | [`analytic::heap`] | [`numeric::flows::free_surface`] | θ |
+//! | rough inclined plate | [`flows::plate`] | [`analytic::plate`] | [`numeric::flows::free_surface`] | θ, h, Vs |
+//! | plane shear without gravity | [`flows::plane`] | [`analytic::plane`] | (algebraic, in [`flows::plane`]) | φ0, S |
+//! | plane shear with gravity | [`flows::gravity`] | [`analytic::gravity`] | [`numeric::flows::gravity`] | h, φ0(0), S |
+//! | vertical chute | [`flows::chute`] | [`analytic::chute`] | [`numeric::flows::chute`] | P, φw |
 //!
+//! ## Layers (every import points down)
+//!
+//! [`special`] → numeric building blocks ([`numeric::quad`], [`numeric::roots`],
+//! [`numeric::ode`], [`numeric::cumulative`], [`numeric::grid`]) → [`model`] (parameters,
+//! closures, [`model::ClosureSpec`], state shared by flows) → closed forms ([`analytic`])
+//! and general-closure solvers ([`numeric::flows`]) → problem types ([`flows`]) →
+//! [`asymptotics`] → [`eval`] and [`report`] → the binary.
+//!
+//! - [`prelude`]: the names most programs need.
 //! - [`asymptotics`]: the limits the paper states or implies, leading law and first correction.
-//! - [`model`]: [`Params`], the [`model::Closure`] trait and the paper's closure.
-//! - [`numeric`]: quadrature, roots, ODE integration.
+//! - [`model`]: [`Params`], the [`model::Closure`] trait, the paper's closure and the
+//!   closure as data.
+//! - [`numeric`]: quadrature, roots, ODE integration, running integrals, grids.
 //! - [`report`]: flow profiles for `granshear profile` and the verification report of
 //!   `granshear verify`.
 //! - [`special`]: polylogarithm, ζ and double-double arithmetic behind the exact forms.
@@ -53,3 +74,26 @@ pub mod special;
 
 pub use error::Error;
 pub use model::Params;
+
+/// The names most programs need: the problem types, the parameters, the closures and the
+/// error type.
+///
+/// ```
+/// use granshear::prelude::*;
+/// let closure = LinearFrictionClosure::new(Params::default(), 0.45, 0.36)?;
+/// let flux = HeapFlow::with_closure(&closure, 0.45)?.solve()?.flux;
+/// assert!(flux.value > 0.0 && flux.error_estimate.is_some());
+/// # Ok::<(), Error>(())
+/// ```
+pub mod prelude {
+    pub use crate::error::{Error, Result};
+    pub use crate::flows::chute::{ChuteFlow, ChuteSolution};
+    pub use crate::flows::gravity::{GravityFlow, GravitySolution};
+    pub use crate::flows::heap::{HeapFlow, HeapSolution};
+    pub use crate::flows::plane::{PlaneFlow, PlaneSolution};
+    pub use crate::flows::plate::{PlateFlow, PlateSolution};
+    pub use crate::flows::Estimate;
+    pub use crate::model::{
+        AnyClosure, Closure, ClosureSpec, Compaction, LinearFrictionClosure, PaperClosure, Params, ShearState,
+    };
+}
