@@ -13,14 +13,20 @@
 //! # Ok::<(), granshear::Error>(())
 //! ```
 
-use crate::analytic::{chute, gravity, heap, plane, plate};
+use crate::analytic::{chute, gravity, heap};
 use crate::error::{Error, Result};
+use crate::flows::chute::{plug_half_width_estimate, ChuteFlow};
+use crate::flows::gravity::{GravityFlow, GravitySolution};
+use crate::flows::heap::HeapFlow;
+use crate::flows::plane::PlaneFlow;
+use crate::flows::plate::PlateFlow;
+use crate::flows::Estimate;
 use crate::model::Params;
-use crate::model::{Closure, LinearFrictionClosure, PaperClosure};
+use crate::model::ShearState;
+use crate::model::{Closure, ClosureSpec, PaperClosure};
 use crate::numeric::chute::ChuteSolver;
 use crate::numeric::free_surface::{sliding_angle, FreeSurface};
-use crate::numeric::gravity::{self as general_gravity, GravityShear, ShearState};
-use crate::numeric::quad::Integral;
+use crate::numeric::gravity as general_gravity;
 use serde::Serialize;
 
 pub use crate::model::inputs::{Input, Inputs, Unit};
@@ -51,6 +57,47 @@ impl Evaluation {
     fn closed_form(value: f64, method: &'static str) -> Self {
         Evaluation { value: Some(value), method, error_estimate: None, warnings: Vec::new() }
     }
+
+    /// A problem type's [`Estimate`], warning when its method fell short of its tolerance.
+    fn estimated(estimate: Estimate, method: &'static str) -> Self {
+        let mut warnings = Vec::new();
+        if !estimate.converged {
+            warnings.push(format!(
+                "quadrature did not reach its tolerance after {} evaluations",
+                estimate.evaluations
+            ));
+        }
+        Evaluation { value: Some(estimate.value), method, error_estimate: estimate.error_estimate, warnings }
+    }
+
+    /// φ(0), φ(h), the localization depth or the velocity drop of a solved gravity layer,
+    /// with its warnings and the note that a layer at rest did not move.
+    fn gravity(quantity: Quantity, solution: GravitySolution, method: &'static str) -> Self {
+        let mut warnings = solution.warnings;
+        if solution.state == ShearState::Static {
+            warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
+        }
+        let estimate = match quantity {
+            Quantity::GravityPhiTop => Some(solution.phi_top),
+            Quantity::GravityPhiBottom => Some(solution.phi_bottom),
+            Quantity::GravityLocalizationDepth => solution.localization_depth,
+            _ => solution.velocity_drop,
+        };
+        Evaluation {
+            value: estimate.map(|e| e.value),
+            method,
+            error_estimate: estimate.and_then(|e| e.error_estimate),
+            warnings,
+        }
+    }
+}
+
+/// The closed form of a problem built for the paper's closure (always there).
+fn paper<T>(closed: Option<T>) -> Result<T> {
+    closed.ok_or_else(|| Error::Unavailable {
+        quantity: "closed form".to_string(),
+        reason: "the closure is not the paper's".to_string(),
+    })
 }
 
 macro_rules! quantities {
@@ -181,18 +228,62 @@ pub enum Method {
 
 /// The method and the closure of an evaluation.
 ///
+/// The closure is [`Options::closure`]; the older [`Options::mu_loose`] still works and
+/// means the same as `closure: ClosureSpec::LinearFriction { mu_loose }`. Given both, they
+/// must agree (or `closure` be the default, the paper's, which `mu_loose` then overrides);
+/// otherwise the evaluation is refused with [`Error::Conflict`].
+///
 /// ```
-/// use granshear::eval::{Method, Options};
-/// let options = Options { method: Method::Numeric, mu_loose: Some(0.46) };
-/// assert_ne!(options, Options::default());
+/// use granshear::{Params, Error, eval::{evaluate_with, Inputs, Method, Options, Quantity}};
+/// use granshear::model::ClosureSpec;
+/// let options = Options { method: Method::Numeric, mu_loose: Some(0.46), ..Options::default() };
+/// assert_eq!(options.closure_spec()?, ClosureSpec::LinearFriction { mu_loose: 0.46 });
+/// let both = Options { closure: ClosureSpec::LinearFriction { mu_loose: 0.5 }, ..options };
+/// let inputs = Inputs { theta: Some(0.45), ..Inputs::default() };
+/// let err = evaluate_with(Quantity::HeapFlux, &Params::default(), &inputs, &both).unwrap_err();
+/// assert!(matches!(err, Error::Conflict { first: "closure", second: "mu_loose", .. }));
+/// # Ok::<(), granshear::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Options {
     /// Analytic (default) or numeric.
     pub method: Method,
-    /// With `Some(μ(φm))`, the [`LinearFrictionClosure`] from μ(φm) to μ(φM) = `params.mu`
-    /// instead of the paper's constant μ; every quantity then takes the general path.
+    /// With `Some(μ(φm))`, the [`LinearFrictionClosure`](crate::model::LinearFrictionClosure)
+    /// from μ(φm) to μ(φM) = `params.mu` instead of the paper's constant μ; every quantity
+    /// then takes the general path. Kept for the CLI's `--mu-loose`; see [`Options::closure`].
     pub mu_loose: Option<f64>,
+    /// The closure (default: the paper's). Any closure but the paper's takes the general
+    /// path for every quantity.
+    pub closure: ClosureSpec,
+}
+
+impl Options {
+    /// The closure these options choose, from [`Options::closure`] and
+    /// [`Options::mu_loose`]: `mu_loose` alone means the linear-friction closure; both
+    /// given must name the same one.
+    ///
+    /// ```
+    /// use granshear::{eval::Options, model::ClosureSpec};
+    /// assert_eq!(Options::default().closure_spec()?, ClosureSpec::Paper);
+    /// let same = ClosureSpec::LinearFriction { mu_loose: 0.4 };
+    /// assert_eq!(Options { closure: same, mu_loose: Some(0.4), ..Options::default() }.closure_spec()?, same);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn closure_spec(&self) -> Result<ClosureSpec> {
+        match (self.closure, self.mu_loose) {
+            (spec, None) => Ok(spec),
+            (ClosureSpec::Paper, Some(mu_loose)) => Ok(ClosureSpec::LinearFriction { mu_loose }),
+            (ClosureSpec::LinearFriction { mu_loose: a }, Some(b)) if a == b => Ok(self.closure),
+            (spec, Some(mu_loose)) => Err(Error::Conflict {
+                first: "closure",
+                second: "mu_loose",
+                detail: format!(
+                    "closure = {} ({spec:?}) and mu_loose = {mu_loose} choose different closures; give one",
+                    spec.name()
+                ),
+            }),
+        }
+    }
 }
 
 impl Quantity {
@@ -241,6 +332,12 @@ pub fn evaluate(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<
 /// let numeric = evaluate_with(Quantity::HeapFlux, &p, &inputs, &options)?;
 /// assert!((numeric.value.unwrap() / exact - 1.0).abs() < 1e-12);
 /// assert!(numeric.error_estimate.is_some());
+/// // A root by Brent says so, and its bracket bounds the error against the closed form.
+/// let s = Inputs { s: Some(0.9), ..Inputs::default() };
+/// let star = evaluate_with(Quantity::GravityPhiStar, &p, &s, &options)?;
+/// let exact = evaluate(Quantity::GravityPhiStar, &p, &s)?.value.unwrap();
+/// assert!(star.method.contains("Brent"));
+/// assert!((star.value.unwrap() - exact).abs() <= star.error_estimate.unwrap());
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn evaluate_with(
@@ -251,15 +348,14 @@ pub fn evaluate_with(
 ) -> Result<Evaluation> {
     params.validate()?;
     refuse_unused(quantity.name().to_string(), inputs, quantity.inputs())?;
-    match options.mu_loose {
-        Some(mu_loose) => {
-            numeric(quantity, &LinearFrictionClosure::new(*params, mu_loose, params.mu)?, inputs)
-        }
-        None if options.method == Method::Numeric || !quantity.has_closed_form() => {
-            numeric(quantity, &PaperClosure::new(*params)?, inputs)
-        }
-        None => analytic(quantity, params, inputs),
+    let spec = options.closure_spec()?;
+    if !spec.is_paper() {
+        return numeric(quantity, &spec.build(params)?, inputs);
     }
+    if options.method == Method::Numeric || !quantity.has_closed_form() {
+        return numeric(quantity, &PaperClosure::new(*params)?, inputs);
+    }
+    analytic(quantity, params, inputs)
 }
 
 /// An [`Error::UnusedInput`] naming every input given that `reads` does not contain.
@@ -289,8 +385,11 @@ fn required(quantity: Quantity, inputs: &Inputs, input: Input) -> Result<f64> {
 
 fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Evaluation> {
     let need = |input: Input| required(quantity, inputs, input);
+    let paper_closure = ClosureSpec::Paper;
     let heap = || heap::Heap::new(params, need(Input::Theta)?);
-    let plane = || plane::PlaneShear::new(params, need(Input::Phi0)?, need(Input::S)?);
+    let heap_flow = || paper(HeapFlow::new(params, paper_closure, need(Input::Theta)?)?.closed_form());
+    let plane =
+        || paper(PlaneFlow::new(params, paper_closure, need(Input::Phi0)?, need(Input::S)?)?.closed_form());
     let closed = Evaluation::closed_form;
     Ok(match quantity {
         Quantity::ThetaMin => closed(heap::theta_min(params)?, "closed form: tan(theta_min) = mu"),
@@ -307,16 +406,25 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
             closed(heap::flux_coefficient(params)?, "exact series: Gamma(5/2) Li_{5/2}(x)/Delta")
         }
         Quantity::HeapSurfaceVelocity => {
-            closed(heap()?.surface_velocity(), "closed form (eq. vheap), exact series")
+            Evaluation::estimated(heap_flow()?.surface_velocity, "closed form (eq. vheap), exact series")
         }
-        Quantity::HeapFlux => closed(heap()?.flux(), "closed form (eq. qheap), exact series"),
-        Quantity::PlateFluxSmallH => closed(
-            plate::Plate::new(params, need(Input::Theta)?, need(Input::H)?, need(Input::Vs)?)?.flux_small_h(),
-            "small-h form (eq. qsimp)",
-        ),
-        Quantity::PlanePressure => closed(plane()?.pressure(), "closed form: P(S) (section Without gravity)"),
-        Quantity::PlaneShearRate => closed(plane()?.shear_rate(), "closed form (section Without gravity)"),
-        Quantity::PlaneFriction => closed(plane()?.friction(), "closed form: S/P (section Without gravity)"),
+        Quantity::HeapFlux => {
+            Evaluation::estimated(heap_flow()?.flux, "closed form (eq. qheap), exact series")
+        }
+        Quantity::PlateFluxSmallH => {
+            let (theta, h, vs) = (need(Input::Theta)?, need(Input::H)?, need(Input::Vs)?);
+            let plate = paper(PlateFlow::new(params, paper_closure, theta, h, vs)?.closed_form())?;
+            Evaluation::estimated(plate.flux, "small-h form (eq. qsimp)")
+        }
+        Quantity::PlanePressure => {
+            Evaluation::estimated(plane()?.pressure, "closed form: P(S) (section Without gravity)")
+        }
+        Quantity::PlaneShearRate => {
+            Evaluation::estimated(plane()?.shear_rate, "closed form (section Without gravity)")
+        }
+        Quantity::PlaneFriction => {
+            Evaluation::estimated(plane()?.friction, "closed form: S/P (section Without gravity)")
+        }
         Quantity::GravityStaticLength => {
             closed(gravity::static_length(params)?, "closed form: L0 = F0/phi_M")
         }
@@ -339,19 +447,10 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
             "closed form: mass conservation of two logistic profiles",
         ),
         Quantity::GravityPhiTop | Quantity::GravityPhiBottom | Quantity::GravityLocalizationDepth => {
-            let layer = gravity::layer(params, need(Input::H)?, need(Input::Phi0)?, need(Input::S)?)?;
+            let (h, phi0, s) = (need(Input::H)?, need(Input::Phi0)?, need(Input::S)?);
+            let solution = paper(GravityFlow::new(params, paper_closure, h, phi0, s)?.closed_form())??;
             let method = "closed-form masses of the logistic profiles, Brent on ln u(0)";
-            let value = match quantity {
-                Quantity::GravityPhiTop => Some(layer.phi_top.phi),
-                Quantity::GravityPhiBottom => Some(layer.phi_bottom.phi),
-                _ => layer.localization_depth,
-            };
-            let mut warnings: Vec<String> =
-                crate::model::loose_top_warning(layer.phi_top.phi, params.phi_m).into_iter().collect();
-            if layer.state == ShearState::Static {
-                warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
-            }
-            Evaluation { value, method, error_estimate: None, warnings }
+            Evaluation::gravity(quantity, solution, method)
         }
         Quantity::ChutePhiStar => {
             closed(chute::plug_compaction(params, need(Input::P)?)?.phi, "closed form: P = F(phi*)")
@@ -362,10 +461,10 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
         Quantity::ChuteLayerLength => {
             closed(chute::layer_length(params)?, "closed form: L* = muT F0/(muN phi_M)")
         }
-        Quantity::ChuteLayerWidth => closed(
-            chute::VerticalChute::new(params, need(Input::P)?, need(Input::PhiW)?)?.layer_width(),
-            "closed form: shear-layer width",
-        ),
+        Quantity::ChuteLayerWidth => {
+            let flow = ChuteFlow::new(params, paper_closure, need(Input::P)?, need(Input::PhiW)?)?;
+            Evaluation::estimated(paper(flow.closed_form())?.layer_width, "closed form: shear-layer width")
+        }
         Quantity::ChutePhi => closed(
             chute::compaction(params, need(Input::P)?, need(Input::Z)?)?.phi,
             "closed form (eq. eq:phic)",
@@ -380,28 +479,24 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
 }
 
 /// The general numeric path for any closure.
-fn numeric<C: Closure>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Result<Evaluation> {
+fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Result<Evaluation> {
     let need = |input: Input| required(quantity, inputs, input);
     let surface = || FreeSurface::new(closure, need(Input::Theta)?);
+    let heap = || HeapFlow::with_closure(closure, need(Input::Theta)?)?.solve();
     let gravity =
-        || GravityShear::new(closure, need(Input::H)?, need(Input::Phi0)?, need(Input::S)?)?.solve();
+        || GravityFlow::with_closure(closure, need(Input::H)?, need(Input::Phi0)?, need(Input::S)?)?.solve();
     let chute = || ChuteSolver::new(closure, need(Input::P)?);
-    let integral = |i: Integral, method: &'static str| {
-        let mut warnings = Vec::new();
-        if !i.converged {
-            warnings
-                .push(format!("quadrature did not reach its tolerance after {} evaluations", i.evaluations));
-        }
-        Evaluation { value: Some(i.value), method, error_estimate: Some(i.error_estimate), warnings }
-    };
+    let chute_flow = || ChuteFlow::with_closure(closure, need(Input::P)?, need(Input::PhiW)?)?.solve();
+    let integral =
+        |i: crate::numeric::quad::Integral, method: &'static str| Evaluation::estimated(i.into(), method);
     let solved = |value: Option<f64>, error: Option<f64>, method: &'static str, warnings: Vec<String>| {
         Evaluation { value, method, error_estimate: error, warnings }
     };
-    let rooted = |value: f64, method: &'static str| Evaluation::closed_form(value, method);
+    let bounds = |value: f64, method: &'static str| Evaluation::closed_form(value, method);
     Ok(match quantity {
-        Quantity::ThetaMin => rooted(closure.free_surface_tan_range().0.atan(), "closure bounds: sup mu"),
+        Quantity::ThetaMin => bounds(closure.free_surface_tan_range().0.atan(), "closure bounds: sup mu"),
         Quantity::ThetaMax => {
-            rooted(closure.free_surface_tan_range().1.atan(), "closure bounds: inf(mu + muT/muN)")
+            bounds(closure.free_surface_tan_range().1.atan(), "closure bounds: inf(mu + muT/muN)")
         }
         Quantity::HeapPhi => {
             let found = surface()?.compactions(&[need(Input::Z)?])?;
@@ -414,13 +509,16 @@ fn numeric<C: Closure>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Resu
             "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo",
         ),
         Quantity::HeapSurfaceVelocity => {
-            integral(surface()?.surface_velocity(), "numeric: tanh-sinh on eq. vheap")
+            Evaluation::estimated(heap()?.surface_velocity, "numeric: tanh-sinh on eq. vheap")
         }
-        Quantity::HeapFlux => integral(surface()?.flux(), "numeric: tanh-sinh on eq. qheap"),
-        Quantity::PlateFlux => integral(
-            surface()?.plate_flux(need(Input::H)?, need(Input::Vs)?)?,
-            "numeric: DOP853 for phi(h), tanh-sinh on eq. qplate",
-        ),
+        Quantity::HeapFlux => Evaluation::estimated(heap()?.flux, "numeric: tanh-sinh on eq. qheap"),
+        Quantity::PlateFlux => {
+            let (theta, h, vs) = (need(Input::Theta)?, need(Input::H)?, need(Input::Vs)?);
+            Evaluation::estimated(
+                PlateFlow::with_closure(closure, theta, h, vs)?.solve()?.flux,
+                "numeric: DOP853 for phi(h), tanh-sinh on eq. qplate",
+            )
+        }
         Quantity::PlateSlidingAngle => {
             let theta_max = closure.free_surface_tan_range().1.atan();
             let flux = |t: f64| Ok(FreeSurface::new(closure, t)?.flux().value);
@@ -430,44 +528,37 @@ fn numeric<C: Closure>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Resu
             let estimate = root.error_estimate + 4.0 * f64::EPSILON * (theta + root.value);
             solved(Some(root.value), Some(estimate), "numeric: Brent on Q_heap(theta + alpha) = Q", vec![])
         }
-        Quantity::GravityPhiStar => rooted(
-            general_gravity::phi_star(closure, need(Input::S)?)?.map_or(closure.phi_max(), |c| c.phi),
-            "numeric: Brent on S = mu F(phi*)",
-        ),
+        Quantity::GravityPhiStar => {
+            let method = "numeric: Brent on S = mu F(phi*)";
+            match general_gravity::phi_star_estimated(closure, need(Input::S)?)? {
+                Some((star, error)) => solved(Some(star.phi), Some(error), method, vec![]),
+                // Without friction at φM the layer always moves: φ* = φM exactly.
+                None => bounds(closure.phi_max(), method),
+            }
+        }
         Quantity::GravityPhiTop
         | Quantity::GravityPhiBottom
         | Quantity::GravityLocalizationDepth
-        | Quantity::GravityVelocityDrop => {
-            let solution = gravity()?;
-            let mut warnings = solution.warnings.clone();
-            if solution.state == ShearState::Static {
-                warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
-            }
-            let method = "numeric: Brent on mass conservation, DOP853 on the moving and static laws";
-            match quantity {
-                Quantity::GravityPhiTop => {
-                    solved(Some(solution.phi_top.phi), Some(solution.phi_top_error), method, warnings)
-                }
-                Quantity::GravityPhiBottom => {
-                    solved(Some(solution.phi_bottom.phi), Some(solution.phi_bottom_error), method, warnings)
-                }
-                Quantity::GravityLocalizationDepth => {
-                    let estimate = solution.localization_depth.map(|_| solution.localization_depth_error);
-                    solved(solution.localization_depth, estimate, method, warnings)
-                }
-                _ => {
-                    solved(Some(solution.velocity_drop), Some(solution.velocity_drop_error), method, warnings)
-                }
-            }
+        | Quantity::GravityVelocityDrop => Evaluation::gravity(
+            quantity,
+            gravity()?,
+            "numeric: Brent on mass conservation, DOP853 on the moving and static laws",
+        ),
+        Quantity::ChutePhiStar => {
+            let chute = chute()?;
+            solved(Some(chute.plug().phi), Some(chute.plug_error()), "numeric: Brent on P = F(phi*)", vec![])
         }
-        Quantity::ChutePhiStar => rooted(chute()?.plug().phi, "numeric: Brent on P = F(phi*)"),
-        Quantity::ChutePlugHalfWidth => rooted(chute()?.plug_half_width(), "numeric: z* = mu P/phi*"),
+        Quantity::ChutePlugHalfWidth => Evaluation::estimated(
+            plug_half_width_estimate(&chute()?),
+            "numeric: Brent on P = F(phi*), z* = mu P/phi*",
+        ),
         Quantity::ChuteLayerWidth => {
-            integral(chute()?.layer_width(need(Input::PhiW)?)?, "numeric: tanh-sinh on eq. denschute")
+            Evaluation::estimated(chute_flow()?.layer_width, "numeric: tanh-sinh on eq. denschute")
         }
-        Quantity::ChuteVelocityJump => {
-            integral(chute()?.velocity_jump(need(Input::PhiW)?)?, "numeric: tanh-sinh on eq. velochute")
-        }
+        Quantity::ChuteVelocityJump => match chute_flow()?.velocity_jump {
+            Some(jump) => Evaluation::estimated(jump, "numeric: tanh-sinh on eq. velochute"),
+            None => return Err(Error::NoSolution("the chute's general solve gave no velocity jump".into())),
+        },
         _ => {
             return Err(Error::Unavailable {
                 quantity: quantity.name().to_string(),

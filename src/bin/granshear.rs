@@ -273,7 +273,7 @@ fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
         MethodArg::Analytic => Method::Analytic,
         MethodArg::Numeric => Method::Numeric,
     };
-    let options = Options { method, mu_loose };
+    let options = Options { method, mu_loose, ..Options::default() };
     let inputs = args.inputs.library();
     let evaluation = evaluate_with(quantity, &params, &inputs, &options)?;
     let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };

@@ -8,18 +8,22 @@
 //!   general numeric solvers accept; [`PaperClosure`] is the paper's choice (eq. eq:FmuT).
 //! - [`inputs`]: the table of flow inputs and parameters (name, symbol, unit, range) that
 //!   the CLI, scenes and eval are built from.
+//! - [`ClosureSpec`]: the closure as serialisable data (kind and own parameters), which
+//!   builds an [`AnyClosure`].
 //! - [`ShearState`]: state shared by the closed form and the general solver of plane shear
 //!   with gravity.
 //!
 //! The model sits above the numeric building blocks and below every flow solver.
 
 mod closure;
+mod closure_spec;
 mod compaction;
 pub mod inputs;
 mod params;
 mod shear_state;
 
 pub use closure::{Closure, LinearFrictionClosure, PaperClosure};
+pub use closure_spec::{AnyClosure, ClosureSpec};
 pub use compaction::Compaction;
 pub use params::Params;
 pub(crate) use shear_state::loose_top_warning;

@@ -41,7 +41,22 @@ use crate::numeric::roots::{expand_bracket, Brent};
 /// assert!(((star.gap - exact) / exact).abs() < 1e-14);
 /// # Ok::<(), granshear::Error>(())
 /// ```
-pub fn phi_star<C: Closure>(closure: &C, s: f64) -> Result<Option<Compaction>> {
+pub fn phi_star<C: Closure + ?Sized>(closure: &C, s: f64) -> Result<Option<Compaction>> {
+    Ok(phi_star_estimated(closure, s)?.map(|(star, _)| star))
+}
+
+/// [`phi_star`] with an estimate of the absolute error of φ*: Brent's bracket in ln u
+/// carried to u (δu = u δ ln u), plus the rounding of φ = φM − u (an ulp of φM).
+///
+/// ```
+/// use granshear::{Params, model::PaperClosure, numeric::gravity::phi_star_estimated};
+/// let p = Params::default();
+/// let (star, error) = phi_star_estimated(&PaperClosure::new(p)?, 0.9)?.unwrap();
+/// let exact = p.phi_max - p.gap_at_contact_stress(0.9 / p.mu);
+/// assert!((star.phi - exact).abs() <= error && error < 1e-14);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn phi_star_estimated<C: Closure + ?Sized>(closure: &C, s: f64) -> Result<Option<(Compaction, f64)>> {
     check("s", s, Range::positive_from(0.0), "")?;
     let delta = closure.phi_max() - closure.phi_m();
     if closure.friction(closure.at_gap(0.0)) <= 0.0 {
@@ -53,7 +68,8 @@ pub fn phi_star<C: Closure>(closure: &C, s: f64) -> Result<Option<Compaction>> {
     };
     let (a, b) = expand_bracket(threshold, delta.ln(), -1.0, 2.0, 64)?;
     let root = Brent::default().find(threshold, a, b)?;
-    Ok(Some(closure.at_gap(root.value.exp())))
+    let star = closure.at_gap(root.value.exp());
+    Ok(Some((star, star.gap * root.error_estimate.abs() + 2.0 * f64::EPSILON * closure.phi_max())))
 }
 
 /// ln(u/φ), the log-odds of a compaction: linear in z along a logistic profile.
@@ -107,7 +123,7 @@ pub struct GravityShearSolution {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 #[derive(Debug, Clone)]
-pub struct GravityShear<'c, C: Closure> {
+pub struct GravityShear<'c, C: Closure + ?Sized> {
     closure: &'c C,
     h: f64,
     rest_top: Compaction,
@@ -120,7 +136,7 @@ pub struct GravityShear<'c, C: Closure> {
     pub cumulative: Cumulative,
 }
 
-impl<'c, C: Closure> GravityShear<'c, C> {
+impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
     /// h > 0, φm ≤ φ0(0) < φM, S ≥ 0.
     ///
     /// ```
@@ -285,6 +301,9 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         // which is returned with a warning, never clamped.
         let phi_max = cl.phi_max();
         let spent = std::cell::Cell::new(0u32);
+        // The first failure of the ODE inside the balance: the searches see NaN there and
+        // stop, and this, not "f is NaN", is what the caller gets.
+        let failure = std::cell::Cell::new(None);
         let excess = |y: f64| {
             let top = from_log_odds(phi_max, y);
             // φ(0) = 0 is the limit of an empty layer, whose deficit is φM h. The bracket
@@ -297,9 +316,13 @@ impl<'c, C: Closure> GravityShear<'c, C> {
                     spent.set(spent.get() + evals);
                     deficit - static_deficit
                 }
-                Err(_) => f64::NAN,
+                Err(e) => {
+                    failure.set(failure.take().or(Some(e)));
+                    f64::NAN
+                }
             }
         };
+        let root_cause = |e: Error| failure.take().unwrap_or(e);
         let start = log_odds(self.rest_top);
         let lowest = star.map(log_odds);
         // The moving profile through φ0(0) compacts faster than the resting one, so its
@@ -315,13 +338,15 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         } else {
             expand_bracket(excess, start, 0.25, 1.5, 60)
         };
-        let (a, b) =
-            bracket.map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
+        let (a, b) = bracket
+            .map_err(|e| root_cause(Error::NoSolution(format!("no top compaction conserves mass: {e}"))))?;
         let (a, b) = match lowest {
             Some(low) => (a.max(low), b.max(low)),
             None => (a, b),
         };
-        let root = Brent { rel_tol: 1e-15, ..Brent::default() }.find(excess, a.min(b), a.max(b))?;
+        let root = Brent { rel_tol: 1e-15, ..Brent::default() }
+            .find(excess, a.min(b), a.max(b))
+            .map_err(root_cause)?;
         let top = from_log_odds(phi_max, root.value);
         // What the ODE's tolerance leaves in the deficits, rtol relative (4 times, for both
         // deficits and margin), carried to y through the balance's slope, measured by a
