@@ -16,6 +16,7 @@ pub mod chute;
 pub mod gravity;
 pub mod heap;
 pub mod logistic;
+pub mod mu_i;
 pub mod plane;
 pub mod plate;
 

@@ -9,6 +9,7 @@
 
 mod closure;
 mod compaction;
+pub mod mu_i;
 mod params;
 
 pub use closure::{Closure, LinearFrictionClosure, PaperClosure};
