@@ -23,6 +23,7 @@
 pub mod chute;
 pub mod cumulative;
 pub mod free_surface;
+pub mod friction_law;
 pub mod gravity;
 pub mod ode;
 pub mod profile;
