@@ -2,6 +2,7 @@
 //! against external numbers: Basilisk's `bagnold_periodic.c` analytic surface velocity,
 //! and the printed h_stop table of issue 14.
 
+use granshear::analytic::glass_beads::GlassBeads;
 use granshear::analytic::mu_i::{chute::Chute, heap, incline::Incline, plane::PlaneShear};
 use granshear::model::mu_i::MuIParams;
 use granshear::Error;
@@ -55,4 +56,30 @@ fn parameters_and_inputs_outside_their_ranges_are_refused() {
     assert!(matches!(e, Error::OutOfRange { name: "half_width", .. }), "{e}");
     assert!(matches!(heap::surface_velocity(&p, 25f64.to_radians()), Err(Error::NoSolution(_))));
     assert!(matches!(heap::surface_velocity(&p, 40f64.to_radians()), Err(Error::NoSolution(_))));
+}
+
+/// Issue 14's table of h_stop (Pouliquen 1999's law with Forterre & Pouliquen 2003's fit),
+/// each value to half a unit of its last printed digit.
+#[test]
+fn h_stop_reproduces_the_printed_table() {
+    let beads = GlassBeads::default();
+    let table = [
+        (22.0, "17.8"),
+        (23.0, "8.48"),
+        (24.0, "5.16"),
+        (25.0, "3.46"),
+        (26.0, "2.43"),
+        (27.0, "1.73"),
+        (28.0, "1.23"),
+        (30.0, "0.56"),
+    ];
+    for (degrees, printed) in table {
+        let want: f64 = printed.parse().unwrap();
+        let decimals = printed.split('.').nth(1).map_or(0, str::len);
+        let half_unit = 0.5 * 10f64.powi(-(decimals as i32));
+        let got = beads.h_stop(f64::to_radians(degrees)).unwrap();
+        assert!((got - want).abs() <= half_unit, "h_stop({degrees}°) = {got}, printed {printed}");
+    }
+    assert!(matches!(beads.h_stop(f64::to_radians(20.9)), Err(Error::OutOfRange { name: "theta", .. })));
+    assert!(matches!(beads.h_stop(f64::to_radians(32.76)), Err(Error::OutOfRange { name: "theta", .. })));
 }

@@ -13,6 +13,7 @@
 //! ([`logistic`]); every formula is evaluated from the gap u = φM − φ where φ approaches φM.
 
 pub mod chute;
+pub mod glass_beads;
 pub mod gravity;
 pub mod heap;
 pub mod logistic;
