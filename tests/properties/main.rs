@@ -9,5 +9,6 @@
 mod asymptotic_rates;
 mod closed_vs_numeric;
 mod invariants;
+mod mu_i;
 mod strategies;
 mod stress;
