@@ -83,3 +83,144 @@ fn h_stop_reproduces_the_printed_table() {
     assert!(matches!(beads.h_stop(f64::to_radians(20.9)), Err(Error::OutOfRange { name: "theta", .. })));
     assert!(matches!(beads.h_stop(f64::to_radians(32.76)), Err(Error::OutOfRange { name: "theta", .. })));
 }
+
+mod reference {
+    //! The mpmath references of `tools/reference/mu_i.py` (`tests/data/mu_i_*.json`).
+    use serde::Deserialize;
+    use std::collections::HashMap;
+
+    #[derive(Debug, Deserialize)]
+    pub struct Case<P> {
+        pub set: String,
+        pub params: P,
+        pub inputs: HashMap<String, f64>,
+        pub value: f64,
+        #[serde(default)]
+        pub gap: Option<f64>,
+        pub cond: f64,
+        #[serde(default)]
+        pub note: String,
+    }
+
+    #[derive(Debug, Deserialize)]
+    pub struct File<P> {
+        pub quantity: String,
+        pub cases: Vec<Case<P>>,
+    }
+
+    pub fn load<P: for<'de> Deserialize<'de>>(quantity: &str) -> File<P> {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data")
+            .join(format!("mu_i_{quantity}.json"));
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let file: File<P> = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert_eq!(file.quantity, quantity);
+        assert!(!file.cases.is_empty(), "{quantity}: no cases");
+        file
+    }
+
+    /// 1e-13 relative, or 8κε where rounding the inputs alone moves the exact value more.
+    pub fn check(
+        quantity: &str,
+        case: &Case<impl std::fmt::Debug>,
+        got: f64,
+        want: f64,
+    ) -> Result<f64, String> {
+        let err = if want == 0.0 { got.abs() } else { ((got - want) / want).abs() };
+        let bound = 1e-13f64.max(8.0 * case.cond * f64::EPSILON);
+        if err <= bound {
+            Ok(err)
+        } else {
+            Err(format!(
+                "{quantity} set {} {:?} {}: got {got:e}, want {want:e}, rel err {err:e} > {bound:e}",
+                case.set, case.inputs, case.note
+            ))
+        }
+    }
+
+    /// Runs `eval` on every case of `quantity`, prints the worst error, and fails on any miss.
+    pub fn run<P: for<'de> Deserialize<'de> + std::fmt::Debug>(
+        quantity: &str,
+        eval: impl Fn(&P, &HashMap<String, f64>) -> f64,
+    ) -> Vec<Case<P>> {
+        let file = load::<P>(quantity);
+        let mut failures = Vec::new();
+        let mut worst = 0.0f64;
+        for case in &file.cases {
+            match check(quantity, case, eval(&case.params, &case.inputs), case.value) {
+                Ok(err) => worst = worst.max(err),
+                Err(message) => failures.push(message),
+            }
+        }
+        println!("{quantity:<28} {:>4} cases, max rel err {worst:.2e}", file.cases.len());
+        assert!(failures.is_empty(), "{}", failures.join("\n"));
+        file.cases
+    }
+}
+
+#[test]
+fn incline_closed_forms_match_the_quadrature_reference() {
+    use granshear::analytic::mu_i::incline::Incline;
+    let flow = |p: &MuIParams, i: &std::collections::HashMap<String, f64>| {
+        Incline::new(p, i["theta"], i["h"]).unwrap()
+    };
+    reference::run("incline_velocity", |p, i| flow(p, i).velocity(i["z"]).unwrap());
+    reference::run("incline_surface_velocity", |p, i| flow(p, i).surface_velocity());
+    reference::run("incline_flux", |p, i| flow(p, i).flux());
+}
+
+#[test]
+fn plane_shear_rate_matches_the_findroot_reference() {
+    reference::run("plane_shear_rate", |p: &MuIParams, i| {
+        PlaneShear::new(p, i["s"], i["p"]).unwrap().shear_rate()
+    });
+}
+
+#[test]
+fn chute_velocities_match_the_quadrature_reference() {
+    let chute = |p: &MuIParams, i: &std::collections::HashMap<String, f64>| {
+        Chute::new(p, i["p"], i["half_width"]).unwrap()
+    };
+    reference::run("chute_velocity", |p, i| chute(p, i).velocity(i["x"]).unwrap());
+    reference::run("chute_plug_velocity", |p, i| chute(p, i).plug_velocity());
+}
+
+#[test]
+fn friction_law_matches_the_findroot_reference() {
+    use granshear::model::PaperClosure;
+    use granshear::numeric::friction_law;
+    use granshear::Params;
+    let state = |p: &Params, i: &std::collections::HashMap<String, f64>| {
+        friction_law::plane_effective_friction(&PaperClosure::new(*p).unwrap(), i["i"], i["p"]).unwrap()
+    };
+    let cases = reference::run("friction_law", |p, i| state(p, i).friction);
+    // The compaction at that state: its gap u = φM − φ, to 1e-13 relative (the root is
+    // conditioned as the friction is, or better).
+    for case in &cases {
+        let got = state(&case.params, &case.inputs).compaction.gap;
+        let want = case.gap.unwrap();
+        assert!(
+            ((got - want) / want).abs() <= 1e-13f64.max(8.0 * case.cond * f64::EPSILON),
+            "gap {got} vs {want}: {:?}",
+            case.inputs
+        );
+        // The explicit inverse returns the inertial number.
+        let i = case.inputs["i"];
+        if i > 0.0 {
+            let back =
+                friction_law::paper_inertial_number(&case.params, case.value, case.inputs["p"]).unwrap();
+            // I(μ_eff) reads μ_eff − μ (rounded to ε μ_eff) through a square root and
+            // exp((P/F0)(μN/μT)(μ_eff − μ)): its conditioning in μ_eff.
+            let (p, pressure) = (&case.params, case.inputs["p"]);
+            let kappa = case.value / (2.0 * (case.value - p.mu)) + pressure / p.f0 * p.dilatancy * case.value;
+            let bound = 8.0 * (kappa + case.cond) * f64::EPSILON;
+            assert!(((back - i) / i).abs() <= bound.max(1e-14), "I {i} -> {back} (bound {bound:e})");
+        }
+    }
+    reference::run("friction_law_small_i", |p: &Params, i| {
+        friction_law::low_inertia_law(&PaperClosure::new(*p).unwrap(), i["p"]).unwrap().coefficient
+    });
+    reference::run("friction_law_max_i", |p: &Params, i| {
+        friction_law::max_inertial_number(&PaperClosure::new(*p).unwrap(), i["p"]).unwrap()
+    });
+}
