@@ -183,6 +183,7 @@ fn chute_velocities_match_the_quadrature_reference() {
     };
     reference::run("chute_velocity", |p, i| chute(p, i).velocity(i["x"]).unwrap());
     reference::run("chute_plug_velocity", |p, i| chute(p, i).plug_velocity());
+    reference::run("chute_flux", |p, i| chute(p, i).flux());
 }
 
 #[test]
@@ -223,4 +224,19 @@ fn friction_law_matches_the_findroot_reference() {
     reference::run("friction_law_max_i", |p: &Params, i| {
         friction_law::max_inertial_number(&PaperClosure::new(*p).unwrap(), i["p"]).unwrap()
     });
+}
+
+/// Issue 14's angles: the paper's parameters give θmin = 19.80°, θmax = 29.80° (printed to
+/// 0.01°); calibrated to the glass beads, μ = μs and μ + μT/μN = μ2 give 20.9° and 32.76°.
+#[test]
+fn calibration_maps_the_two_angles() {
+    use granshear::numeric::friction_law::calibrated_params;
+    use granshear::Params;
+    let angles = |p: &Params| (p.mu.atan().to_degrees(), (p.mu + 1.0 / p.dilatancy).atan().to_degrees());
+    let (low, high) = angles(&Params::default());
+    assert!((low - 19.80).abs() <= 0.005 && (high - 29.80).abs() <= 0.005, "{low} {high}");
+    let glass = calibrated_params(&Params::default(), &MuIParams::default()).unwrap();
+    let (low, high) = angles(&glass);
+    assert!((low - 20.9).abs() < 1e-12 && (high - 32.76).abs() < 1e-12, "{low} {high}");
+    assert_eq!((glass.phi_m, glass.phi_max, glass.f0, glass.mu_t0), (0.5, 0.65, 1.0, 1.0));
 }

@@ -8,7 +8,9 @@ code uses; the closed forms appear only as assertions (and to estimate condition
   γ̇ = I_θ (φ cosθ z')^{1/2}; Q = ∫_0^h φ V dz by a second quadrature of the computed V.
 * plane shear: I by findroot of μ(I) = S/P; γ̇ = I √P.
 * chute: V(x) − Vw = √P ∫_x^W I(φx'/P) dx', with I(μ) by findroot of μ(I) = μ at every
-  node of the quadrature (split at the plug edge x* = μs P/φ).
+  node of the quadrature (split at the plug edge x* = μs P/φ); the flux 2φ∫_0^W (V − Vw) dx
+  by quadrature of the mpmath closed form of V (which the V cases check), not by the
+  integration by parts the Rust code uses.
 * friction law (paper's closure): u = φM − φ by findroot of μN(u) I² + F(u)/P − 1 = 0,
   then μ_eff = μ + μT(u) I²; the small-I coefficient dμ_eff/d(I²) at 0 by mp.diff of that
   root; I_max from the root's end at φm.
@@ -74,6 +76,10 @@ def cond(f, args):
 
         total += abs(mpf(x) * mp.diff(g, mpf(x)) / value)
     return float(mp.nstr(total, 3))
+
+
+def params_args_mp(q):
+    return {k: mpf(v) for k, v in params_args(q).items()}
 
 
 def params_args(q):
@@ -181,7 +187,7 @@ def check(name, a, b, tol=mpf(10) ** -30):
 
 
 def main():
-    incline, surface, flux, plane, chute, plug, law, law_small, law_max = ([] for _ in range(9))
+    incline, surface, flux, plane, chute, plug, chute_flux, law, law_small, law_max = ([] for _ in range(10))
     for set_name, q in MUI_SETS:
         t_low, t_high = mp.atan(q["mu_s"]), mp.atan(q["mu_2"])
         for frac in (0.001, 0.1, 0.5, 0.9, 0.999):
@@ -219,6 +225,8 @@ def main():
                 vp = chute_velocity(q, p, w, 0)
                 check("chute plug", vp, chute_closed(**params_args(q), p=mpf(p), w=mpf(w), x=mpf(0)), mpf(10) ** -25)
                 c = cond(lambda p, w, **kw: chute_closed(p=p, w=w, x=mpf(0), **kw), dict(p=p, w=w, **params_args(q)))
+                qf = 2 * mpf(q["phi"]) * mp.quad(lambda x: chute_closed(**params_args_mp(q), p=mpf(p), w=mpf(w), x=x), [0, xs, mpf(w)])
+                chute_flux.append(dict(set=set_name, params=q, inputs=dict(p=p, half_width=w), value=float(qf), cond=c, note="wall frac=%g (cond: the plug velocity's)" % wfrac))
                 plug.append(dict(set=set_name, params=q, inputs=dict(p=p, half_width=w), value=float(vp), cond=c, note="wall frac=%g" % wfrac))
                 for xfrac in (0.2, 0.9):
                     x = float(xs + xfrac * (mpf(w) - xs))
@@ -251,6 +259,7 @@ def main():
     write("plane_shear_rate", "I sqrt(P), mu(I) = S/P by findroot; 0 for S <= mu_s P", plane)
     write("chute_velocity", "V(x) - V_w = sqrt(P) int_x^W I(phi x'/P) dx', I by findroot", chute)
     write("chute_plug_velocity", "V_plug - V_w = chute_velocity at x = 0", plug)
+    write("chute_flux", "Q = 2 phi int_0^W (V - V_w) dx by quadrature of the mpmath V closed form", chute_flux)
     write("friction_law", "mu_eff = mu + mu_T(u) I^2, u: mu_N(u) I^2 + F(u)/P = 1 by findroot (paper's closure); gap = u", law)
     write("friction_law_small_i", "d mu_eff/d(I^2) at I = 0 by mp.diff of the root", law_small)
     write("friction_law_max_i", "I_max: the root reaches phi_m (asserted by findroot); value 1/sqrt(mu_N(phi_m))", law_max)

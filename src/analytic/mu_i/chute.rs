@@ -197,6 +197,31 @@ impl Chute {
         self.velocity_at(0.0)
     }
 
+    /// Q = 2 ∫₀ᵂ φ (V − Vw) dx, the grain volume flux relative to the walls (D√(gD) per
+    /// unit depth of the chute). Integrating by parts, ∫₀ᵂ (V − Vw) dx = ∫ x γ̇ dx, so
+    ///
+    /// $$ Q = 2\phi I_0 \sqrt{P}\,\big(L x^* J(0, s_w) + L^2 K(s_w)\big), \qquad
+    ///    K(s) = \int_0^s \frac{\sigma^2}{1-\sigma} d\sigma = -\ln(1-s) - s - \frac{s^2}{2}. $$
+    ///
+    /// ```
+    /// use granshear::{analytic::mu_i::chute::Chute, model::mu_i::MuIParams};
+    /// let c = Chute::new(&MuIParams::default(), 10.0, 8.0)?;
+    /// // Between the plug moving everywhere and a plug only inside x*:
+    /// let (q, v) = (c.flux(), c.plug_velocity());
+    /// assert!(q < 2.0 * 0.6 * 8.0 * v && q > 2.0 * 0.6 * c.plug_half_width() * v);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn flux(&self) -> f64 {
+        if self.is_static() {
+            return 0.0;
+        }
+        let to = (self.half_width - self.plug_edge) / self.span;
+        let rest = self.below_limit(self.half_width);
+        let moments =
+            self.plug_edge * ratio_integral(0.0, to, rest) + self.span * square_ratio_integral(to, rest);
+        2.0 * self.params.phi * self.params.i0 * self.pressure.sqrt() * self.span * moments
+    }
+
     /// V − Vw on `points` (≥ 2) equally spaced distances from the mid-plane (0) to the wall (W).
     ///
     /// ```
@@ -236,6 +261,26 @@ fn log1p_defect(y: f64) -> f64 {
         term *= -y;
         sum -= term / f64::from(k);
         if term.abs() < 1e-18 * sum.abs() {
+            break;
+        }
+    }
+    sum
+}
+
+/// K(s) = ∫₀ˢ σ²/(1 − σ) dσ = −ln(1 − s) − s − s²/2 = Σ_{k≥3} s^k/k for 0 ≤ s < 1, given
+/// 1 − s exactly as `one_minus_s`; by the series below 1/2, where the closed form cancels.
+fn square_ratio_integral(s: f64, one_minus_s: f64) -> f64 {
+    if s >= 0.5 {
+        return -one_minus_s.ln() - s - 0.5 * s * s;
+    }
+    // At s < 1/2 the 60th term is below 2^-60/60.
+    let mut power = s * s;
+    let mut sum = 0.0;
+    for k in 3..=60 {
+        power *= s;
+        let term = power / f64::from(k);
+        sum += term;
+        if term < 1e-18 * sum {
             break;
         }
     }
