@@ -187,6 +187,15 @@ pub struct LowInertiaLaw {
 
 impl LowInertiaLaw {
     /// μ(φ0) + c(P) I^a.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::friction_law};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// let law = friction_law::low_inertia_law(&closure, 1.0)?;
+    /// let exact = friction_law::plane_effective_friction(&closure, 1e-4, 1.0)?.friction;
+    /// assert!((law.friction(1e-4) - exact).abs() < 1e-12);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
     pub fn friction(&self, inertial_number: f64) -> f64 {
         self.static_friction + self.coefficient * inertial_number.powf(self.exponent)
     }
