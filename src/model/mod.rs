@@ -19,6 +19,7 @@ mod closure;
 mod closure_spec;
 mod compaction;
 pub mod inputs;
+pub mod mu_i;
 mod params;
 mod shear_state;
 

@@ -33,4 +33,4 @@ pub mod ode;
 pub mod quad;
 pub mod roots;
 
-pub use flows::{chute, free_surface, gravity, profile};
+pub use flows::{chute, free_surface, friction_law, gravity, profile};

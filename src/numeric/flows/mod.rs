@@ -14,6 +14,7 @@
 
 pub mod chute;
 pub mod free_surface;
+pub mod friction_law;
 pub mod gravity;
 pub mod profile;
 pub(crate) mod running;
