@@ -148,6 +148,53 @@ pub enum Error {
         /// What is wrong, naming the field.
         message: String,
     },
+    /// A fit (`granshear fit`) names a free parameter or input that granshear does not know.
+    #[error("unknown fit parameter `{name}`; known: {known}")]
+    UnknownParameter {
+        /// What was asked for.
+        name: String,
+        /// The known names, comma separated.
+        known: String,
+    },
+    /// A fit frees a parameter the fitted quantity does not depend on (its Jacobian column
+    /// is exactly zero), so the data say nothing about it.
+    #[error("{quantity} does not depend on {name}: it cannot be fitted")]
+    UnusedParameter {
+        /// The fitted quantity.
+        quantity: String,
+        /// The free parameter.
+        name: String,
+    },
+    /// A fit with fewer data points than free parameters (one more is needed without σ, to
+    /// estimate the scatter).
+    #[error("{points} data points cannot determine {free} free parameters and their errors (need at least {needed})")]
+    TooFewPoints {
+        /// The number of data rows.
+        points: usize,
+        /// The number of free parameters.
+        free: usize,
+        /// The number of rows needed.
+        needed: usize,
+    },
+    /// A fit whose Jacobian is singular: the data determine only a combination of the named
+    /// parameters (the largest components of the Jacobian's null vector).
+    #[error("singular fit: the data determine only a combination of {} (condition number {condition:.3e}); fix one of them", .parameters.join(", "))]
+    SingularFit {
+        /// The degenerate parameters.
+        parameters: Vec<String>,
+        /// The column-scaled Jacobian's condition number σmax/σmin.
+        condition: f64,
+    },
+    /// A fit driven out of the parameters' valid range: its best fit lies on or beyond a bound.
+    #[error("the fit left the valid range: {name} was driven to {value} at the edge of {range}")]
+    FitOutOfRange {
+        /// The parameter (or input) that reached the edge.
+        name: String,
+        /// Where it stopped.
+        value: f64,
+        /// Its valid range, or the constraint it met.
+        range: String,
+    },
 }
 
 fn fmt_value(value: f64, angle: bool) -> String {

@@ -1,0 +1,149 @@
+//! The data a fit reads: rows of swept inputs, a measured `value` and an optional `sigma`.
+//!
+//! A CSV file names its columns in a header row: one column per swept input (`theta`,
+//! `z`, `s`, … — the code names of MODEL.md), `value`, and optionally `sigma` (the
+//! standard deviation of each value; the residuals are then divided by it). Every
+//! malformed file is an [`Error::Input`] naming the file, the line and the column: a
+//! missing `value`, a column that is neither an allowed input nor `value`/`sigma`, a
+//! repeated column, a cell that is not a number, a non-finite number, a σ that is not
+//! positive. Read with the `csv` crate (quoted fields, trimming, ragged rows refused).
+
+use crate::error::{Error, Result};
+use std::path::Path;
+
+/// Fit data: `rows[i][k]` is swept input `columns[k]` at point i.
+///
+/// ```
+/// use granshear::fit::data::Dataset;
+/// let csv = "theta,value\n24,1.5\n25,2.0\n";
+/// let data = Dataset::from_csv_reader(csv.as_bytes(), "inline", &["theta"])?;
+/// assert_eq!(data.columns, vec!["theta"]);
+/// assert_eq!((data.rows[1][0], data.values[1]), (25.0, 2.0));
+/// assert!(data.sigma.is_none());
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Dataset {
+    /// The swept inputs' names, in column order.
+    pub columns: Vec<String>,
+    /// The swept inputs, one row per point.
+    pub rows: Vec<Vec<f64>>,
+    /// The measured values.
+    pub values: Vec<f64>,
+    /// Their standard deviations, if given.
+    pub sigma: Option<Vec<f64>>,
+}
+
+impl Dataset {
+    /// A dataset built in code, checked like a file (`source` names it in errors).
+    ///
+    /// ```
+    /// use granshear::fit::data::Dataset;
+    /// let bad = Dataset::new(vec!["z".into()], vec![vec![0.0]], vec![f64::NAN], None, "synthetic");
+    /// assert!(bad.unwrap_err().to_string().contains("not finite"));
+    /// ```
+    pub fn new(
+        columns: Vec<String>,
+        rows: Vec<Vec<f64>>,
+        values: Vec<f64>,
+        sigma: Option<Vec<f64>>,
+        source: &str,
+    ) -> Result<Dataset> {
+        let error = |line: usize, message: String| Error::Input { file: source.to_string(), line, message };
+        if rows.len() != values.len() || sigma.as_ref().is_some_and(|s| s.len() != values.len()) {
+            return Err(error(0, "rows, values and sigma differ in length".to_string()));
+        }
+        for (i, row) in rows.iter().enumerate() {
+            if row.len() != columns.len() {
+                return Err(error(i + 1, format!("{} inputs for {} columns", row.len(), columns.len())));
+            }
+            let named = columns.iter().map(String::as_str).zip(row.iter().copied());
+            let all = named.chain([("value", values[i])]).chain(sigma.as_ref().map(|s| ("sigma", s[i])));
+            for (name, v) in all {
+                if !v.is_finite() {
+                    return Err(error(i + 1, format!("{name} = {v} is not finite")));
+                }
+                if name == "sigma" && v <= 0.0 {
+                    return Err(error(i + 1, format!("sigma = {v} is not positive")));
+                }
+            }
+        }
+        Ok(Dataset { columns, rows, values, sigma })
+    }
+
+    /// Reads a CSV file (see the module doc); `allowed` lists the input columns it may have.
+    ///
+    /// ```
+    /// let err = granshear::fit::data::Dataset::from_csv_path("no/such.csv".as_ref(), &["z"]);
+    /// assert!(err.is_err());
+    /// ```
+    pub fn from_csv_path(path: &Path, allowed: &[&str]) -> Result<Dataset> {
+        let name = path.display().to_string();
+        let file = std::fs::File::open(path).map_err(|e| Error::Input {
+            file: name.clone(),
+            line: 0,
+            message: format!("cannot read: {e}"),
+        })?;
+        Dataset::from_csv_reader(file, &name, allowed)
+    }
+
+    /// Reads CSV text from any reader (`source` names it in errors).
+    ///
+    /// ```
+    /// use granshear::fit::data::Dataset;
+    /// let err = Dataset::from_csv_reader("theta,speed\n24,1\n".as_bytes(), "f.csv", &["theta"]).unwrap_err();
+    /// assert!(err.to_string().contains("unknown column `speed`"));
+    /// ```
+    pub fn from_csv_reader<R: std::io::Read>(reader: R, source: &str, allowed: &[&str]) -> Result<Dataset> {
+        let error = |line: usize, message: String| Error::Input { file: source.to_string(), line, message };
+        let mut csv = csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_reader(reader);
+        let header: Vec<String> =
+            csv.headers().map_err(|e| error(1, e.to_string()))?.iter().map(str::to_string).collect();
+        let mut seen: Vec<&str> = Vec::new();
+        for name in &header {
+            if seen.contains(&name.as_str()) {
+                return Err(error(1, format!("column `{name}` appears twice")));
+            }
+            if !(name == "value" || name == "sigma" || allowed.contains(&name.as_str())) {
+                return Err(error(
+                    1,
+                    format!("unknown column `{name}`; allowed: {}, value, sigma", allowed.join(", ")),
+                ));
+            }
+            seen.push(name);
+        }
+        let value_at = header
+            .iter()
+            .position(|c| c == "value")
+            .ok_or_else(|| error(1, "missing column `value` (the measured values)".to_string()))?;
+        let sigma_at = header.iter().position(|c| c == "sigma");
+        let input_at: Vec<usize> =
+            (0..header.len()).filter(|&k| k != value_at && Some(k) != sigma_at).collect();
+        let (mut rows, mut values, mut sigma) = (Vec::new(), Vec::new(), Vec::new());
+        for record in csv.records() {
+            let record = record.map_err(|e| {
+                error(e.position().map_or(0, |p| p.line() as usize), format!("malformed row: {e}"))
+            })?;
+            let line = record.position().map_or(0, |p| p.line() as usize);
+            let cell = |k: usize| -> Result<f64> {
+                let text = record.get(k).unwrap_or("");
+                text.parse::<f64>()
+                    .map_err(|_| error(line, format!("{} = `{text}` is not a number", header[k])))
+                    .and_then(|v| {
+                        if v.is_finite() {
+                            Ok(v)
+                        } else {
+                            Err(error(line, format!("{} = {v} is not finite", header[k])))
+                        }
+                    })
+            };
+            rows.push(input_at.iter().map(|&k| cell(k)).collect::<Result<Vec<f64>>>()?);
+            values.push(cell(value_at)?);
+            if let Some(k) = sigma_at {
+                sigma.push(cell(k)?);
+            }
+        }
+        let columns = input_at.iter().map(|&k| header[k].clone()).collect();
+        Dataset::new(columns, rows, values, sigma_at.map(|_| sigma), source)
+    }
+}

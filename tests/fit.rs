@@ -1,0 +1,364 @@
+//! `granshear fit`: recovery of known parameters from synthetic data (exact and noisy),
+//! standard errors against a Monte-Carlo spread, and every error path.
+//!
+//! Synthetic data come from granshear's own model at chosen "true" parameters, plus
+//! Gaussian noise from a seeded generator (splitmix64 + Box–Muller, below), so every run
+//! draws the same numbers.
+
+use granshear::eval::Inputs;
+use granshear::fit::data::Dataset;
+use granshear::fit::quantity::{ModelChoice, ProfileColumn, ProfileFit, QuantityFit};
+use granshear::fit::result::FitResult;
+use granshear::fit::solver::fit;
+use granshear::{Error, Params};
+
+/// splitmix64 (Steele, Lea & Flood 2014) with Box–Muller normals.
+struct Normal(u64);
+
+impl Normal {
+    fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        // 53 random bits in (0, 1).
+        ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn sample(&mut self) -> f64 {
+        let (a, b) = (self.uniform(), self.uniform());
+        (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
+    }
+}
+
+/// A closed-form quantity case: swept column(s), their rows, fixed inputs, free names,
+/// the true values of the free names, the noise σ relative to the value scale.
+struct Case {
+    quantity: &'static str,
+    columns: Vec<&'static str>,
+    rows: Vec<Vec<f64>>,
+    inputs: Inputs,
+    free: Vec<&'static str>,
+    truth: Vec<f64>,
+    noise: f64,
+    with_sigma: bool,
+}
+
+fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
+    (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect()
+}
+
+fn column(values: Vec<f64>) -> Vec<Vec<f64>> {
+    values.into_iter().map(|v| vec![v]).collect()
+}
+
+fn problem(case: &Case, values: Vec<f64>, sigma: Option<Vec<f64>>) -> QuantityFit {
+    let data = Dataset::new(
+        case.columns.iter().map(|c| c.to_string()).collect(),
+        case.rows.clone(),
+        values,
+        sigma,
+        "synthetic",
+    )
+    .unwrap();
+    QuantityFit::new(case.quantity, data, &case.free, Params::default(), case.inputs, ModelChoice::default())
+        .unwrap()
+}
+
+fn exact_values(case: &Case) -> Vec<f64> {
+    let shape = problem(case, vec![0.0; case.rows.len()], None);
+    shape.model_values(&case.truth).unwrap()
+}
+
+/// Noisy data: value + σ·scale·N(0, 1), σ·scale the same for every point.
+fn noisy(case: &Case, exact: &[f64], rng: &mut Normal) -> (Vec<f64>, Option<Vec<f64>>) {
+    let scale = exact.iter().map(|v| v.abs()).sum::<f64>() / exact.len() as f64;
+    let sd = case.noise * scale;
+    let values = exact.iter().map(|v| v + sd * rng.sample()).collect();
+    (values, case.with_sigma.then(|| vec![sd; exact.len()]))
+}
+
+fn fit_case(case: &Case, values: Vec<f64>, sigma: Option<Vec<f64>>) -> FitResult {
+    let p = problem(case, values, sigma);
+    let start = p.start(&[]).unwrap();
+    fit(&p, &start).unwrap_or_else(|e| panic!("{}: {e}", case.quantity))
+}
+
+fn deg(d: f64) -> f64 {
+    d.to_radians()
+}
+
+fn cases() -> Vec<Case> {
+    vec![
+        Case {
+            quantity: "heap-flux",
+            columns: vec!["theta"],
+            rows: column(linspace(deg(22.0), deg(29.0), 30)),
+            inputs: Inputs::default(),
+            free: vec!["mu", "dilatancy"],
+            truth: vec![0.38, 4.5],
+            noise: 0.02,
+            with_sigma: true,
+        },
+        Case {
+            quantity: "heap-thickness",
+            columns: vec!["theta"],
+            rows: column(linspace(deg(21.0), deg(29.0), 25)),
+            inputs: Inputs::default(),
+            free: vec!["f0", "dilatancy"],
+            truth: vec![1.4, 4.2],
+            noise: 0.02,
+            with_sigma: false,
+        },
+        Case {
+            quantity: "plane-friction",
+            columns: vec!["s"],
+            rows: column(linspace(0.5, 3.0, 30)),
+            inputs: Inputs { phi0: Some(0.6), ..Inputs::default() },
+            free: vec!["mu", "dilatancy"],
+            truth: vec![0.3, 5.0],
+            noise: 0.01,
+            with_sigma: false,
+        },
+        Case {
+            quantity: "chute-phi",
+            columns: vec!["z"],
+            rows: column(linspace(0.0, 2.0, 40)),
+            inputs: Inputs { p: Some(3.0), ..Inputs::default() },
+            free: vec!["f0", "mu", "dilatancy"],
+            truth: vec![1.2, 0.4, 5.0],
+            noise: 0.002,
+            with_sigma: true,
+        },
+        Case {
+            quantity: "gravity-static-phi",
+            columns: vec!["z"],
+            rows: column(linspace(0.0, 10.0, 30)),
+            inputs: Inputs { phi0: Some(0.52), ..Inputs::default() },
+            free: vec!["f0"],
+            truth: vec![0.8],
+            noise: 0.002,
+            with_sigma: false,
+        },
+        Case {
+            quantity: "heap-phi",
+            columns: vec!["theta", "z"],
+            rows: linspace(deg(22.0), deg(28.0), 4)
+                .into_iter()
+                .flat_map(|t| linspace(0.0, 8.0, 12).into_iter().map(move |z| vec![t, z]))
+                .collect(),
+            inputs: Inputs::default(),
+            // μ fixed: φ(z) reads F0, μ, μN/μT only through L(θ), whose inverse is linear
+            // in tanθ (eq. ltetha), so two of the three are determined.
+            free: vec!["phi_m", "phi_max", "f0", "dilatancy"],
+            truth: vec![0.51, 0.64, 1.1, 4.9],
+            noise: 0.001,
+            with_sigma: false,
+        },
+    ]
+}
+
+fn relative(a: f64, b: f64) -> f64 {
+    ((a - b) / b).abs()
+}
+
+#[test]
+fn exact_data_recover_the_parameters_to_1e_8() {
+    for case in cases() {
+        let result = fit_case(&case, exact_values(&case), None);
+        for ((name, got), want) in result.names.iter().zip(&result.values).zip(&case.truth) {
+            assert!(relative(*got, *want) <= 1e-8, "{} {name}: {got} vs {want}", case.quantity);
+        }
+    }
+}
+
+#[test]
+fn noisy_data_recover_the_parameters_within_3_standard_errors() {
+    let mut rng = Normal(20261216);
+    for case in cases() {
+        let exact = exact_values(&case);
+        let (values, sigma) = noisy(&case, &exact, &mut rng);
+        let result = fit_case(&case, values, sigma);
+        for i in 0..case.truth.len() {
+            let (got, se, want) = (result.values[i], result.standard_errors[i], case.truth[i]);
+            assert!(se > 0.0 && se.is_finite(), "{} {}: se {se}", case.quantity, result.names[i]);
+            assert!(
+                (got - want).abs() <= 3.0 * se,
+                "{} {}: {got} ± {se} vs {want}",
+                case.quantity,
+                result.names[i]
+            );
+        }
+        assert_eq!(result.dof, exact.len() - case.truth.len());
+        assert!(result.correlation[(0, 0)] == 1.0 || (result.correlation[(0, 0)] - 1.0).abs() < 1e-12);
+    }
+}
+
+/// The standard errors of one fit against the spread of the best fits over 200 replicas.
+fn monte_carlo(case: &Case, seed: u64) {
+    let exact = exact_values(case);
+    let mut rng = Normal(seed);
+    let replicas = 200;
+    let n = case.truth.len();
+    let mut fits: Vec<Vec<f64>> = Vec::with_capacity(replicas);
+    let mut errors = vec![0.0; n];
+    for _ in 0..replicas {
+        let (values, sigma) = noisy(case, &exact, &mut rng);
+        let result = fit_case(case, values, sigma);
+        for (e, se) in errors.iter_mut().zip(&result.standard_errors) {
+            *e += se / replicas as f64;
+        }
+        fits.push(result.values);
+    }
+    for k in 0..n {
+        let mean = fits.iter().map(|f| f[k]).sum::<f64>() / replicas as f64;
+        let spread = (fits.iter().map(|f| (f[k] - mean).powi(2)).sum::<f64>() / (replicas - 1) as f64).sqrt();
+        assert!(
+            relative(errors[k], spread) <= 0.3,
+            "{} {}: mean standard error {} vs Monte-Carlo spread {spread}",
+            case.quantity,
+            case.free[k],
+            errors[k]
+        );
+    }
+}
+
+#[test]
+fn standard_errors_match_the_monte_carlo_spread() {
+    let all = cases();
+    monte_carlo(&all[0], 1); // heap-flux, σ given
+    monte_carlo(&all[1], 2); // heap-thickness, σ from the scatter
+    monte_carlo(&all[4], 3); // gravity-static-phi, one parameter
+}
+
+fn heap_profile(values: Vec<f64>, free: &[&str]) -> ProfileFit {
+    let z = linspace(0.0, 6.0, 31);
+    let data = Dataset::new(vec!["z".into()], column(z), values, None, "synthetic").unwrap();
+    let inputs = Inputs { theta: Some(deg(25.0)), ..Inputs::default() };
+    ProfileFit::new(
+        "heap",
+        ProfileColumn::Velocity,
+        data,
+        free,
+        Params::default(),
+        inputs,
+        ModelChoice::default(),
+    )
+    .unwrap()
+}
+
+#[test]
+fn a_heap_velocity_profile_recovers_mu_and_mu_t0() {
+    let truth = [0.37, 1.3];
+    let exact = heap_profile(vec![0.0; 31], &["mu", "mu_t0"]).model_values(&truth).unwrap();
+    let mut rng = Normal(7);
+    let scale = exact[0];
+    let values = exact.iter().map(|v| v + 0.01 * scale * rng.sample()).collect();
+    let problem = heap_profile(values, &["mu", "mu_t0"]);
+    let result = fit(&problem, &problem.start(&[]).unwrap()).unwrap();
+    for (i, want) in truth.iter().enumerate() {
+        let (got, se) = (result.values[i], result.standard_errors[i]);
+        assert!((got - want).abs() <= 3.0 * se, "{}: {got} ± {se} vs {want}", result.names[i]);
+    }
+}
+
+fn error_of(case: &Case, values: Vec<f64>) -> Error {
+    let p = problem(case, values, None);
+    fit(&p, &p.start(&[]).unwrap()).unwrap_err()
+}
+
+#[test]
+fn unknown_quantity_and_parameter_are_refused() {
+    let data =
+        Dataset::new(vec!["theta".into()], column(vec![0.4, 0.42]), vec![1.0, 2.0], None, "x").unwrap();
+    let new = |q: &str, free: &[&str]| {
+        QuantityFit::new(q, data.clone(), free, Params::default(), Inputs::default(), ModelChoice::default())
+    };
+    assert!(matches!(new("heap-flx", &["mu"]), Err(Error::UnknownQuantity { .. })));
+    assert!(
+        matches!(new("heap-flux", &["mu_x"]), Err(Error::UnknownParameter { name, .. }) if name == "mu_x")
+    );
+    // An input the quantity does not read (heap-flux has no z).
+    assert!(matches!(new("heap-flux", &["z"]), Err(Error::UnusedParameter { name, .. }) if name == "z"));
+}
+
+#[test]
+fn a_parameter_the_quantity_does_not_read_is_refused() {
+    // L(θ) = F0/(φM K) does not contain μT0 (eq. ltetha).
+    let mut case = cases().remove(1);
+    case.free = vec!["f0", "mu_t0"];
+    case.truth = vec![1.4, 1.0];
+    let err = error_of(&case, exact_values(&case));
+    assert!(matches!(&err, Error::UnusedParameter { name, .. } if name == "mu_t0"), "{err}");
+}
+
+#[test]
+fn fewer_points_than_parameters_are_refused() {
+    let mut case = cases().remove(0);
+    case.rows.truncate(2);
+    let err = error_of(&case, exact_values(&case));
+    assert!(matches!(err, Error::TooFewPoints { points: 2, free: 2, needed: 3 }), "{err}");
+}
+
+#[test]
+fn non_finite_data_are_refused() {
+    let csv = "theta,value\n0.40,1.0\n0.41,nan\n";
+    let err = Dataset::from_csv_reader(csv.as_bytes(), "d.csv", &["theta"]).unwrap_err();
+    assert!(matches!(&err, Error::Input { line: 3, message, .. } if message.contains("not finite")), "{err}");
+    let err = Dataset::new(vec![], vec![vec![]], vec![1.0], Some(vec![0.0]), "x").unwrap_err();
+    assert!(err.to_string().contains("sigma = 0 is not positive"));
+    let err = Dataset::from_csv_reader("theta\n0.4\n".as_bytes(), "d.csv", &["theta"]).unwrap_err();
+    assert!(err.to_string().contains("missing column `value`"));
+}
+
+#[test]
+fn an_out_of_range_start_is_refused() {
+    let case = cases().remove(1);
+    let p = problem(&case, exact_values(&case), None);
+    let start = p.start(&[("f0".to_string(), -1.0)]).unwrap();
+    let err = fit(&p, &start).unwrap_err();
+    assert!(matches!(err, Error::OutOfRange { name: "f0", .. }), "{err}");
+}
+
+#[test]
+fn degenerate_parameters_are_named() {
+    // V(0) ∝ F0^{3/2} μT0^{−1/2} (eq. vheap): only F0³/μT0 is determined.
+    let case = Case {
+        quantity: "heap-surface-velocity",
+        columns: vec!["theta"],
+        rows: column(linspace(deg(22.0), deg(29.0), 12)),
+        inputs: Inputs::default(),
+        free: vec!["f0", "mu_t0"],
+        truth: vec![1.2, 0.9],
+        noise: 0.0,
+        with_sigma: false,
+    };
+    let err = error_of(&case, exact_values(&case));
+    let Error::SingularFit { parameters, .. } = &err else { panic!("{err}") };
+    let mut named = parameters.clone();
+    named.sort();
+    assert_eq!(named, ["f0", "mu_t0"]);
+    // 1/L = φM(1 + μN/μT μ)/F0 − φM (μN/μT) tanθ/F0 is linear in tanθ: three parameters,
+    // two combinations.
+    let mut three = cases().remove(1);
+    three.free = vec!["f0", "mu", "dilatancy"];
+    three.truth = vec![1.4, 0.36, 4.2];
+    assert!(matches!(error_of(&three, exact_values(&three)), Error::SingularFit { .. }));
+}
+
+#[test]
+fn a_fit_driven_out_of_the_valid_range_is_reported() {
+    // θmin below zero asks for μ = tan θmin < 0: μ runs to its bound 0.
+    let data = Dataset::new(vec![], vec![vec![]; 3], vec![-0.10, -0.11, -0.12], None, "x").unwrap();
+    let p = QuantityFit::new(
+        "theta-min",
+        data,
+        &["mu"],
+        Params::default(),
+        Inputs::default(),
+        ModelChoice::default(),
+    )
+    .unwrap();
+    let err = fit(&p, &[0.3]).unwrap_err();
+    assert!(matches!(&err, Error::FitOutOfRange { name, .. } if name == "mu"), "{err}");
+}
