@@ -362,3 +362,59 @@ fn a_fit_driven_out_of_the_valid_range_is_reported() {
     let err = fit(&p, &[0.3]).unwrap_err();
     assert!(matches!(&err, Error::FitOutOfRange { name, .. } if name == "mu"), "{err}");
 }
+
+/// A temporary folder that removes itself.
+struct TempDir(std::path::PathBuf);
+
+impl TempDir {
+    fn new(tag: &str) -> TempDir {
+        let dir = std::env::temp_dir().join(format!("granshear-fit-{tag}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        TempDir(dir)
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+#[test]
+fn the_cli_fits_a_csv_and_prints_json() {
+    let case = cases().remove(1); // heap-thickness: f0, dilatancy
+    let exact = exact_values(&case);
+    let mut rng = Normal(11);
+    let (values, _) = noisy(&case, &exact, &mut rng);
+    let dir = TempDir::new("cli");
+    let csv: String = std::iter::once("theta,value\n".to_string())
+        .chain(case.rows.iter().zip(&values).map(|(r, v)| format!("{},{v}\n", r[0].to_degrees())))
+        .collect();
+    let file = dir.0.join("thickness.csv");
+    std::fs::write(&file, csv).unwrap();
+    let svg = dir.0.join("fit.svg");
+    let run = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_granshear"))
+            .args(["fit", "heap-thickness", "--data"])
+            .arg(&file)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let out = run(&["--free", "f0,dilatancy", "--json", "--plot", svg.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["names"], serde_json::json!(["f0", "dilatancy"]));
+    for (k, want) in case.truth.iter().enumerate() {
+        let (got, se) = (json["values"][k].as_f64().unwrap(), json["standard_errors"][k].as_f64().unwrap());
+        assert!((got - want).abs() <= 3.0 * se, "{got} ± {se} vs {want}");
+    }
+    assert_eq!(json["dof"], 23);
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+    // A typed error: exit 2, nothing on stdout, no plot written.
+    std::fs::remove_file(&svg).unwrap();
+    let out = run(&["--free", "f0,mu_t0", "--plot", svg.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty() && !svg.exists());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("does not depend on mu_t0"));
+}

@@ -52,6 +52,8 @@ enum Command {
     },
     /// Check every equation and printed number of the paper; exit 1 if one expected to hold does not.
     Verify,
+    /// Fit free parameters of a quantity or a profile to CSV data (Levenberg–Marquardt).
+    Fit(Box<FitCmd>),
 }
 
 /// The model parameters, defaults from MODEL.md (3D set).
@@ -226,6 +228,7 @@ fn main() -> ExitCode {
         }
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
         Command::Verify => return run_verify(),
+        Command::Fit(args) => granshear::fit::cli::run(&args.to_library()),
     };
     match result {
         Ok(text) => {
@@ -341,4 +344,72 @@ fn list_quantities(markdown: bool) -> String {
     });
     let header = if markdown { "| quantity | inputs | what it is |\n|---|---|---|\n" } else { "" };
     format!("{header}{}", rows.collect::<Vec<_>>().join("\n"))
+}
+
+/// `granshear fit QUANTITY --data FILE.csv --free NAME[,NAME…]` (or `--profile FLOW`).
+#[derive(Args)]
+struct FitCmd {
+    /// The quantity's name (`granshear quantities`); omit with --profile.
+    quantity: Option<String>,
+    /// Fit a profile column of this flow instead (heap, plate, plane, gravity, chute).
+    #[arg(long)]
+    profile: Option<String>,
+    /// The profile column: velocity, phi, gap, tau_xz, tau_zz.
+    #[arg(long, default_value = "velocity")]
+    column: String,
+    /// CSV with columns named after the swept input(s) (θ in degrees), `value` and optionally `sigma`.
+    #[arg(long)]
+    data: std::path::PathBuf,
+    /// The free parameters and inputs, comma separated (phi_m, phi_max, f0, mu_t0, mu, dilatancy, …).
+    #[arg(long, value_delimiter = ',', required = true)]
+    free: Vec<String>,
+    /// A start value, NAME=VALUE (repeatable; θ in degrees).
+    #[arg(long, value_parser = parse_start, allow_negative_numbers = true)]
+    start: Vec<(String, f64)>,
+    #[command(flatten)]
+    params: ParamArgs,
+    #[command(flatten)]
+    inputs: InputArgs,
+    /// Print one JSON object.
+    #[arg(long)]
+    json: bool,
+    /// Draw data, fit and residuals into this SVG (written only if the fit succeeds).
+    #[arg(long)]
+    plot: Option<std::path::PathBuf>,
+}
+
+fn parse_start(text: &str) -> Result<(String, f64), String> {
+    let (name, value) = text.split_once('=').ok_or_else(|| format!("`{text}` is not NAME=VALUE"))?;
+    let value: f64 = value.trim().parse().map_err(|_| format!("`{value}` is not a number"))?;
+    Ok((name.trim().to_string(), value))
+}
+
+impl FitCmd {
+    fn to_library(&self) -> granshear::fit::cli::FitArgs {
+        let options = self.params.options();
+        granshear::fit::cli::FitArgs {
+            quantity: self.quantity.clone(),
+            profile: self.profile.clone(),
+            column: self.column.clone(),
+            data: self.data.clone(),
+            free: self.free.clone(),
+            start: self.start.clone(),
+            params: Params {
+                phi_m: self.params.phi_m,
+                phi_max: self.params.phi_max,
+                f0: self.params.f0,
+                mu_t0: self.params.mu_t0,
+                mu: self.params.mu,
+                dilatancy: self.params.dilatancy,
+            },
+            // θ stays in degrees: the library's fit CLI converts it with the data.
+            inputs: Inputs { theta: self.inputs.theta, ..self.inputs.inputs() },
+            model: granshear::fit::quantity::ModelChoice {
+                numeric: options.method == Method::Numeric,
+                mu_loose: options.mu_loose,
+            },
+            json: self.json,
+            plot: self.plot.clone(),
+        }
+    }
 }

@@ -14,6 +14,7 @@
 //! - [`result`]: [`FitResult`](result::FitResult) (values, errors, correlation, χ², …);
 //! - [`data`]: CSV data (swept inputs, `value`, optional `sigma`);
 //! - [`quantity`]: the problems of any named quantity and of a profile column;
+//! - [`cli`]: `granshear fit` as a library function, and [`plot`] its figure.
 //!
 //! How it was tested: `tests/fit.rs` recovers known parameters from synthetic noisy data
 //! of several quantities within 3 standard errors, checks the standard errors against a
@@ -32,7 +33,9 @@
 //! # Ok::<(), granshear::Error>(())
 //! ```
 
+pub mod cli;
 pub mod data;
+pub mod plot;
 pub mod problem;
 pub mod quantity;
 pub mod result;

@@ -1,0 +1,283 @@
+//! `granshear fit` as a library function: [`run`] takes the parsed arguments as a plain
+//! [`FitArgs`] and returns the text to print, or the typed error the binary turns into
+//! exit code 2. Nothing is written unless the fit succeeded; the plot goes to a temporary
+//! file renamed into place, so a failed run leaves no partial SVG.
+//!
+//! CLI units: θ (a fixed `--theta`, a `theta` data column, a free θ) and angle-valued
+//! quantities (`theta-min`, …) in degrees, converted to the library's radians here.
+
+use super::data::Dataset;
+use super::plot;
+use super::problem::FitProblem;
+use super::quantity::{ModelChoice, ProfileColumn, ProfileFit, QuantityFit};
+use super::result::FitResult;
+use super::solver::fit;
+use crate::error::{Error, Result};
+use crate::eval::Inputs;
+use crate::model::Params;
+use std::path::PathBuf;
+
+/// The arguments of `granshear fit`, as the binary parses them.
+///
+/// ```
+/// let args = granshear::fit::cli::FitArgs::default();
+/// assert!(args.quantity.is_none() && args.column == "velocity");
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitArgs {
+    /// The quantity's name (`heap-flux`, …); or None with `profile`.
+    pub quantity: Option<String>,
+    /// The flow of a profile fit (`heap`, `plate`, `plane`, `gravity`, `chute`).
+    pub profile: Option<String>,
+    /// The profile column (`velocity`, `phi`, `gap`, `tau_xz`, `tau_zz`).
+    pub column: String,
+    /// The CSV data file.
+    pub data: PathBuf,
+    /// The free parameters and inputs.
+    pub free: Vec<String>,
+    /// `--start NAME=VALUE` overrides (θ in degrees).
+    pub start: Vec<(String, f64)>,
+    /// The fixed parameters (and the defaults of the free ones).
+    pub params: Params,
+    /// The fixed inputs, θ in degrees.
+    pub inputs: Inputs,
+    /// The closure and path.
+    pub model: ModelChoice,
+    /// Print JSON instead of a table.
+    pub json: bool,
+    /// Draw data, fit and residuals into this SVG.
+    pub plot: Option<PathBuf>,
+}
+
+impl Default for FitArgs {
+    fn default() -> Self {
+        FitArgs {
+            quantity: None,
+            profile: None,
+            column: "velocity".to_string(),
+            data: PathBuf::new(),
+            free: Vec::new(),
+            start: Vec::new(),
+            params: Params::default(),
+            inputs: Inputs::default(),
+            model: ModelChoice::default(),
+            json: false,
+            plot: None,
+        }
+    }
+}
+
+/// Either problem, with what the output and the plot need.
+enum Problem {
+    Quantity(QuantityFit, bool),
+    Profile(ProfileFit),
+}
+
+impl Problem {
+    fn as_fit(&self) -> &dyn FitProblem {
+        match self {
+            Problem::Quantity(q, _) => q,
+            Problem::Profile(p) => p,
+        }
+    }
+    fn data(&self) -> &Dataset {
+        match self {
+            Problem::Quantity(q, _) => q.data(),
+            Problem::Profile(p) => p.data(),
+        }
+    }
+}
+
+fn degrees_to_radians(name: &str, v: f64) -> f64 {
+    if name == "theta" {
+        v.to_radians()
+    } else {
+        v
+    }
+}
+
+/// Runs `granshear fit` and returns its output (see the module doc).
+///
+/// ```
+/// use granshear::fit::cli::{run, FitArgs};
+/// let dir = std::env::temp_dir().join(format!("granshear-fit-doc-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// let file = dir.join("tmin.csv");
+/// std::fs::write(&file, "value\n20.0\n20.2\n19.8\n").unwrap();
+/// let args = FitArgs { quantity: Some("theta-min".into()), data: file, free: vec!["mu".into()],
+///     json: true, ..FitArgs::default() };
+/// let out = run(&args)?;
+/// assert!(out.contains("\"names\":[\"mu\"]"));
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn run(args: &FitArgs) -> Result<String> {
+    let free: Vec<&str> = args.free.iter().map(String::as_str).collect();
+    let inputs = Inputs { theta: args.inputs.theta.map(f64::to_radians), ..args.inputs };
+    let problem = match (&args.quantity, &args.profile) {
+        (Some(quantity), None) => {
+            let allowed = QuantityFit::columns(quantity)?;
+            let angle = QuantityFit::is_angle(quantity)?;
+            let data = to_radians(Dataset::from_csv_path(&args.data, &allowed)?, angle)?;
+            Problem::Quantity(
+                QuantityFit::new(quantity, data, &free, args.params, inputs, args.model)?,
+                angle,
+            )
+        }
+        (None, Some(flow)) => {
+            let column = ProfileColumn::from_name(&args.column)?;
+            let data = Dataset::from_csv_path(&args.data, &["z"])?;
+            Problem::Profile(ProfileFit::new(flow, column, data, &free, args.params, inputs, args.model)?)
+        }
+        _ => {
+            return Err(Error::Input {
+                file: "granshear fit".to_string(),
+                line: 0,
+                message: "give either a QUANTITY or --profile FLOW".to_string(),
+            })
+        }
+    };
+    let overrides: Vec<(String, f64)> =
+        args.start.iter().map(|(n, v)| (n.clone(), degrees_to_radians(n, *v))).collect();
+    let start = match &problem {
+        Problem::Quantity(q, _) => q.start(&overrides)?,
+        Problem::Profile(p) => p.start(&overrides)?,
+    };
+    let mut result = fit(problem.as_fit(), &start)?;
+    let svg = match &args.plot {
+        Some(_) => Some(figure(&problem, &result, args)?),
+        None => None,
+    };
+    // θ back to degrees for the output (correlations do not change under scaling).
+    for (k, name) in result.names.iter().enumerate() {
+        if name == "theta" {
+            result.values[k] = result.values[k].to_degrees();
+            result.standard_errors[k] = result.standard_errors[k].to_degrees();
+        }
+    }
+    let text = if args.json {
+        let what = match (&args.quantity, &args.profile) {
+            (Some(q), _) => serde_json::json!({ "quantity": q }),
+            (_, Some(f)) => serde_json::json!({ "profile": f, "column": args.column }),
+            _ => serde_json::json!({}),
+        };
+        let mut object = serde_json::to_value(&result).map_err(|e| Error::NoSolution(e.to_string()))?;
+        if let (Some(map), Some(head)) = (object.as_object_mut(), what.as_object()) {
+            for (k, v) in head {
+                map.insert(k.clone(), v.clone());
+            }
+        }
+        object.to_string()
+    } else {
+        let mut text = result.to_text();
+        for w in &result.warnings {
+            text.push_str(&format!("\nwarning: {w}"));
+        }
+        text
+    };
+    if let (Some(path), Some(svg)) = (&args.plot, svg) {
+        write_atomically(path, &svg)?;
+    }
+    Ok(text)
+}
+
+/// The data with θ (and an angle-valued quantity's values and σ) converted to radians.
+fn to_radians(data: Dataset, angle: bool) -> Result<Dataset> {
+    let theta = data.columns.iter().position(|c| c == "theta");
+    let rows = data
+        .rows
+        .iter()
+        .map(|r| {
+            r.iter().enumerate().map(|(k, &v)| if Some(k) == theta { v.to_radians() } else { v }).collect()
+        })
+        .collect();
+    let scale = |v: Vec<f64>| if angle { v.into_iter().map(f64::to_radians).collect() } else { v };
+    Dataset::new(data.columns, rows, scale(data.values), data.sigma.map(scale), "data")
+}
+
+/// Data, best fit and residuals against the swept input (z for a profile; the point index
+/// when there is no single swept input).
+fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<String> {
+    let data = problem.data();
+    let angle = matches!(problem, Problem::Quantity(_, true));
+    let shown = |v: f64| if angle { v.to_degrees() } else { v };
+    let model = match problem {
+        Problem::Quantity(q, _) => q.model_values(&result.values)?,
+        Problem::Profile(p) => p.model_values(&result.values)?,
+    };
+    let single = data.columns.len() == 1;
+    let x_of = |i: usize| -> f64 {
+        if single {
+            let v = data.rows[i][0];
+            if data.columns[0] == "theta" {
+                v.to_degrees()
+            } else {
+                v
+            }
+        } else {
+            i as f64
+        }
+    };
+    let x_label = if single {
+        if data.columns[0] == "theta" {
+            "theta (degrees)".to_string()
+        } else {
+            data.columns[0].clone()
+        }
+    } else {
+        "data point".to_string()
+    };
+    let mut order: Vec<usize> = (0..data.values.len()).collect();
+    order.sort_by(|&a, &b| x_of(a).total_cmp(&x_of(b)));
+    let points: Vec<(f64, f64)> = order.iter().map(|&i| (x_of(i), shown(data.values[i]))).collect();
+    // A smooth fit curve through the swept range where there is one swept input.
+    let curve: Vec<(f64, f64)> = match problem {
+        Problem::Quantity(q, _) if single => {
+            let (a, b) = (data.rows[order[0]][0], data.rows[order[order.len() - 1]][0]);
+            (0..=200)
+                .map(|k| a + (b - a) * k as f64 / 200.0)
+                .map(|x| {
+                    q.model_at(&result.values, &[x])
+                        .map(|v| (if data.columns[0] == "theta" { x.to_degrees() } else { x }, shown(v)))
+                })
+                .collect::<Result<_>>()?
+        }
+        Problem::Profile(p) => {
+            let (a, b) = (data.rows[order[0]][0], data.rows[order[order.len() - 1]][0]);
+            let z: Vec<f64> = (0..=200).map(|k| a + (b - a) * k as f64 / 200.0).collect();
+            z.iter().copied().zip(p.model_at_depths(&result.values, &z)?.into_iter().map(shown)).collect()
+        }
+        _ => order.iter().map(|&i| (x_of(i), shown(model[i]))).collect(),
+    };
+    let residuals: Vec<(f64, f64)> =
+        order.iter().map(|&i| (x_of(i), shown(data.values[i] - model[i]))).collect();
+    let what = args
+        .quantity
+        .clone()
+        .unwrap_or_else(|| format!("profile {} {}", args.profile.clone().unwrap_or_default(), args.column));
+    let fitted: Vec<String> =
+        result.names.iter().zip(&result.values).map(|(n, v)| format!("{n} = {v:.5}")).collect();
+    plot::two_panels(&plot::FitFigure {
+        title: format!("fit of {what}: {}", fitted.join(", ")),
+        x_label,
+        y_label: if angle { format!("{what} (degrees)") } else { what.clone() },
+        data: points,
+        fit: curve,
+        residuals,
+    })
+}
+
+fn write_atomically(path: &std::path::Path, text: &str) -> Result<()> {
+    let failed = |e: std::io::Error| Error::Input {
+        file: path.display().to_string(),
+        line: 0,
+        message: format!("cannot write: {e}"),
+    };
+    let mut temporary = path.as_os_str().to_owned();
+    temporary.push(format!(".tmp{}", std::process::id()));
+    let temporary = PathBuf::from(temporary);
+    std::fs::write(&temporary, text).map_err(failed)?;
+    std::fs::rename(&temporary, path).map_err(|e| {
+        let _ = std::fs::remove_file(&temporary);
+        failed(e)
+    })
+}
