@@ -418,3 +418,30 @@ fn the_cli_fits_a_csv_and_prints_json() {
     assert!(out.stdout.is_empty() && !svg.exists());
     assert!(String::from_utf8_lossy(&out.stderr).contains("does not depend on mu_t0"));
 }
+
+#[test]
+fn the_inertial_friction_law_matches_plane_shear_and_is_recovered() {
+    use granshear::analytic::plane::PlaneShear;
+    use granshear::fit::inertial::{effective_friction, fit_inertial_friction};
+    let truth = Params { mu: 0.38, dilatancy: 4.0, mu_t0: 0.8, ..Params::default() };
+    // Independent route: plane shear at (φ0, S) gives P and γ̇; then I = γ̇/√P, μ_eff = S/P.
+    for (phi0, s) in [(0.55, 2.0), (0.6, 5.0), (0.62, 3.0)] {
+        let shear = PlaneShear::new(&truth, phi0, s).unwrap();
+        let (pressure, rate) = (shear.pressure(), shear.shear_rate());
+        let i = rate / pressure.sqrt();
+        let mu = effective_friction(&truth, pressure / truth.f0, i).unwrap();
+        assert!(relative(mu, s / pressure) < 1e-12, "{mu} vs {}", s / pressure);
+    }
+    let points: Vec<(f64, f64)> = [1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.2, 0.3, 0.4]
+        .iter()
+        .map(|&i| (i, effective_friction(&truth, 20.0, i).unwrap()))
+        .collect();
+    let result =
+        fit_inertial_friction(&points, None, 20.0, &["mu", "dilatancy", "mu_t0"], &Params::default())
+            .unwrap();
+    for (got, want) in result.values.iter().zip([0.38, 4.0, 0.8]) {
+        assert!(relative(*got, want) <= 1e-8, "{got} vs {want}");
+    }
+    let err = fit_inertial_friction(&points, None, 20.0, &["phi_m"], &Params::default()).unwrap_err();
+    assert!(matches!(err, Error::UnusedParameter { .. }), "{err}");
+}

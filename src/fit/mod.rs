@@ -14,6 +14,7 @@
 //! - [`result`]: [`FitResult`](result::FitResult) (values, errors, correlation, χ², …);
 //! - [`data`]: CSV data (swept inputs, `value`, optional `sigma`);
 //! - [`quantity`]: the problems of any named quantity and of a profile column;
+//! - [`inertial`]: the model as a μ(I) law and its fit to (I, μ_eff) data;
 //! - [`cli`]: `granshear fit` as a library function, and [`plot`] its figure.
 //!
 //! How it was tested: `tests/fit.rs` recovers known parameters from synthetic noisy data
@@ -35,6 +36,7 @@
 
 pub mod cli;
 pub mod data;
+pub mod inertial;
 pub mod plot;
 pub mod problem;
 pub mod quantity;
