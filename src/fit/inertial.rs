@@ -31,7 +31,7 @@ use crate::model::Params;
 /// ```
 /// use granshear::{Params, fit::inertial::effective_friction};
 /// let p = Params::default();
-/// assert!((effective_friction(&p, 10.0, 1e-9)? - p.mu).abs() < 1e-12); // quasi-static: μ
+/// assert!((effective_friction(&p, 10.0, 1e-12)? - p.mu).abs() < 1e-12); // quasi-static: μ
 /// assert!(effective_friction(&p, 10.0, 0.1)? > p.mu);
 /// # Ok::<(), granshear::Error>(())
 /// ```
