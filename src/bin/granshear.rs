@@ -228,7 +228,7 @@ fn main() -> ExitCode {
         }
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
         Command::Verify => return run_verify(),
-        Command::Fit(args) => granshear::fit::cli::run(&args.to_library()),
+        Command::Fit(args) => args.to_library().and_then(|a| granshear::fit::cli::run(&a)),
     };
     match result {
         Ok(text) => {
@@ -385,23 +385,16 @@ fn parse_start(text: &str) -> Result<(String, f64), String> {
 }
 
 impl FitCmd {
-    fn to_library(&self) -> granshear::fit::cli::FitArgs {
+    fn to_library(&self) -> Result<granshear::fit::cli::FitArgs, Error> {
         let options = self.params.options();
-        granshear::fit::cli::FitArgs {
+        Ok(granshear::fit::cli::FitArgs {
             quantity: self.quantity.clone(),
             profile: self.profile.clone(),
             column: self.column.clone(),
             data: self.data.clone(),
             free: self.free.clone(),
             start: self.start.clone(),
-            params: Params {
-                phi_m: self.params.phi_m,
-                phi_max: self.params.phi_max,
-                f0: self.params.f0,
-                mu_t0: self.params.mu_t0,
-                mu: self.params.mu,
-                dilatancy: self.params.dilatancy,
-            },
+            params: self.params.params()?,
             // θ stays in degrees: the library's fit CLI converts it with the data.
             inputs: Inputs { theta: self.inputs.theta, ..self.inputs.inputs() },
             model: granshear::fit::quantity::ModelChoice {
@@ -410,6 +403,6 @@ impl FitCmd {
             },
             json: self.json,
             plot: self.plot.clone(),
-        }
+        })
     }
 }

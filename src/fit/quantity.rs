@@ -249,6 +249,33 @@ impl Setup {
     }
 }
 
+/// The [`FitProblem`] of a problem type with a `setup: Setup` and `model_values`: the
+/// residuals from its model, the rest from the setup.
+macro_rules! setup_problem {
+    ($problem:ty, $describe:expr) => {
+        impl FitProblem for $problem {
+            fn parameter_names(&self) -> &[&'static str] {
+                &self.setup.names
+            }
+            fn residuals(&self, p: &[f64]) -> Result<Vec<f64>> {
+                Ok(self.setup.weighted_residuals(&self.model_values(p)?))
+            }
+            fn description(&self) -> String {
+                ($describe)(self)
+            }
+            fn weighted(&self) -> bool {
+                self.setup.data.sigma.is_some()
+            }
+            fn parameter_ranges(&self) -> Vec<Range> {
+                self.setup.ranges()
+            }
+            fn parameter_scales(&self) -> Vec<f64> {
+                self.setup.scales()
+            }
+        }
+    };
+}
+
 /// A fit of one named quantity to data over its swept inputs.
 ///
 /// ```
@@ -384,26 +411,7 @@ impl QuantityFit {
     }
 }
 
-impl FitProblem for QuantityFit {
-    fn parameter_names(&self) -> &[&'static str] {
-        &self.setup.names
-    }
-    fn residuals(&self, p: &[f64]) -> Result<Vec<f64>> {
-        Ok(self.setup.weighted_residuals(&self.model_values(p)?))
-    }
-    fn description(&self) -> String {
-        self.quantity.name().to_string()
-    }
-    fn weighted(&self) -> bool {
-        self.setup.data.sigma.is_some()
-    }
-    fn parameter_ranges(&self) -> Vec<Range> {
-        self.setup.ranges()
-    }
-    fn parameter_scales(&self) -> Vec<f64> {
-        self.setup.scales()
-    }
-}
+setup_problem!(QuantityFit, |q: &QuantityFit| q.quantity.name().to_string());
 
 /// The columns of a profile that can be fitted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -603,23 +611,4 @@ fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Result<f64> {
     Ok(sum)
 }
 
-impl FitProblem for ProfileFit {
-    fn parameter_names(&self) -> &[&'static str] {
-        &self.setup.names
-    }
-    fn residuals(&self, p: &[f64]) -> Result<Vec<f64>> {
-        Ok(self.setup.weighted_residuals(&self.model_values(p)?))
-    }
-    fn description(&self) -> String {
-        format!("profile {:?} {:?}", self.flow, self.column).to_lowercase()
-    }
-    fn weighted(&self) -> bool {
-        self.setup.data.sigma.is_some()
-    }
-    fn parameter_ranges(&self) -> Vec<Range> {
-        self.setup.ranges()
-    }
-    fn parameter_scales(&self) -> Vec<f64> {
-        self.setup.scales()
-    }
-}
+setup_problem!(ProfileFit, |p: &ProfileFit| format!("profile {:?} {:?}", p.flow, p.column).to_lowercase());
