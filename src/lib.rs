@@ -66,6 +66,7 @@ pub mod analytic;
 pub mod asymptotics;
 pub mod error;
 pub mod eval;
+pub mod fit;
 pub mod flows;
 pub mod model;
 pub mod numeric;
