@@ -1,0 +1,124 @@
+"""NumPy broadcasting of inputs and parameters: shapes, types, and element-wise equality
+with scalar calls (bit for bit, since each element is one library evaluation)."""
+
+import numpy as np
+import pytest
+
+import granshear
+
+
+def test_all_scalars_give_a_python_float():
+    value = granshear.eval("heap-thickness", theta=25.0)
+    assert type(value) is float
+    assert value > 1 / 0.65  # L(θ) > F0/φM for θ > θmin (eq. ltetha)
+    assert type(granshear.eval("heap-thickness", theta=25)) is float  # an int is a scalar too
+    assert type(granshear.eval("heap-thickness", theta=np.float64(25.0))) is float
+
+
+def test_zero_dimensional_array_gives_a_float():
+    assert type(granshear.eval("heap-thickness", theta=np.array(25.0))) is float
+
+
+def test_one_dimensional_matches_scalar_calls():
+    thetas = np.linspace(20.0, 29.5, 7)
+    values = granshear.eval("heap-flux", theta=thetas)
+    assert isinstance(values, np.ndarray) and values.dtype == np.float64 and values.shape == (7,)
+    expected = [granshear.eval("heap-flux", theta=float(t)) for t in thetas]
+    assert values.tolist() == expected
+    assert np.all(np.diff(values) > 0)  # Q_heap grows with θ
+
+
+def test_lists_are_arrays():
+    assert granshear.eval("heap-flux", theta=[22.0, 25.0]).tolist() == [
+        granshear.eval("heap-flux", theta=22.0),
+        granshear.eval("heap-flux", theta=25.0),
+    ]
+
+
+def test_two_dimensional_and_mixed_shapes():
+    thetas = np.array([22.0, 25.0, 28.0])
+    z = np.array([[0.0], [2.0], [5.0], [40.0]])
+    phi = granshear.eval("heap-phi", theta=thetas, z=z)
+    assert phi.shape == (4, 3)
+    for i in range(4):
+        for j in range(3):
+            assert phi[i, j] == granshear.eval("heap-phi", theta=float(thetas[j]), z=float(z[i, 0]))
+    assert np.all(phi[0] == 0.5)  # φ(0) = φm (eq. plog)
+    assert np.all(np.diff(phi, axis=0) > 0)
+
+
+def test_scalar_with_array_and_a_full_2d_input():
+    z = np.arange(12.0).reshape(3, 4)
+    phi = granshear.eval("heap-phi", theta=25.0, z=z)
+    assert phi.shape == (3, 4)
+    assert phi[2, 3] == granshear.eval("heap-phi", theta=25.0, z=11.0)
+
+
+def test_non_contiguous_and_integer_arrays():
+    z = np.arange(20.0)[::3]
+    assert granshear.eval("heap-phi", theta=25.0, z=z).tolist() == granshear.eval(
+        "heap-phi", theta=25.0, z=z.copy()
+    ).tolist()
+    z_int = np.arange(5)
+    assert granshear.eval("heap-phi", theta=25.0, z=z_int).tolist() == granshear.eval(
+        "heap-phi", theta=25.0, z=z_int.astype(float)
+    ).tolist()
+
+
+def test_parameters_broadcast_too():
+    mus = np.array([0.3, 0.36, 0.4])
+    tmin = granshear.eval("theta-min", mu=mus)
+    assert tmin.shape == (3,)
+    assert np.allclose(np.tan(np.radians(tmin)), mus, rtol=1e-15, atol=0)
+    # An array parameter against an array input: a (3, 2) grid.
+    flux = granshear.eval("heap-flux", theta=np.array([24.0, 25.0]), mu=mus[:, None])
+    assert flux.shape == (3, 2)
+    assert flux[1, 0] == granshear.eval("heap-flux", theta=24.0, mu=0.36)
+    assert flux[2, 1] == granshear.eval("heap-flux", theta=25.0, mu=0.4)
+
+
+def test_heap_sweep_matches_the_element_path_bit_for_bit():
+    # full=False takes the sweep (c_Q once); full=True evaluates element by element.
+    thetas = np.linspace(19.9, 29.8, 101)
+    for q in ("heap-flux", "heap-thickness", "heap-surface-velocity"):
+        fast = granshear.eval(q, theta=thetas)
+        slow = granshear.eval(q, theta=thetas, full=True)["value"]
+        assert fast.tobytes() == slow.tobytes(), q
+
+
+def test_empty_arrays():
+    out = granshear.eval("heap-flux", theta=np.array([]))
+    assert out.shape == (0,)
+    assert granshear.eval("heap-phi", theta=np.zeros((0, 3)) + 25, z=np.ones(3)).shape == (0, 3)
+
+
+def test_full_returns_arrays_of_the_broadcast_shape():
+    result = granshear.eval("heap-flux", theta=[24.0, 25.0], method="numeric", full=True)
+    assert set(result) == {"value", "error_estimate", "exists", "method", "warnings"}
+    assert result["value"].shape == result["error_estimate"].shape == result["exists"].shape == (2,)
+    assert result["exists"].dtype == bool and result["exists"].all()
+    assert np.all(result["error_estimate"] > 0) and np.all(result["error_estimate"] < 1e-10)
+    assert result["method"] == "numeric: tanh-sinh on eq. qheap"
+    assert result["warnings"] == []
+
+
+def test_full_for_scalars_gives_scalars():
+    result = granshear.eval("heap-flux", theta=25.0, full=True)
+    assert type(result["value"]) is float and result["exists"] is True
+    assert np.isnan(result["error_estimate"])  # closed forms give no estimate
+    assert result["method"].startswith("closed form")
+
+
+def test_angles_are_degrees():
+    tmax = granshear.eval("theta-max")
+    assert abs(np.tan(np.radians(tmax)) - (0.36 + 1 / 4.7)) < 1e-15
+
+
+def test_linear_friction_closure():
+    paper = granshear.eval("heap-flux", theta=25.0)
+    linear = granshear.eval("heap-flux", theta=25.0, closure="linear-friction", mu_loose=0.3)
+    implied = granshear.eval("heap-flux", theta=25.0, mu_loose=0.3)
+    assert linear == implied and linear != paper
+    # μ(φm) = μ(φM) is the paper's constant friction again, by the general path.
+    same = granshear.eval("heap-flux", theta=25.0, mu_loose=0.36, full=True)
+    assert abs(same["value"] / paper - 1) < 1e-13 and same["error_estimate"] > 0
