@@ -67,7 +67,10 @@ def eval(
     Raises ``ValueError`` with the CLI's one-line message (and the first offending
     element's index for arrays) for invalid input, ``ConvergenceError`` when a method does
     not converge; validity warnings go through ``warnings`` as ``GranshearWarning``.
-    Element-wise loops run with the GIL released.
+    Element-wise loops run with the GIL released. Scalar calls and ``full=True`` are one
+    library evaluation per element, the CLI's bits; plain array calls of ``heap-flux``,
+    ``heap-thickness`` and ``heap-surface-velocity`` (one parameter set) take a batch kernel
+    with θmin, θmax in double-double, within 1e-14 relative of those (a few ulps of exact).
     """
 
 def profile(

@@ -7,7 +7,8 @@
 //! array parameter changes the set. The first element that fails raises, naming its index.
 
 use crate::errors::{to_py_error, GranshearWarning};
-use crate::library::{self, ClosureChoice, HeapColumn, INPUTS, PARAM_NAMES};
+use crate::heap_kernel::HeapKernel;
+use crate::library::{self, ClosureChoice, INPUTS, PARAM_NAMES};
 use granshear::eval::{Input, Inputs, Options, Quantity};
 use granshear::{Error, Params};
 use numpy::ndarray::IxDyn;
@@ -160,19 +161,18 @@ impl Batch<'_> {
         library::params_from(&v)
     }
 
-    /// The heap sweep when it applies (one parameter set, default method, paper's closure):
-    /// the angle-free integrals once for all angles. `None` when it does not apply or an
-    /// element fails (the general loop then names the element).
+    /// The heap kernel when it applies (an array of angles, one parameter set, default
+    /// method, paper's closure, `full=False`): the angle-free parts once, three libm calls an
+    /// angle. `None` when it does not apply or an angle is out of range (the general loop
+    /// then names it). A scalar call stays one library evaluation, the CLI's bits.
     fn heap_fast_path(&self) -> Option<Vec<f64>> {
-        let column = HeapColumn::of(self.quantity)?;
-        if self.full || !self.paper_analytic || self.params_vary() {
+        let column = library::heap_column(self.quantity)?;
+        if self.n < 2 || self.full || !self.paper_analytic || self.params_vary() {
             return None;
         }
         let theta = &self.inputs.iter().find(|(i, _)| *i == Input::Theta)?.1;
-        let thetas: Vec<f64> = (0..self.n).map(|i| theta.at(i).to_radians()).collect();
-        let mut out = Vec::with_capacity(self.n);
-        library::heap_sweep(&self.params_at(0), &thetas, column, &mut out).ok()?;
-        Some(out)
+        let kernel = HeapKernel::new(&self.params_at(0), column).ok()?;
+        (0..self.n).map(|i| kernel.at(theta.at(i).to_radians())).collect()
     }
 
     fn run(&self) -> Result<Outcome, (Option<usize>, Error)> {

@@ -11,6 +11,7 @@
 
 mod batch;
 mod errors;
+mod heap_kernel;
 mod library;
 
 use batch::parse_options;

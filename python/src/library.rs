@@ -4,7 +4,7 @@
 //! bindings reach it only through the functions here, so that a change of its public API
 //! touches this file and nothing else. Everything here is plain Rust: no Python types.
 
-use granshear::analytic::heap;
+use crate::heap_kernel::HeapColumn;
 use granshear::eval::{evaluate_with, Evaluation, Input, Inputs, Method, Options, Quantity};
 use granshear::numeric::profile::Profile;
 use granshear::report::profile::{flow_profile, Flow};
@@ -91,40 +91,14 @@ pub fn missing_input(q: Quantity, input: Input) -> Error {
     Error::MissingInput { quantity: q.name().to_string(), name: input.name() }
 }
 
-/// Which heap quantity [`heap_sweep`] returns.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum HeapColumn {
-    /// L(θ) (eq. ltetha).
-    Thickness,
-    /// V_heap(0) (eq. vheap).
-    SurfaceVelocity,
-    /// Q_heap (eq. qheap).
-    Flux,
-}
-
-impl HeapColumn {
-    /// The column of a quantity, if the heap sweep gives it by the default method.
-    pub fn of(q: Quantity) -> Option<HeapColumn> {
-        match q {
-            Quantity::HeapThickness => Some(HeapColumn::Thickness),
-            Quantity::HeapSurfaceVelocity => Some(HeapColumn::SurfaceVelocity),
-            Quantity::HeapFlux => Some(HeapColumn::Flux),
-            _ => None,
-        }
+/// The heap column a quantity is, if the batch kernel gives it by the default method.
+pub fn heap_column(q: Quantity) -> Option<HeapColumn> {
+    match q {
+        Quantity::HeapThickness => Some(HeapColumn::Thickness),
+        Quantity::HeapSurfaceVelocity => Some(HeapColumn::SurfaceVelocity),
+        Quantity::HeapFlux => Some(HeapColumn::Flux),
+        _ => None,
     }
-}
-
-/// One heap quantity over many angles (radians) for one parameter set, with the angle-free
-/// integrals c_V, c_Q computed once ([`heap::angle_sweep`]); the same bits as one
-/// [`evaluate`] per angle. Writes into `out`; an error names no element (the caller finds it).
-pub fn heap_sweep(p: &Params, thetas: &[f64], column: HeapColumn, out: &mut Vec<f64>) -> Result<(), Error> {
-    let rows = heap::angle_sweep(p, thetas)?;
-    out.extend(rows.iter().map(|r| match column {
-        HeapColumn::Thickness => r.thickness,
-        HeapColumn::SurfaceVelocity => r.surface_velocity,
-        HeapColumn::Flux => r.flux,
-    }));
-    Ok(())
 }
 
 /// The flows of `granshear profile`, by their CLI names, with the inputs each reads.

@@ -24,14 +24,16 @@ def test_one_dimensional_matches_scalar_calls():
     values = granshear.eval("heap-flux", theta=thetas)
     assert isinstance(values, np.ndarray) and values.dtype == np.float64 and values.shape == (7,)
     expected = [granshear.eval("heap-flux", theta=float(t)) for t in thetas]
-    assert values.tolist() == expected
+    # full=True is one library evaluation per element, as a scalar call: the same bits.
+    assert granshear.eval("heap-flux", theta=thetas, full=True)["value"].tolist() == expected
+    assert np.all(np.abs(values / expected - 1) <= 1e-14)  # the batch kernel
     assert np.all(np.diff(values) > 0)  # Q_heap grows with θ
 
 
 def test_lists_are_arrays():
-    assert granshear.eval("heap-flux", theta=[22.0, 25.0]).tolist() == [
-        granshear.eval("heap-flux", theta=22.0),
-        granshear.eval("heap-flux", theta=25.0),
+    assert granshear.eval("heap-phi", theta=[22.0, 25.0], z=2).tolist() == [
+        granshear.eval("heap-phi", theta=22.0, z=2),
+        granshear.eval("heap-phi", theta=25.0, z=2),
     ]
 
 
@@ -71,19 +73,35 @@ def test_parameters_broadcast_too():
     assert tmin.shape == (3,)
     assert np.allclose(np.tan(np.radians(tmin)), mus, rtol=1e-15, atol=0)
     # An array parameter against an array input: a (3, 2) grid.
-    flux = granshear.eval("heap-flux", theta=np.array([24.0, 25.0]), mu=mus[:, None])
+    flux = granshear.eval("heap-flux", theta=np.array([24.0, 25.0]), mu=mus[:, None])  # element path
     assert flux.shape == (3, 2)
     assert flux[1, 0] == granshear.eval("heap-flux", theta=24.0, mu=0.36)
     assert flux[2, 1] == granshear.eval("heap-flux", theta=25.0, mu=0.4)
 
 
-def test_heap_sweep_matches_the_element_path_bit_for_bit():
-    # full=False takes the sweep (c_Q once); full=True evaluates element by element.
-    thetas = np.linspace(19.9, 29.8, 101)
+def test_scalar_calls_are_the_clis_bits_for_the_heap_too():
+    # A scalar call is one library evaluation (the CLI's); the batch kernel is for arrays.
+    assert granshear.eval("heap-flux", theta=24.0) == granshear.eval("heap-flux", theta=24.0, full=True)["value"]
+
+
+def test_heap_kernel_agrees_with_the_element_path():
+    # full=False takes the batch kernel (angle differences, c_Q once); full=True evaluates
+    # element by element as the CLI does. Different roundings, each a few ulps from exact:
+    # the two agree to 1e-14 relative, right up to 1e-12 rad from θmin and θmax.
+    theta_min, theta_max = np.radians(granshear.eval("theta-min")), np.radians(granshear.eval("theta-max"))
+    edges = np.geomspace(1e-12, 1e-2, 40)
+    thetas = np.concatenate(
+        [np.linspace(19.81, 29.80, 501), np.degrees(theta_min + edges), np.degrees(theta_max - edges)]
+    )
     for q in ("heap-flux", "heap-thickness", "heap-surface-velocity"):
         fast = granshear.eval(q, theta=thetas)
         slow = granshear.eval(q, theta=thetas, full=True)["value"]
-        assert fast.tobytes() == slow.tobytes(), q
+        assert np.all(np.abs(fast / slow - 1) <= 1e-14), q
+
+
+def test_heap_kernel_refuses_what_the_library_refuses():
+    with pytest.raises(ValueError, match=r"theta = .* is outside .* \(first offending element at index \(2,\)\)"):
+        granshear.eval("heap-flux", theta=[25.0, 26.0, 19.0, 35.0])
 
 
 def test_empty_arrays():

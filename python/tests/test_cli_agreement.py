@@ -108,3 +108,25 @@ def test_python_near_mpmath(file_name, data):
             cond = case.get("cond") or 1.0
             tolerance = 1e-9 * max(1.0, cond) * max(abs(reference), 1e-300) + 1e-13
             assert abs(values[i] - reference) <= tolerance, f"{file_name} case {i}: {values[i]} vs {reference}"
+
+
+@pytest.mark.parametrize("quantity", ["heap-flux", "heap-thickness", "heap-surface-velocity"])
+def test_heap_batch_kernel_near_mpmath(quantity):
+    # The batch kernel (full=False, one parameter set) at every reference angle, edges to
+    # 1e-9 rad included. The reference θ (radians) reaches the kernel through degrees, which
+    # may move it by an ulp (2.2e-16 relative): that, times the condition number, plus a few
+    # ulps of the kernel's own.
+    data = next(d for name, d in FILES if name == f"{quantity}.json")
+    for (set_name, mu_loose), cases in _by_set(data).items():
+        thetas = np.degrees([c["inputs"]["theta"] for c in cases])
+        values = granshear.eval(quantity, theta=thetas, **cases[0]["params"])
+        for value, case in zip(values, cases):
+            tolerance = 4e-15 + 2.3e-16 * (case.get("cond") or 1.0)
+            assert abs(value / case["value"] - 1) <= tolerance, (set_name, case["inputs"], value, case["value"])
+
+
+def _by_set(data):
+    out = {}
+    for case in data["cases"]:
+        out.setdefault((case["set"], None), []).append(case)
+    return out
