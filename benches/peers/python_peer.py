@@ -15,6 +15,7 @@ cargo. Run from the crate root:
 
     python3 benches/peers/python_peer.py
 """
+import json
 import math
 import os
 import statistics
@@ -100,11 +101,13 @@ def main():
 
     # One scalar call against the library's time per call, in-process, same run.
     scalar_best, scalar_median = best_and_median(lambda: granshear.eval("heap-flux", theta=25.0), 15, 20000)
+    # theta-min is one atan in the library (nanoseconds): its whole call is the overhead.
+    bare_best, bare_median = best_and_median(lambda: granshear.eval("theta-min"), 15, 20000)
     cli = os.path.join(ROOT, "target", "release", "granshear")
-    subprocess.run(["cargo", "build", "--release", "--quiet", "--bin", "granshear"], cwd=ROOT, check=True)
-    import json
+    if not os.path.exists(cli):
+        subprocess.run(["cargo", "build", "--release", "--quiet", "--bin", "granshear"], cwd=ROOT, check=True)
 
-    rust_scalar = min(
+    rust_scalar = statistics.median(
         json.loads(
             subprocess.run(
                 [cli, "eval", "heap-flux", "--theta", "25", "--json", "--repeat", "200000"],
@@ -113,7 +116,8 @@ def main():
         )["seconds_per_call"]
         for _ in range(3)
     )
-    overhead = scalar_best - rust_scalar
+    # Medians on both sides (the CLI's --repeat is a median over batches).
+    overhead = scalar_median - rust_scalar
 
     # A 10⁴-point heap profile from Python against the same call timed in Rust.
     python_dir = os.path.join(ROOT, "python")
@@ -140,9 +144,11 @@ def main():
         "|---|---|---|---|---|---|",
         f"| Q_heap, 10⁶ angles 20°–29.8° | {ours_best * 1e3:.1f} ms | NumPy closed form, c_Q once: {numpy_best * 1e3:.1f} ms "
         f"| {ratio:.2f}× | ≤ 1.5× NumPy | {'yes' if ratio <= 1.5 else 'no'} |",
-        f"| one scalar call `eval(\"heap-flux\", theta=25.0)` | {scalar_best * 1e6:.2f} µs | library in-process "
-        f"(`--repeat`): {rust_scalar * 1e6:.2f} µs | overhead {overhead * 1e6:.2f} µs | overhead ≤ 2 µs "
-        f"| {'yes' if overhead <= 2e-6 else 'no'} |",
+        f"| one scalar call `eval(\"heap-flux\", theta=25.0)` (median) | {scalar_median * 1e6:.2f} µs | library "
+        f"in-process (`--repeat`, median): {rust_scalar * 1e6:.2f} µs | overhead {overhead * 1e6:.2f} µs "
+        f"| overhead ≤ 2 µs | {'yes' if overhead <= 2e-6 else 'no'} |",
+        f"| one scalar call `eval(\"theta-min\")` (one atan: the call is all overhead) | best {bare_best * 1e6:.2f} µs, "
+        f"median {bare_median * 1e6:.2f} µs | — | — | ≤ 2 µs | {'yes' if bare_median <= 2e-6 else 'no'} |",
         f"| heap profile, 10⁴ points | {profile_py_t * 1e3:.2f} ms | the same `flow_profile` in Rust: "
         f"{profile_rust_t * 1e3:.2f} ms | {profile_py_t / profile_rust_t:.2f}× | ≤ 2× Rust "
         f"| {'yes' if profile_py_t <= 2 * profile_rust_t else 'no'} |",
@@ -157,11 +163,13 @@ def main():
     lines += [
         "",
         "The NumPy form loses digits as θ → θmax because K = 1 − (μN/μT)(tanθ − μ) cancels "
-        "(and s = sinθ − μ cosθ as θ → θmin); granshear computes both from tanθmax − tanθ and "
-        "tanθ − μ in double-double where they are small. That exact path is what costs time "
-        "over the NumPy form on the angles near either edge. The scalar overhead is argument "
-        "parsing and the float's construction; the profile's is moving six 10⁴-arrays into NumPy "
-        "(no copy) and the metadata dict.",
+        "(and s = sinθ − μ cosθ as θ → θmin). granshear's array path takes s = sin(θ − θmin)/cosθmin "
+        "and K = (μN/μT) sin(θmax − θ)/(cosθ cosθmax) with θmin, θmax in double-double once per "
+        "parameter set (`python/src/heap_kernel.rs`): full relative precision up to the edges for "
+        "three libm calls an angle. The scalar overhead is argument parsing and building the float; "
+        "the profile's is moving six 10⁴-arrays into NumPy (no copy) and the metadata dict.",
+        "",
+        "Under a heavy shared load the medians move by 3× between runs and the in-process library time moves with them; the `theta-min` row measures the per-call overhead directly (the library's work there is one atan), and its best time is the least disturbed estimate.",
         "",
     ]
     text = "\n".join(lines)
