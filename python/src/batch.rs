@@ -113,14 +113,20 @@ fn broadcast_shape(shapes: &[(&str, Vec<usize>)]) -> PyResult<Vec<usize>> {
     Ok(shape)
 }
 
-/// The index of flat element `i` of `shape` (C order), as Python prints a tuple.
-pub fn index_text(i: usize, shape: &[usize]) -> String {
+/// The index of flat element `i` of `shape`, in C order.
+fn unravel(i: usize, shape: &[usize]) -> Vec<usize> {
     let mut rest = i;
     let mut index = vec![0usize; shape.len()];
     for (axis, &extent) in shape.iter().enumerate().rev() {
         index[axis] = rest % extent.max(1);
         rest /= extent.max(1);
     }
+    index
+}
+
+/// The index of flat element `i` of `shape` (C order), as Python prints a tuple.
+pub fn index_text(i: usize, shape: &[usize]) -> String {
+    let index = unravel(i, shape);
     match index.as_slice() {
         [only] => format!("({only},)"),
         _ => format!("({})", index.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(", ")),
@@ -421,13 +427,7 @@ fn uses(q: Quantity) -> String {
 }
 
 fn index_tuple<'py>(py: Python<'py>, i: usize, shape: &[usize]) -> PyResult<Bound<'py, PyTuple>> {
-    let mut rest = i;
-    let mut index = vec![0usize; shape.len()];
-    for (axis, &extent) in shape.iter().enumerate().rev() {
-        index[axis] = rest % extent.max(1);
-        rest /= extent.max(1);
-    }
-    PyTuple::new(py, index)
+    PyTuple::new(py, unravel(i, shape))
 }
 
 /// A Python float for the empty shape, else a float64 array of the shape.
