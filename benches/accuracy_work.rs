@@ -13,6 +13,7 @@ use granshear::numeric::ode::Dop853;
 use granshear::numeric::quad::{
     quadrature_crate_clenshaw_curtis, quadrature_crate_double_exponential, TanhSinh,
 };
+use granshear::report::figure::{Figure, Panel, Series};
 use granshear::special::polylog::log_power_integral;
 use granshear::Params;
 use std::fmt::Write as _;
@@ -30,8 +31,8 @@ struct Point {
 }
 
 fn rel(got: f64, want: f64) -> f64 {
-    // An exact result is drawn at the rounding floor, not at 0 (log axis).
-    ((got - want) / want).abs().max(1e-17)
+    // An exact result stays 0: the figure marks it at the axis floor.
+    ((got - want) / want).abs()
 }
 
 fn main() {
@@ -132,8 +133,7 @@ fn main() {
     for tol in [1e-6, 1e-8, 1e-10, 1e-12, 1e-14] {
         let mut flow = FreeSurface::new(&closure, profile_theta).unwrap();
         flow.cumulative.rel_tol = tol;
-        // Drawn at the rounding floor like `rel`.
-        let e = reference_profile.worst_error(&flow.profile(depths).unwrap().velocity).max(1e-17);
+        let e = reference_profile.worst_error(&flow.profile(depths).unwrap().velocity);
         record(&mut group, "V(z), 1e4 depths, cumulative Chebyshev", format!("{tol:e}"), e, &mut || {
             flow.profile(black_box(depths)).unwrap().velocity[0]
         });
@@ -169,7 +169,7 @@ fn table(points: &[Point]) -> String {
          call (release build, this machine, one run) and relative error against the mpmath references of \
          `tests/data/` (c_Q: heap-flux-coefficient; Q: heap-flux at f = 0.5, 3D set; φ(z = 2): heap-phi; \
          gravity φ(0): gravity-layer-localized, h = 60; V(z): numeric-heap-velocity, 3D set, f = 0.7, the \
-         largest error over its seven depths inside a 10⁴-depth profile, timed per profile). Errors below 1e-17 are drawn at 1e-17.\n\n\
+         largest error over its seven depths inside a 10⁴-depth profile, timed per profile). An exact result (error 0) is drawn at the figure's axis floor as an open triangle.\n\n\
          | method | setting | relative error | time per call |\n|---|---|---|---|\n",
     );
     for m in methods_in_order(points) {
@@ -191,52 +191,22 @@ fn methods_in_order(points: &[Point]) -> Vec<&'static str> {
     methods
 }
 
-/// A log–log plot written as SVG text (no font files needed: the viewer renders the text).
+/// Error against time per call on log–log axes, one marked curve per method, drawn by the
+/// library's figure writer; an exact result (error 0) sits at the axis floor as an open
+/// triangle with a legend note.
 fn svg(points: &[Point]) -> String {
-    let (w, hgt, left, right, top, bottom) = (900.0, 600.0, 80.0, 300.0, 30.0, 60.0);
-    let (tmin, tmax) = (-8.0f64, -2.0f64); // log10 seconds
-    let (emin, emax) = (-17.0f64, 0.0f64); // log10 relative error
-    let px = |t: f64| left + (t.log10().clamp(tmin, tmax) - tmin) / (tmax - tmin) * (w - left - right);
-    let py = |e: f64| top + (emax - e.log10().clamp(emin, emax)) / (emax - emin) * (hgt - top - bottom);
-    let colors = [
-        "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22",
-        "#17becf",
-    ];
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{hgt}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    );
-    for k in (tmin as i32)..=(tmax as i32) {
-        let x = px(10f64.powi(k));
-        let _ = writeln!(s, "<line x1=\"{x}\" y1=\"{top}\" x2=\"{x}\" y2=\"{}\" stroke=\"#ddd\"/><text x=\"{x}\" y=\"{}\" text-anchor=\"middle\">1e{k}</text>", hgt - bottom, hgt - bottom + 18.0);
-    }
-    for k in ((emin as i32)..=(emax as i32)).step_by(2) {
-        let y = py(10f64.powi(k));
-        let _ = writeln!(s, "<line x1=\"{left}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"end\">1e{k}</text>", w - right, left - 6.0, y + 4.0);
-    }
-    let _ = writeln!(
-        s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">time per call (s)</text>",
-        (left + w - right) / 2.0,
-        hgt - 15.0
-    );
-    let _ = writeln!(s, "<text x=\"18\" y=\"{}\" transform=\"rotate(-90 18 {})\" text-anchor=\"middle\">relative error vs mpmath</text>", (top + hgt - bottom) / 2.0, (top + hgt - bottom) / 2.0);
-    let methods = methods_in_order(points);
-    for (i, m) in methods.iter().enumerate() {
-        let color = colors[i % colors.len()];
-        let curve: Vec<&Point> = points.iter().filter(|p| p.method == *m).collect();
-        let path: Vec<String> =
-            curve.iter().map(|p| format!("{:.1},{:.1}", px(p.seconds), py(p.error))).collect();
-        let _ = writeln!(
-            s,
-            "<polyline fill=\"none\" stroke=\"{color}\" stroke-width=\"1.5\" points=\"{}\"/>",
-            path.join(" ")
-        );
-        for p in &curve {
-            let _ = writeln!(s, "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3.5\" fill=\"{color}\"><title>{} {}: {:.1e} in {}</title></circle>", px(p.seconds), py(p.error), p.method, p.setting, p.error, human(p.seconds));
-        }
-        let y = top + 10.0 + 20.0 * i as f64;
-        let _ = writeln!(s, "<rect x=\"{}\" y=\"{}\" width=\"14\" height=\"4\" fill=\"{color}\"/><text x=\"{}\" y=\"{}\">{}</text>", w - right + 12.0, y - 4.0, w - right + 32.0, y + 2.0, m);
-    }
-    s.push_str("</svg>\n");
-    s
+    let series = methods_in_order(points)
+        .into_iter()
+        .map(|m| {
+            let curve = points.iter().filter(|p| p.method == m).map(|p| (p.seconds, p.error)).collect();
+            Series::new(m.replace("c_Q", "c_{Q}").replace("1e4", "10^{4}"), curve).marked()
+        })
+        .collect();
+    let panel = Panel::new("time per call (s)", "relative error against mpmath", series).log_x().log_y();
+    Figure::new(
+        "Run time against error: every integrator and tolerance on the mpmath references",
+        vec![panel],
+    )
+    .to_svg()
+    .unwrap()
 }

@@ -45,6 +45,7 @@ pub mod analytic;
 pub mod asymptotics;
 pub mod error;
 pub mod eval;
+pub mod format;
 pub mod model;
 pub mod numeric;
 pub mod report;

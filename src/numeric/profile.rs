@@ -37,13 +37,14 @@ pub struct Profile {
 impl Profile {
     /// The profile as CSV with a header row, shortest round-trip digits.
     pub fn to_csv(&self) -> String {
-        let mut out = String::from("z,phi,gap,velocity,tau_xz,tau_zz\n");
-        for i in 0..self.z.len() {
-            let row = [self.z[i], self.phi[i], self.gap[i], self.velocity[i], self.tau_xz[i], self.tau_zz[i]];
-            out.push_str(&row.map(|v| v.to_string()).join(","));
-            out.push('\n');
-        }
-        out
+        // The shorter of `{}` and `{:e}` per cell: 4.918500705361256e-19, not 36 digits.
+        let header = ["z", "phi", "gap", "velocity", "tau_xz", "tau_zz"].map(String::from).to_vec();
+        let rows = (0..self.z.len()).map(|i| {
+            [self.z[i], self.phi[i], self.gap[i], self.velocity[i], self.tau_xz[i], self.tau_zz[i]]
+                .map(crate::format::shortest)
+                .to_vec()
+        });
+        crate::format::csv_text(&std::iter::once(header).chain(rows).collect::<Vec<_>>())
     }
 }
 

@@ -152,6 +152,11 @@ pub struct Scene {
     extent: Option<f64>,
 }
 
+/// The swept inputs' names with units, for the figure CSV's `parameter` column.
+const THETA: &str = "θ (deg)";
+const P: &str = "P/(ρgDF_{0})";
+const S: &str = "S/(ρgD)";
+
 fn default_points() -> usize {
     201
 }
@@ -293,7 +298,14 @@ impl Scene {
         let mut evaluations = 0u64;
         let n = self.points;
         let grid = |end: f64| uniform_grid(0.0, end, n);
-        let series = |label: String, points: Vec<(f64, f64)>, dashed: bool| Series { label, points, dashed };
+        let series = |label: String, points: Vec<(f64, f64)>, dashed: bool| {
+            let curve = Series::new(label, points);
+            if dashed {
+                curve.dashed()
+            } else {
+                curve
+            }
+        };
         let panels = match (self.flow, self.layout) {
             (SceneFlow::Heap, Layout::Profiles) => {
                 let mut curves = Vec::new();
@@ -308,7 +320,10 @@ impl Scene {
                         evaluations += u64::from(profile.evaluations);
                         let v0 = profile.velocity[0];
                         let points = zeta.iter().zip(&profile.velocity).map(|(&x, &v)| (x, v / v0)).collect();
-                        curves.push(series(format!("V/V(0), exact, {tag}"), points, false));
+                        curves.push(
+                            series(format!("V/V(0), exact, {tag}"), points, false)
+                                .with_parameter(THETA, theta),
+                        );
                     }
                     if self.wants(Output::VelocityFit) {
                         let points = zeta
@@ -316,7 +331,10 @@ impl Scene {
                             .zip(&depths)
                             .map(|(&x, &z)| Ok((x, heap.velocity_fit(z)?)))
                             .collect::<Result<_>>()?;
-                        curves.push(series(format!("fit (eq. vsimpl), {tag}"), points, true));
+                        curves.push(
+                            series(format!("fit (eq. vsimpl), {tag}"), points, true)
+                                .with_parameter(THETA, theta),
+                        );
                     }
                     if self.wants(Output::Compaction) {
                         let points = zeta
@@ -324,7 +342,10 @@ impl Scene {
                             .zip(&depths)
                             .map(|(&x, &z)| Ok((x, heap.reduced_compaction(z)?)))
                             .collect::<Result<_>>()?;
-                        curves.push(series(format!("(φ − φm)/(φM − φm), {tag}"), points, false));
+                        curves.push(
+                            series(format!("(φ − φm)/(φM − φm), {tag}"), points, false)
+                                .with_parameter(THETA, theta),
+                        );
                     }
                 }
                 vec![panel("z/L(θ)", "V/V(0), (φ − φm)/(φM − φm)", curves)]
@@ -363,7 +384,10 @@ impl Scene {
                         .zip(&profile.velocity)
                         .map(|((&x, &z), &v)| Ok((x, heap.velocity_fit(z)? - v / v0)))
                         .collect::<Result<_>>()?;
-                    curves.push(series(format!("eq. vsimpl − exact, θ = {theta}°"), points, false));
+                    curves.push(
+                        series(format!("eq. vsimpl − exact, θ = {theta}°"), points, false)
+                            .with_parameter(THETA, theta),
+                    );
                 }
                 vec![panel("z/L(θ)", "fit − exact, V/V(0)", curves)]
             }
@@ -389,17 +413,25 @@ impl Scene {
                                 .zip(&z)
                                 .map(|(&(x, v), &zz)| Ok((x, fit.velocity_fit(zz)? - v)))
                                 .collect::<Result<_>>()?;
-                            velocity.push(series(format!("eq. eq:fit − exact, {tag}"), points, false));
+                            velocity.push(
+                                series(format!("eq. eq:fit − exact, {tag}"), points, false)
+                                    .with_parameter(P, p / params.f0),
+                            );
                             continue;
                         }
-                        velocity.push(series(format!("exact, {tag}"), exact, false));
+                        velocity.push(
+                            series(format!("exact, {tag}"), exact, false).with_parameter(P, p / params.f0),
+                        );
                     }
                     if self.wants(Output::VelocityFit) && layout == Layout::Profiles {
                         let points = z
                             .iter()
                             .map(|&zz| Ok((zz / length, fit.velocity_fit(zz)?)))
                             .collect::<Result<_>>()?;
-                        velocity.push(series(format!("fit (eq. eq:fit), {tag}"), points, true));
+                        velocity.push(
+                            series(format!("fit (eq. eq:fit), {tag}"), points, true)
+                                .with_parameter(P, p / params.f0),
+                        );
                     }
                     if self.wants(Output::Compaction) && layout == Layout::Profiles {
                         let points = z
@@ -411,7 +443,9 @@ impl Scene {
                                 ))
                             })
                             .collect::<Result<_>>()?;
-                        compaction.push(series(format!("φ/φM, {tag}"), points, false));
+                        compaction.push(
+                            series(format!("φ/φM, {tag}"), points, false).with_parameter(P, p / params.f0),
+                        );
                     }
                 }
                 let x = "z μN φM/(D μT F0)";
@@ -439,18 +473,24 @@ impl Scene {
                     evaluations += u64::from(profile.evaluations);
                     let tag = format!("S/(ρgD) = {s}");
                     if self.wants(Output::Velocity) {
-                        velocity.push(series(
-                            tag.clone(),
-                            profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect(),
-                            false,
-                        ));
+                        velocity.push(
+                            series(
+                                tag.clone(),
+                                profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect(),
+                                false,
+                            )
+                            .with_parameter(S, s),
+                        );
                     }
                     if self.wants(Output::Compaction) {
-                        compaction.push(series(
-                            tag,
-                            profile.z.iter().copied().zip(profile.phi.iter().copied()).collect(),
-                            false,
-                        ));
+                        compaction.push(
+                            series(
+                                tag,
+                                profile.z.iter().copied().zip(profile.phi.iter().copied()).collect(),
+                                false,
+                            )
+                            .with_parameter(S, s),
+                        );
                     }
                 }
                 let mut panels = Vec::new();
@@ -518,7 +558,7 @@ impl Scene {
                 panels
             }
         };
-        Ok(Computed { figure: Figure { title: self.title.clone(), panels }, evaluations, params })
+        Ok(Computed { figure: Figure::new(self.title.clone(), panels), evaluations, params })
     }
 }
 
@@ -533,7 +573,7 @@ impl Sweep {
 }
 
 fn panel(x: &str, y: &str, series: Vec<Series>) -> Panel {
-    Panel { x_label: x.to_string(), y_label: y.to_string(), log_x: false, log_y: false, series }
+    Panel::new(x, y, series)
 }
 
 /// The static name of a sweepable input.

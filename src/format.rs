@@ -1,0 +1,50 @@
+//! Numbers as text for tables: the shortest decimal that reads back to the same `f64`.
+//!
+//! Rust's `{}` never uses an exponent (`4.9185e-19` prints as 36 characters) and `{:e}`
+//! always does (`0.5` prints as `5e-1`); both print the shortest digits that round-trip.
+//! [`shortest`] takes whichever text is shorter, so CSV cells stay short at any magnitude
+//! and parse back bit for bit. Both the profile CSV (`numeric::profile`) and the figure
+//! CSV (`report::figure`) use it, and [`csv_text`], the one CSV writer (the `csv` crate); tested by its doctest and `tests/figures.rs` (round trip
+//! of random bit patterns).
+
+/// The shorter of `{v}` and `{v:e}`, both shortest round-trip: `0.5`, `1e-3`, `4.9185e-19`,
+/// `100`, `1e20`.
+///
+/// ```
+/// use granshear::format::shortest;
+/// assert_eq!(shortest(0.5), "0.5");
+/// assert_eq!(shortest(0.0), "0");
+/// assert_eq!(shortest(1e20), "1e20");
+/// assert_eq!(shortest(0.0000000000000000004918500705361256), "4.918500705361256e-19");
+/// assert_eq!(shortest(-2.5e-7).parse::<f64>(), Ok(-2.5e-7));
+/// ```
+pub fn shortest(v: f64) -> String {
+    let plain = format!("{v}");
+    let exponent = format!("{v:e}");
+    if exponent.len() < plain.len() {
+        exponent
+    } else {
+        plain
+    }
+}
+
+/// Rows of text cells as RFC 4180 CSV: a cell holding a comma, a quote or a line break is
+/// quoted, quotes inside doubled. Rows are written as given (they may differ in length).
+///
+/// ```
+/// let text = granshear::format::csv_text(&[vec!["a,b".to_string(), "1".to_string()]]);
+/// assert_eq!(text, "\"a,b\",1\n");
+/// ```
+pub fn csv_text(rows: &[Vec<String>]) -> String {
+    let mut writer = csv::WriterBuilder::new()
+        .flexible(true)
+        .terminator(csv::Terminator::Any(b'\n'))
+        .from_writer(Vec::new());
+    for row in rows {
+        // Writing to memory has no I/O to fail.
+        writer.write_record(row).expect("a CSV record written to memory");
+    }
+    let bytes = writer.into_inner().map_err(|e| e.into_error()).expect("a CSV buffer in memory");
+    // The cells are Rust strings, so the bytes are UTF-8.
+    String::from_utf8(bytes).unwrap_or_default()
+}
