@@ -3,7 +3,9 @@
 //! Writes `reports/accuracy-work.md` (the table) and `reports/accuracy-work.svg` (error
 //! against time per call, log–log, one curve per method).
 //!
-//! Run with `cargo bench --bench accuracy_work` (about one minute).
+//! Run with `cargo bench --bench accuracy_work` (about one minute). With `-- --replot` it
+//! times nothing: it recomputes the errors (deterministic) and takes each time per call
+//! from the committed `reports/accuracy-work.md`, to redraw the figure without re-timing.
 
 use criterion::{black_box, BenchmarkId, Criterion};
 use granshear::model::PaperClosure;
@@ -36,11 +38,14 @@ fn rel(got: f64, want: f64) -> f64 {
 }
 
 fn main() {
+    let replot = std::env::args().any(|a| a == "--replot");
     let mut c = Criterion::default()
         .warm_up_time(Duration::from_millis(200))
         .measurement_time(Duration::from_millis(600))
-        .sample_size(10)
-        .configure_from_args();
+        .sample_size(10);
+    if !replot {
+        c = c.configure_from_args();
+    }
     let p = Params::default();
     let closure = PaperClosure::new(p).unwrap();
     let x = p.delta() / p.phi_max;
@@ -66,7 +71,9 @@ fn main() {
                       setting: String,
                       error: f64,
                       f: &mut dyn FnMut() -> f64| {
-        group.bench_with_input(BenchmarkId::new(method, &setting), &(), |b, _| b.iter(&mut *f));
+        if !replot {
+            group.bench_with_input(BenchmarkId::new(method, &setting), &(), |b, _| b.iter(&mut *f));
+        }
         points.push(Point { method, setting, error, seconds: 0.0 });
     };
     for tol in [1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14, 1e-15] {
@@ -154,13 +161,39 @@ fn main() {
     group.finish();
     c.final_summary();
 
-    for point in &mut points {
-        point.seconds = median_seconds(&format!("accuracy_work/{}/{}", point.method, point.setting));
-    }
     let reports = reports_dir();
+    let committed = if replot {
+        std::fs::read_to_string(reports.join("accuracy-work.md")).unwrap()
+    } else {
+        String::new()
+    };
+    for point in &mut points {
+        point.seconds = if replot {
+            committed_seconds(&committed, point.method, &point.setting)
+        } else {
+            median_seconds(&format!("accuracy_work/{}/{}", point.method, point.setting))
+        };
+    }
     std::fs::write(reports.join("accuracy-work.md"), table(&points)).unwrap();
     std::fs::write(reports.join("accuracy-work.svg"), svg(&points)).unwrap();
     println!("wrote reports/accuracy-work.md and reports/accuracy-work.svg");
+}
+
+/// The time per call of `method` at `setting` in a table written by [`table`].
+fn committed_seconds(table: &str, method: &str, setting: &str) -> f64 {
+    let row = table
+        .lines()
+        .map(|l| l.split('|').map(str::trim).collect::<Vec<_>>())
+        .find(|cells| cells.len() > 4 && cells[1] == method && cells[2] == setting)
+        .unwrap_or_else(|| panic!("accuracy-work.md has no row for {method} at {setting}"));
+    let (value, unit) = row[4].split_once(' ').unwrap();
+    let scale = match unit {
+        "ns" => 1e-9,
+        "µs" => 1e-6,
+        "ms" => 1e-3,
+        _ => 1.0,
+    };
+    value.parse::<f64>().unwrap() * scale
 }
 
 fn table(points: &[Point]) -> String {
@@ -174,7 +207,8 @@ fn table(points: &[Point]) -> String {
     );
     for m in methods_in_order(points) {
         for p in points.iter().filter(|p| p.method == m) {
-            let _ = writeln!(s, "| {} | {} | {:.1e} | {} |", p.method, p.setting, p.error, human(p.seconds));
+            let error = if p.error == 0.0 { "0 (exact)".to_string() } else { format!("{:.1e}", p.error) };
+            let _ = writeln!(s, "| {} | {} | {error} | {} |", p.method, p.setting, human(p.seconds));
         }
     }
     s

@@ -3,7 +3,7 @@
 //!
 //! Linear ticks are integer multiples k·s of a step s ∈ {1, 2, 5}·10ⁿ, computed as k·m/10⁻ⁿ
 //! (or k·m·10ⁿ) so that each is the double nearest the decimal it is labelled with, and
-//! labelled with the step's decimals: `0`, never `-7e-18`. Log ticks are powers of ten,
+//! labelled with the step's decimals, and zero as `0`, never `-7e-18`. Log ticks are powers of ten,
 //! labelled `10^{n}` (drawn as 10ⁿ), with 2–9 × 10ⁿ as unlabelled minor ticks; an axis
 //! spanning less than two decades gets 1–2–5 ticks instead, all in one format.
 
@@ -32,8 +32,8 @@ pub struct Axis {
 
 impl Axis {
     /// The range of `values` with a margin of 3 % of the span (of the log span on a log
-    /// axis) on each side; zeros on a log axis are left out (they are drawn at the floor),
-    /// a negative value on a log axis is an error.
+    /// axis) on each side; zeros on a log axis are left out (they are drawn at the floor,
+    /// below a band of 6 % of the span more), a negative value on a log axis is an error.
     ///
     /// ```
     /// use granshear::report::figure::axis::Axis;
@@ -44,11 +44,13 @@ impl Axis {
     /// ```
     pub fn fit(values: impl Iterator<Item = f64>, log: bool) -> Result<Axis> {
         let mut range = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut zeros = false;
         for v in values.filter(|v| v.is_finite()) {
             if log && v < 0.0 {
                 return Err(Error::NoSolution(format!("a negative value {v} cannot be drawn on a log axis")));
             }
             if log && v == 0.0 {
+                zeros = true;
                 continue;
             }
             range = (range.0.min(v), range.1.max(v));
@@ -60,7 +62,9 @@ impl Axis {
         if log {
             let (a, b) = (low.log10(), high.log10());
             let pad = (0.03 * (b - a)).max(0.05);
-            return Ok(Axis { low: 10f64.powf(a - pad), high: 10f64.powf(b + pad), log });
+            // Exact zeros stand on the floor: a band below the data keeps them apart from it.
+            let floor = if zeros { pad + (0.06 * (b - a)).max(0.3) } else { pad };
+            return Ok(Axis { low: 10f64.powf(a - floor), high: 10f64.powf(b + pad), log });
         }
         let pad = if high > low { 0.03 * (high - low) } else { 0.5 * low.abs().max(1.0) };
         Ok(Axis { low: low - pad, high: high + pad, log })
@@ -87,7 +91,7 @@ impl Axis {
     /// use granshear::report::figure::axis::Axis;
     /// let labels: Vec<String> = Axis { low: -0.051, high: 0.002, log: false }
     ///     .ticks().into_iter().map(|t| t.label).collect();
-    /// assert_eq!(labels, ["−0.05", "−0.04", "−0.03", "−0.02", "−0.01", "0.00"]);
+    /// assert_eq!(labels, ["−0.05", "−0.04", "−0.03", "−0.02", "−0.01", "0"]);
     /// let log: Vec<String> = Axis { low: 0.05, high: 2e5, log: true }
     ///     .ticks().into_iter().map(|t| t.label).filter(|l| !l.is_empty()).collect();
     /// assert_eq!(log, ["10^{-1}", "10^{0}", "10^{1}", "10^{2}", "10^{3}", "10^{4}", "10^{5}"]);
@@ -139,7 +143,9 @@ fn linear_ticks(low: f64, high: f64) -> Vec<Tick> {
     values
         .into_iter()
         .map(|value| {
-            let label = if fixed {
+            let label = if value == 0.0 {
+                "0".to_string()
+            } else if fixed {
                 signed(format!("{value:.*}", (-n).max(0) as usize))
             } else {
                 scientific(value, n)
