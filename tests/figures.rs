@@ -188,3 +188,43 @@ fn tick_labels_are_round_numbers_with_zero_as_0() {
         assert_eq!(t.value, format!("1e{n}").parse::<f64>().unwrap());
     }
 }
+
+/// The value of `name="…"` in an element's attribute text.
+fn attribute(element: &str, name: &str) -> f64 {
+    let key = format!(" {name}=\"");
+    let start = element.find(&key).unwrap_or_else(|| panic!("no {name} in {element}")) + key.len();
+    element[start..start + element[start..].find('"').unwrap()].parse().unwrap()
+}
+
+#[test]
+fn no_committed_legend_covers_a_curve() {
+    for path in reports("svg") {
+        let svg = std::fs::read_to_string(&path).unwrap();
+        // Each panel is one group; its legend box is the translucent white rectangle.
+        for panel in svg.split("<g transform=").skip(1) {
+            let panel = &panel[..panel.find("</g>").unwrap()];
+            let legend =
+                panel.split("<rect").find(|r| r.contains("fill-opacity=\"0.92\"")).expect("a legend");
+            let (x, y) = (attribute(legend, "x"), attribute(legend, "y"));
+            let (w, h) = (attribute(legend, "width"), attribute(legend, "height"));
+            for curve in polylines(panel) {
+                let points: Vec<(f64, f64)> = curve.chunks(2).map(|p| (p[0], p[1])).collect();
+                for pair in points.windows(2) {
+                    for k in 0..=20 {
+                        let t = f64::from(k) / 20.0;
+                        let (px, py) = (
+                            pair[0].0 + t * (pair[1].0 - pair[0].0),
+                            pair[0].1 + t * (pair[1].1 - pair[0].1),
+                        );
+                        let inside = (x..=x + w).contains(&px) && (y..=y + h).contains(&py);
+                        assert!(
+                            !inside,
+                            "{}: the legend at ({x}, {y}) covers the curve at ({px}, {py})",
+                            path.display()
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
