@@ -95,6 +95,7 @@ impl Axis {
     /// let log: Vec<String> = Axis { low: 0.05, high: 2e5, log: true }
     ///     .ticks().into_iter().map(|t| t.label).filter(|l| !l.is_empty()).collect();
     /// assert_eq!(log, ["10^{-1}", "10^{0}", "10^{1}", "10^{2}", "10^{3}", "10^{4}", "10^{5}"]);
+    /// assert!(Axis { low: 1.1, high: 1.9, log: true }.ticks().len() >= 3);
     /// ```
     pub fn ticks(&self) -> Vec<Tick> {
         if self.log {
@@ -200,6 +201,10 @@ fn log_ticks(low: f64, high: f64) -> Vec<Tick> {
     let mut chosen = candidates(&[1, 2, 5]);
     if chosen.len() < 3 {
         chosen = candidates(&[1, 2, 3, 4, 5, 6, 7, 8, 9]);
+    }
+    if chosen.len() < 2 {
+        // A narrow range inside one decade (1.1 to 1.9): linear ticks, placed on the log scale.
+        return linear_ticks(low, high);
     }
     let fixed = chosen.iter().all(|&(m, n)| (1e-3..1e5).contains(&scaled(m, n)));
     chosen

@@ -180,8 +180,9 @@ fn lay_out(panel: &Panel) -> Result<Laid<'_>> {
     Ok(laid)
 }
 
-/// The first of the plot's corners and side middles where the legend box covers no drawn
-/// point, segment or marker; `None` if every place would hide data.
+/// The first of the plot's corners and side middles, then of the places nearest its edges,
+/// where the legend box covers no drawn point, segment or marker; `None` if every place
+/// would hide data.
 fn emptiest_place(laid: &Laid) -> Option<(f64, f64)> {
     let (w, h) = laid.legend_size;
     let p = laid.plot;
@@ -191,9 +192,18 @@ fn emptiest_place(laid: &Laid) -> Option<(f64, f64)> {
     }
     let (left, right) = (p.x + inset, p.x + p.w - inset - w);
     let (top, bottom, middle) = (p.y + inset, p.y + p.h - inset - h, p.y + (p.h - h) / 2.0);
-    let places =
+    let corners =
         [(right, top), (left, top), (right, bottom), (left, bottom), (right, middle), (left, middle)];
-    places.into_iter().find(|&(x, y)| {
+    // Then every position on a 10 px grid, nearest to the plot's edges first.
+    let mut grid: Vec<(f64, f64)> = (0..=((right - left) / 10.0) as usize)
+        .flat_map(|i| {
+            (0..=((bottom - top) / 10.0) as usize)
+                .map(move |j| (left + 10.0 * i as f64, top + 10.0 * j as f64))
+        })
+        .collect();
+    let edge_distance = |&(x, y): &(f64, f64)| (x - left).min(right - x).min(y - top).min(bottom - y);
+    grid.sort_by(|a, b| edge_distance(a).total_cmp(&edge_distance(b)));
+    corners.into_iter().chain(grid).find(|&(x, y)| {
         // The box grown by the stroke and a margin, so a curve does not graze it.
         let guard = Rect { x: x - 5.0, y: y - 5.0, w: w + 10.0, h: h + 10.0 };
         let hit_curve = laid.curves.iter().any(|(runs, zeros, _)| {
