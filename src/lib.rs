@@ -68,6 +68,7 @@ pub mod error;
 pub mod eval;
 pub mod fit;
 pub mod flows;
+pub mod format;
 pub mod model;
 pub mod numeric;
 pub mod report;

@@ -245,6 +245,11 @@ pub struct Scene {
     extent: Option<f64>,
 }
 
+/// The swept inputs' names with units, for the figure CSV's `parameter` column.
+const THETA: &str = "θ (deg)";
+const P: &str = "P/(ρgDF_{0})";
+const S: &str = "S/(ρgD)";
+
 fn default_points() -> usize {
     201
 }
@@ -411,7 +416,7 @@ impl Scene {
             }
         };
         let (panels, evaluations) = panels;
-        Ok(Computed { figure: Figure { title: self.title.clone(), panels }, evaluations, params })
+        Ok(Computed { figure: Figure::new(self.title.clone(), panels), evaluations, params })
     }
 
     /// The panels of this scene's row of [`LAYOUTS`], one function per row, and the closure
@@ -456,7 +461,9 @@ impl Scene {
                 run.evaluations += u64::from(profile.evaluations);
                 let v0 = profile.velocity[0];
                 let points = zeta.iter().zip(&profile.velocity).map(|(&x, &v)| (x, v / v0)).collect();
-                curves.push(series(format!("V/V(0), exact, {tag}"), points, false));
+                curves.push(
+                    series(format!("V/V(0), exact, {tag}"), points, false).with_parameter(THETA, theta),
+                );
             }
             if self.wants(Output::VelocityFit) {
                 let heap = paper_only(&heap)?;
@@ -465,7 +472,9 @@ impl Scene {
                     .zip(&depths)
                     .map(|(&x, &z)| Ok((x, heap.velocity_fit(z)?)))
                     .collect::<Result<_>>()?;
-                curves.push(series(format!("fit (eq. vsimpl), {tag}"), points, true));
+                curves.push(
+                    series(format!("fit (eq. vsimpl), {tag}"), points, true).with_parameter(THETA, theta),
+                );
             }
             if self.wants(Output::Compaction) {
                 let heap = paper_only(&heap)?;
@@ -474,7 +483,9 @@ impl Scene {
                     .zip(&depths)
                     .map(|(&x, &z)| Ok((x, heap.reduced_compaction(z)?)))
                     .collect::<Result<_>>()?;
-                curves.push(series(format!("(φ − φm)/(φM − φm), {tag}"), points, false));
+                curves.push(
+                    series(format!("(φ − φm)/(φM − φm), {tag}"), points, false).with_parameter(THETA, theta),
+                );
             }
         }
         Ok(vec![panel("z/L(θ)", "V/V(0), (φ − φm)/(φM − φm)", curves)])
@@ -493,7 +504,7 @@ impl Scene {
                 thetas.iter().zip(&heaps).map(|(&t, h)| (t, run.params.phi_max * h.thickness())).collect();
             curves.push(series("l(θ) = φM L(θ)/D".to_string(), points, false));
         }
-        Ok(vec![Panel { log_y: true, ..panel("θ (degrees)", "Q_heap, l(θ)", curves) }])
+        Ok(vec![panel("θ (degrees)", "Q_heap, l(θ)", curves).log_y()])
     }
 
     fn heap_fit_error<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
@@ -512,7 +523,10 @@ impl Scene {
                 .zip(&profile.velocity)
                 .map(|((&x, &z), &v)| Ok((x, heap.velocity_fit(z)? - v / v0)))
                 .collect::<Result<_>>()?;
-            curves.push(series(format!("eq. vsimpl − exact, θ = {theta}°"), points, false));
+            curves.push(
+                series(format!("eq. vsimpl − exact, θ = {theta}°"), points, false)
+                    .with_parameter(THETA, theta),
+            );
         }
         Ok(vec![panel("z/L(θ)", "fit − exact, V/V(0)", curves)])
     }
@@ -542,15 +556,20 @@ impl Scene {
                         .zip(&z)
                         .map(|(&(x, v), &zz)| Ok((x, fit.velocity_fit(zz)? - v)))
                         .collect::<Result<_>>()?;
-                    velocity.push(series(format!("eq. eq:fit − exact, {tag}"), points, false));
+                    velocity.push(
+                        series(format!("eq. eq:fit − exact, {tag}"), points, false)
+                            .with_parameter(P, p / params.f0),
+                    );
                     continue;
                 }
-                velocity.push(series(format!("exact, {tag}"), exact, false));
+                velocity.push(series(format!("exact, {tag}"), exact, false).with_parameter(P, p / params.f0));
             }
             if self.wants(Output::VelocityFit) && layout == Layout::Profiles {
                 let points =
                     z.iter().map(|&zz| Ok((zz / length, fit.velocity_fit(zz)?))).collect::<Result<_>>()?;
-                velocity.push(series(format!("fit (eq. eq:fit), {tag}"), points, true));
+                velocity.push(
+                    series(format!("fit (eq. eq:fit), {tag}"), points, true).with_parameter(P, p / params.f0),
+                );
             }
             if self.wants(Output::Compaction) && layout == Layout::Profiles {
                 let points = z
@@ -559,7 +578,8 @@ impl Scene {
                         Ok((zz / length, closed_chute::compaction(&params, p, zz)?.phi / params.phi_max))
                     })
                     .collect::<Result<_>>()?;
-                compaction.push(series(format!("φ/φM, {tag}"), points, false));
+                compaction
+                    .push(series(format!("φ/φM, {tag}"), points, false).with_parameter(P, p / params.f0));
             }
         }
         let x = "z μN φM/(D μT F0)";
@@ -584,18 +604,20 @@ impl Scene {
             run.evaluations += u64::from(profile.evaluations);
             let tag = format!("S/(ρgD) = {s}");
             if self.wants(Output::Velocity) {
-                velocity.push(series(
-                    tag.clone(),
-                    profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect(),
-                    false,
-                ));
+                velocity.push(
+                    series(
+                        tag.clone(),
+                        profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect(),
+                        false,
+                    )
+                    .with_parameter(S, s),
+                );
             }
             if self.wants(Output::Compaction) {
-                compaction.push(series(
-                    tag,
-                    profile.z.iter().copied().zip(profile.phi.iter().copied()).collect(),
-                    false,
-                ));
+                compaction.push(
+                    series(tag, profile.z.iter().copied().zip(profile.phi.iter().copied()).collect(), false)
+                        .with_parameter(S, s),
+                );
             }
         }
         let mut panels = Vec::new();
@@ -630,7 +652,7 @@ impl Scene {
             series("Q_plate/Q_heap, exact (eq. qplate)".to_string(), exact, false),
             series("h^{5/2} law (eq. qsimp)".to_string(), small_h, true),
         ];
-        Ok(vec![Panel { log_x: true, log_y: true, ..panel("h/L(θ)", "Q_plate/Q_heap (Vs = 0)", curves) }])
+        Ok(vec![panel("h/L(θ)", "Q_plate/Q_heap (Vs = 0)", curves).log_x().log_y()])
     }
 
     fn plate_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
@@ -690,7 +712,12 @@ fn paper_only(heap: &Option<Heap>) -> Result<&Heap> {
 }
 
 fn series(label: String, points: Vec<(f64, f64)>, dashed: bool) -> Series {
-    Series { label, points, dashed }
+    let curve = Series::new(label, points);
+    if dashed {
+        curve.dashed()
+    } else {
+        curve
+    }
 }
 
 impl Sweep {
@@ -704,5 +731,5 @@ impl Sweep {
 }
 
 fn panel(x: &str, y: &str, series: Vec<Series>) -> Panel {
-    Panel { x_label: x.to_string(), y_label: y.to_string(), log_x: false, log_y: false, series }
+    Panel::new(x, y, series)
 }
