@@ -34,9 +34,11 @@
 //! # Ok::<(), granshear::Error>(())
 //! ```
 
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod data;
 pub mod inertial;
+#[cfg(feature = "plots")]
 pub mod plot;
 pub mod problem;
 pub mod quantity;

@@ -1,9 +1,13 @@
 //! What users run: flow profiles (`granshear profile`), scenes and their figures
 //! (`granshear scene`), the verification report (`granshear verify`, [`verify`]), and the
-//! reproduction of the paper (`granshear reproduce`).
+//! reproduction of the paper (`granshear reproduce`). Figures need the `plots` feature,
+//! scenes and `reproduce` the `scenes` feature (both default).
 
+#[cfg(feature = "plots")]
 pub mod figure;
 pub mod profile;
+#[cfg(feature = "scenes")]
 pub mod reproduce;
+#[cfg(feature = "scenes")]
 pub mod scene;
 pub mod verify;
