@@ -12,7 +12,19 @@ use granshear::numeric::grid::uniform_grid;
 use granshear::prelude::*;
 use std::io::Write;
 
-fn main() -> std::result::Result<(), Box<dyn std::error::Error>> {
+/// Bad input (an angle outside (θmin, θmax), an unwritable path) is one line on stderr
+/// and exit status 2, as on the CLI.
+fn main() -> std::process::ExitCode {
+    match run() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
+
+fn run() -> std::result::Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let theta_deg: f64 = match args.get(1) {
         Some(text) => text.parse().map_err(|e| format!("θ (degrees) `{text}`: {e}"))?,

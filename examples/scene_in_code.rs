@@ -11,7 +11,19 @@
 use granshear::report::reproduce::{write_all, FileText};
 use granshear::report::scene::Scene;
 
-fn main() -> granshear::error::Result<()> {
+/// Bad input (an angle outside (θmin, θmax), an unwritable path) is one line on stderr
+/// and exit status 2, as on the CLI.
+fn main() -> std::process::ExitCode {
+    match run() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
+
+fn run() -> granshear::error::Result<()> {
     let out = std::env::args()
         .nth(1)
         .map_or_else(|| std::env::temp_dir().join("granshear-scene-in-code"), std::path::PathBuf::from);
