@@ -8,20 +8,14 @@
 //!
 //!     cargo run --release --example heap_profile_csv                  # CSV on stdout
 //!     cargo run --release --example heap_profile_csv -- heap.csv 27   # to heap.csv, θ = 27°
+#[path = "support/exit.rs"]
+mod exit;
 use granshear::numeric::grid::uniform_grid;
 use granshear::prelude::*;
 use std::io::Write;
 
-/// Bad input (an angle outside (θmin, θmax), an unwritable path) is one line on stderr
-/// and exit status 2, as on the CLI.
 fn main() -> std::process::ExitCode {
-    match run() {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
-            std::process::ExitCode::from(2)
-        }
-    }
+    exit::report(run)
 }
 
 fn run() -> std::result::Result<(), Box<dyn std::error::Error>> {

@@ -8,19 +8,13 @@
 //!
 //!     cargo run --release --example scene_in_code              # into a temp folder
 //!     cargo run --release --example scene_in_code -- out/dir   # into out/dir
+#[path = "support/exit.rs"]
+mod exit;
 use granshear::report::reproduce::{write_all, FileText};
 use granshear::report::scene::Scene;
 
-/// Bad input (an angle outside (θmin, θmax), an unwritable path) is one line on stderr
-/// and exit status 2, as on the CLI.
 fn main() -> std::process::ExitCode {
-    match run() {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e}");
-            std::process::ExitCode::from(2)
-        }
-    }
+    exit::report(run)
 }
 
 fn run() -> granshear::error::Result<()> {
