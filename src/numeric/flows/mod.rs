@@ -6,7 +6,7 @@
 //! - [`gravity`]: plane shear with gravity, with localization.
 //! - [`chute`]: the vertical chute (section 3).
 //! - [`profile`]: the [`profile::Profile`] table every solver returns.
-//! - [`running`]: running integrals over the gaps, for the velocity and flux columns.
+//! - `running` (crate-private): running integrals over the gaps, for the velocity and flux columns.
 //!
 //! Tested against the closed forms of [`crate::analytic`] for the paper's closure
 //! (`tests/numeric_*.rs`, `tests/properties/closed_vs_numeric.rs`) and against independent
