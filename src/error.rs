@@ -270,6 +270,23 @@ pub enum Error {
         /// Its valid range, or the constraint it met.
         range: String,
     },
+    /// A rheology that has no stationary state of the asked flow at all (e.g. local μ(I) on
+    /// a heap: τxz/τzz = tanθ at every depth fixes I, so the shear rate grows as √z), as
+    /// opposed to an input outside a range.
+    ///
+    /// ```
+    /// let e = granshear::Error::NoStationaryState { rheology: "mu(I)", flow: "heap", reason: "I is uniform".into() };
+    /// assert_eq!(e.to_string(), "mu(I) has no stationary state on a heap: I is uniform");
+    /// ```
+    #[error("{rheology} has no stationary state on a {flow}: {reason}")]
+    NoStationaryState {
+        /// The rheology (`mu(I)`).
+        rheology: &'static str,
+        /// The flow (`heap`).
+        flow: &'static str,
+        /// Why, in one sentence.
+        reason: String,
+    },
 }
 
 fn fmt_value(value: f64, angle: bool) -> String {

@@ -21,6 +21,7 @@ use crate::flows::heap::HeapFlow;
 use crate::flows::plane::PlaneFlow;
 use crate::flows::plate::PlateFlow;
 use crate::flows::Estimate;
+use crate::model::mu_i::MuIParams;
 use crate::model::Params;
 use crate::model::ShearState;
 use crate::model::{Closure, ClosureSpec, PaperClosure};
@@ -197,6 +198,52 @@ quantities! {
     ChutePhi = "chute-phi", [P, Z], One, "φ(z) from the mid-plane (eq. eq:phic)";
     ChuteVelocityFit = "chute-velocity-fit", [P, PhiW, Z], One, "(V − Vw)/(Vplug − Vw) by the paper's fit (eq. eq:fit)";
     ChuteVelocityJump = "chute-velocity-jump", [P, PhiW], Velocity, "Vplug − Vw across the shear layer";
+    PlaneEffectiveFriction = "plane-effective-friction", [InertialNumber, P], One, "μ_eff = S/P = μ + μT I², μN I² = 1 − F/P (eqs. tzzbis, txz), any closure";
+    PlaneEffectiveCompaction = "plane-effective-compaction", [InertialNumber, P], One, "φ with μN(φ) I² = 1 − F(φ)/P (eq. tzzbis), any closure";
+    PlaneMaxInertialNumber = "plane-max-inertial-number", [P], One, "I_max = ((1 − F(φm)/P)/μN(φm))^½, largest I of a dense state (eq. tzzbis)";
+    MuIPlateVelocity = "mui-plate-velocity", [Theta, H, Z], Velocity, "μ(I) V(z) = ⅔ I_θ √(φ cosθ)(h^{3/2} − z^{3/2}), rough incline (Jop, Forterre & Pouliquen 2006)";
+    MuIPlateSurfaceVelocity = "mui-plate-surface-velocity", [Theta, H], Velocity, "μ(I) V(0) on a rough incline (Jop et al. 2006; checked against Basilisk bagnold_periodic.c)";
+    MuIPlateFlux = "mui-plate-flux", [Theta, H], Flux, "μ(I) Q = ⅖ φ I_θ √(φ cosθ) h^{5/2}, rough incline (Jop et al. 2006)";
+    MuIPlaneShearRate = "mui-plane-shear-rate", [S, P], ShearRate, "μ(I) γ̇ = I√P with μ(I) = S/P, plane shear (0 at rest; Jop et al. 2006)";
+    MuIPlaneFriction = "mui-plane-friction", [S, P], One, "μ(I) = S/P of a stationary plane shear, S < μ2 P (Jop et al. 2006)";
+    MuIChutePlugHalfWidth = "mui-chute-plug-half-width", [P, HalfWidth], Length, "μ(I) x* = μs P/φ, plug half-width of a vertical chute (plane Basilisk bagnoldtube.c)";
+    MuIChuteLayerWidth = "mui-chute-layer-width", [P, HalfWidth], Length, "μ(I) W − x*, sheared-layer width of a vertical chute (plane bagnoldtube.c)";
+    MuIChutePlugVelocity = "mui-chute-plug-velocity", [P, HalfWidth], Velocity, "μ(I) V_plug − Vw = I0 √P L J(0, s_w), vertical chute (plane bagnoldtube.c)";
+    MuIHeapSurfaceVelocity = "mui-heap-surface-velocity", [Theta], Velocity, "μ(I) heap: 0 at rest (tanθ ≤ μs), else no localized stationary state (an error)";
+    DataHStop = "data-h-stop", [Theta], Length, "h_stop(θ) of glass beads, θ1 = 20.9°, θ2 = 32.76°, A = 1.65 (Pouliquen 1999; Forterre & Pouliquen 2003)";
+    DataFlowRuleVelocity = "data-flow-rule-velocity", [Theta, H], Velocity, "ū = β (h/h_stop) √(g h cosθ), β = 0.136 (Pouliquen 1999; Forterre & Pouliquen 2003)";
+}
+
+/// Which model a quantity belongs to, and so which parameters it reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Rheology {
+    /// The paper's model (its closure from [`Params`] and [`Options::closure`]).
+    Paper,
+    /// μ(I) rheology ([`Options::mu_i`]).
+    MuI,
+    /// A fit to glass-bead measurements: reads no parameter.
+    Data,
+}
+
+impl Quantity {
+    /// The model it belongs to.
+    ///
+    /// ```
+    /// use granshear::eval::{Quantity, Rheology};
+    /// assert_eq!(Quantity::MuIPlateFlux.rheology(), Rheology::MuI);
+    /// assert_eq!(Quantity::PlaneEffectiveFriction.rheology(), Rheology::Paper);
+    /// assert_eq!(Quantity::DataHStop.rheology(), Rheology::Data);
+    /// ```
+    pub fn rheology(self) -> Rheology {
+        if self.name().starts_with("mui-") {
+            Rheology::MuI
+        } else if self.name().starts_with("data-") {
+            Rheology::Data
+        } else {
+            Rheology::Paper
+        }
+    }
 }
 
 impl Quantity {
@@ -255,6 +302,8 @@ pub struct Options {
     /// The closure (default: the paper's). Any closure but the paper's takes the general
     /// path for every quantity.
     pub closure: ClosureSpec,
+    /// The μ(I) parameters of the `mui-` quantities (default: Jop et al.'s glass beads).
+    pub mu_i: MuIParams,
 }
 
 impl Options {
@@ -301,6 +350,9 @@ impl Quantity {
                 | Quantity::PlateSlidingAngle
                 | Quantity::GravityVelocityDrop
                 | Quantity::ChuteVelocityJump
+                | Quantity::PlaneEffectiveFriction
+                | Quantity::PlaneEffectiveCompaction
+                | Quantity::PlaneMaxInertialNumber
         )
     }
 }
@@ -349,6 +401,9 @@ pub fn evaluate_with(
     params.validate()?;
     refuse_unused(quantity.name().to_string(), inputs, quantity.inputs())?;
     let spec = options.closure_spec()?;
+    if quantity.rheology() != Rheology::Paper {
+        return beyond_the_paper(quantity, spec, options, inputs);
+    }
     if !spec.is_paper() {
         return numeric(quantity, &spec.build(params)?, inputs);
     }
@@ -555,6 +610,14 @@ fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs
         Quantity::ChuteLayerWidth => {
             Evaluation::estimated(chute_flow()?.layer_width, "numeric: tanh-sinh on eq. denschute")
         }
+        Quantity::PlaneEffectiveFriction | Quantity::PlaneEffectiveCompaction => {
+            let (i, p) = (need(Input::InertialNumber)?, need(Input::P)?);
+            friction_state(quantity, closure, i, p)?
+        }
+        Quantity::PlaneMaxInertialNumber => bounds(
+            crate::numeric::friction_law::max_inertial_number(closure, need(Input::P)?)?,
+            "closed form in the closure: I_max^2 = (1 - F(phi_m)/P)/muN(phi_m)",
+        ),
         Quantity::ChuteVelocityJump => match chute_flow()?.velocity_jump {
             Some(jump) => Evaluation::estimated(jump, "numeric: tanh-sinh on eq. velochute"),
             None => return Err(Error::NoSolution("the chute's general solve gave no velocity jump".into())),
@@ -568,5 +631,116 @@ fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs
                         .to_string(),
             })
         }
+    })
+}
+
+/// The μ(I) and glass-bead quantities (issue 14): closed forms of
+/// [`crate::analytic::mu_i`] and [`crate::analytic::glass_beads`], which read no closure.
+fn beyond_the_paper(
+    quantity: Quantity,
+    spec: ClosureSpec,
+    options: &Options,
+    inputs: &Inputs,
+) -> Result<Evaluation> {
+    use crate::analytic::glass_beads::GlassBeads;
+    use crate::analytic::mu_i::{chute::Chute, heap as mu_i_heap, incline::Incline, plane::PlaneShear};
+    if !spec.is_paper() {
+        return Err(Error::Conflict {
+            first: "closure",
+            second: "quantity",
+            detail: format!(
+                "{} does not read a closure of the paper's model; drop --closure",
+                quantity.name()
+            ),
+        });
+    }
+    if options.method == Method::Numeric {
+        return Err(Error::Unavailable {
+            quantity: quantity.name().to_string(),
+            reason: "it is a closed form with no numeric path; use the default method".to_string(),
+        });
+    }
+    let need = |input: Input| required(quantity, inputs, input);
+    let mu_i = &options.mu_i;
+    let incline = || Incline::new(mu_i, need(Input::Theta)?, need(Input::H)?);
+    let plane = || PlaneShear::new(mu_i, need(Input::S)?, need(Input::P)?);
+    let chute = || Chute::new(mu_i, need(Input::P)?, need(Input::HalfWidth)?);
+    let beads = GlassBeads::default();
+    let closed = Evaluation::closed_form;
+    Ok(match quantity {
+        Quantity::MuIPlateVelocity => closed(
+            incline()?.velocity(need(Input::Z)?)?,
+            "closed form: V = (2/3) I_theta sqrt(phi cos theta) (h^3/2 - z^3/2)",
+        ),
+        Quantity::MuIPlateSurfaceVelocity => closed(
+            incline()?.surface_velocity(),
+            "closed form: V(0) = (2/3) I_theta sqrt(phi cos theta) h^3/2",
+        ),
+        Quantity::MuIPlateFlux => {
+            closed(incline()?.flux(), "closed form: Q = (2/5) phi I_theta sqrt(phi cos theta) h^5/2")
+        }
+        Quantity::MuIPlaneShearRate => {
+            closed(plane()?.shear_rate(), "closed form: I = I0 (S - mu_s P)/(mu_2 P - S), rate = I sqrt(P)")
+        }
+        Quantity::MuIPlaneFriction => closed(plane()?.friction(), "closed form: mu(I) = S/P"),
+        Quantity::MuIChutePlugHalfWidth => closed(chute()?.plug_half_width(), "closed form: x* = mu_s P/phi"),
+        Quantity::MuIChuteLayerWidth => {
+            closed(chute()?.shear_layer_width(), "closed form: W - x*, x* = mu_s P/phi")
+        }
+        Quantity::MuIChutePlugVelocity => {
+            closed(chute()?.plug_velocity(), "closed form: V_plug - V_w = I0 sqrt(P) L J(0, s_w)")
+        }
+        Quantity::MuIHeapSurfaceVelocity => match mu_i_heap::surface_velocity(mu_i, need(Input::Theta)?) {
+            Ok(at_rest) => closed(at_rest, "closed form: at rest for tan(theta) <= mu_s"),
+            Err(Error::NoSolution(reason)) => {
+                return Err(Error::NoStationaryState { rheology: "mu(I)", flow: "heap", reason })
+            }
+            Err(other) => return Err(other),
+        },
+        Quantity::DataHStop => closed(
+            beads.h_stop(need(Input::Theta)?)?,
+            "fit to glass-bead data (Pouliquen 1999; Forterre & Pouliquen 2003)",
+        ),
+        Quantity::DataFlowRuleVelocity => closed(
+            beads.mean_velocity(need(Input::Theta)?, need(Input::H)?)?,
+            "flow rule Fr = beta h/h_stop (Pouliquen 1999; Forterre & Pouliquen 2003)",
+        ),
+        _ => unreachable!("{} is a quantity of the paper's model", quantity.name()),
+    })
+}
+
+/// μ_eff or φ of the plane-shear state at (I, P) by
+/// [`plane_effective_friction`](crate::numeric::friction_law::plane_effective_friction).
+/// The root's bracket on u = φM − φ carries over to μ_eff(u) = μ(φ) + μT(φ) I² through the
+/// change of μ_eff across that bracket (plus rounding), and to φ directly.
+fn friction_state<C: Closure + ?Sized>(
+    quantity: Quantity,
+    closure: &C,
+    i: f64,
+    p: f64,
+) -> Result<Evaluation> {
+    let state = crate::numeric::friction_law::plane_effective_friction(closure, i, p)?;
+    let gap_error = state.gap_error_estimate;
+    let (value, error) = if quantity == Quantity::PlaneEffectiveCompaction {
+        (state.compaction.phi, gap_error + 2.0 * f64::EPSILON * closure.phi_max())
+    } else {
+        let at = |u: f64| {
+            let c = closure.at_gap(u);
+            let excess = i / closure.shear_mobility(c);
+            closure.friction(c) + excess * excess
+        };
+        let u = state.compaction.gap;
+        let spread = [u - gap_error, u + gap_error]
+            .into_iter()
+            .filter(|&v| v > 0.0)
+            .map(|v| (at(v) - state.friction).abs())
+            .fold(0.0, f64::max);
+        (state.friction, spread + 4.0 * f64::EPSILON * state.friction)
+    };
+    Ok(Evaluation {
+        value: Some(value),
+        method: "numeric: Brent on muN(phi) I^2 = 1 - F(phi)/P in u = phi_M - phi",
+        error_estimate: Some(error),
+        warnings: Vec::new(),
     })
 }

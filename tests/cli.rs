@@ -240,3 +240,84 @@ fn profile_json_is_equal_length_columns_and_meta() {
     assert_eq!(meta["inputs"], serde_json::json!({"h": 10.0, "phi0": 0.6, "s": 2.0}));
     assert_eq!(meta["closure"]["kind"], "paper");
 }
+
+/// The value `args` print on stdout, which must succeed.
+fn value_of(args: &[&str]) -> f64 {
+    let out = granshear(args);
+    assert!(out.status.success(), "{args:?}: {}", stderr_of(&out));
+    String::from_utf8(out.stdout).unwrap().trim().parse().unwrap()
+}
+
+#[test]
+fn mu_i_plate_surface_velocity_matches_basilisk_bagnold_periodic() {
+    // External reference: Basilisk's bagnold_periodic.c prints the analytic surface velocity
+    // 2.06631 √(gh) for μs = 0.38, Δμ = 0.26, I0 = 0.3, α = 0.43 rad, d/h = 0.04, bulk
+    // fraction 1; h = 25 D gives 2.06631·5 √(gD), known to the 6 digits printed.
+    let v = value_of(&[
+        "eval",
+        "mui-plate-surface-velocity",
+        "--theta",
+        "24.6371851906",
+        "--h",
+        "25",
+        "--mu-s",
+        "0.38",
+        "--mu-2",
+        "0.64",
+        "--i0",
+        "0.3",
+        "--phi",
+        "1",
+    ]);
+    assert!((v / 5.0 - 2.06631).abs() < 0.5e-5, "{v}");
+}
+
+#[test]
+fn mu_i_chute_plug_half_width_is_mu_s_p_over_phi() {
+    let v =
+        value_of(&["eval", "mui-chute-plug-half-width", "--p", "10", "--half-width", "8", "--phi", "0.5"]);
+    let mu_s = 20.9f64.to_radians().tan();
+    assert!((v - mu_s * 10.0 / 0.5).abs() < 1e-13, "{v}");
+}
+
+#[test]
+fn mu_i_heap_has_no_stationary_state_exit_2() {
+    let out = granshear(&["eval", "mui-heap-surface-velocity", "--theta", "25"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    assert!(stderr_of(&out).contains("mu(I) has no stationary state on a heap"), "{}", stderr_of(&out));
+    assert_eq!(value_of(&["eval", "mui-heap-surface-velocity", "--theta", "15"]), 0.0);
+}
+
+#[test]
+fn parameters_of_the_other_model_are_refused() {
+    for args in [
+        &["eval", "mui-plate-flux", "--theta", "25", "--h", "10", "--dilatancy", "4"][..],
+        &["eval", "heap-flux", "--theta", "25", "--i0", "0.3"][..],
+        &["eval", "data-h-stop", "--theta", "25", "--mu", "0.4"][..],
+    ] {
+        let out = granshear(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(stderr_of(&out).contains("does not use the input"), "{args:?}: {}", stderr_of(&out));
+    }
+}
+
+#[test]
+fn plane_effective_friction_at_vanishing_inertia_is_mu_for_either_closure() {
+    // At I = 0 the state is static: μ_eff = μ(φ0), the paper's μ = 0.36 at every φ, and
+    // for linear friction μ(φ0) between --mu-loose and --mu.
+    let paper = value_of(&["eval", "plane-effective-friction", "--inertial-number", "0", "--p", "2"]);
+    assert!((paper - 0.36).abs() < 1e-15, "{paper}");
+    let args = ["eval", "plane-effective-friction", "--inertial-number", "0", "--p", "2"];
+    let linear = value_of(&[&args[..], &["--closure", "linear-friction", "--mu-loose", "0.3"]].concat());
+    assert!(linear > 0.3 && linear < 0.36, "{linear}");
+    let i_max = value_of(&["eval", "plane-max-inertial-number", "--p", "2"]);
+    assert!((i_max - 1.0 / 4.7f64.sqrt()).abs() < 1e-15, "{i_max}");
+}
+
+#[test]
+fn data_h_stop_reproduces_the_printed_table() {
+    // Forterre & Pouliquen 2003's fit, as printed in issue 14: h_stop(26°) ≈ 2.43 D.
+    let v = value_of(&["eval", "data-h-stop", "--theta", "26"]);
+    assert!((v - 2.43).abs() < 0.005, "{v}");
+}

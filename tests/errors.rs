@@ -10,7 +10,8 @@ fn valid_values(quantity: Quantity) -> Inputs {
     Inputs {
         theta: Some(0.45),
         z: Some(1.0),
-        h: Some(2.0),
+        // A glass-bead flow rule needs h above h_stop(0.45 rad) ≈ 2.7.
+        h: Some(if quantity == Quantity::DataFlowRuleVelocity { 5.0 } else { 2.0 }),
         vs: Some(0.1),
         phi0: Some(0.55),
         s: Some(if plane_shear { 1.0 } else { 0.9 }),
@@ -18,6 +19,8 @@ fn valid_values(quantity: Quantity) -> Inputs {
         phi_w: Some(0.55),
         q: Some(10.0),
         phi_top: Some(0.52),
+        inertial_number: Some(0.1),
+        half_width: Some(2.5),
     }
 }
 
@@ -37,8 +40,12 @@ fn with(inputs: Inputs, input: Input, value: Option<f64>) -> Inputs {
     i
 }
 
+/// Whether the quantity has a value at valid inputs (μ(I) on a flowing heap has none).
 fn available(quantity: Quantity) -> bool {
-    !matches!(evaluate(quantity, &Params::default(), &valid_inputs(quantity)), Err(Error::Unavailable { .. }))
+    !matches!(
+        evaluate(quantity, &Params::default(), &valid_inputs(quantity)),
+        Err(Error::Unavailable { .. } | Error::NoStationaryState { .. })
+    )
 }
 
 #[test]

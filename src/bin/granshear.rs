@@ -16,7 +16,9 @@ mod output;
 use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser, Subcommand};
 use flags::{EvalReads, InputFlags, ParamFlags, ProfileReads};
-use granshear::eval::{evaluate_with, Input, Method, Options, Quantity};
+use granshear::eval::{evaluate_with, Input, Method, Options, Quantity, Rheology};
+use granshear::model::inputs::{MU_I_PARAMETERS, PARAMETERS};
+use granshear::model::mu_i::MuIParams;
 use granshear::numeric::profile::Profile;
 use granshear::report::profile::{flow_profile, Flow};
 use granshear::report::verify;
@@ -129,6 +131,8 @@ struct EvalArgs {
     quantity: String,
     #[command(flatten)]
     params: ParamFlags,
+    #[command(flatten)]
+    mu_i: ParamFlags<MuIParams>,
     #[command(flatten)]
     closure: ClosureFlags,
     /// analytic (closed forms where they exist) or numeric (the general path).
@@ -268,15 +272,33 @@ fn finite(what: impl FnOnce() -> String, value: f64) -> Result<f64, Failure> {
     }
 }
 
+/// A parameter of another model than the quantity's is refused like an unused input: the
+/// paper's parameters for a μ(I) or data quantity, μ(I)'s for any other.
+fn refuse_other_parameters(quantity: Quantity, args: &EvalArgs) -> Result<(), Failure> {
+    let (paper, mu_i) = (args.params.given_names(), args.mu_i.given_names());
+    let names = |table: Vec<&str>| format!("the parameters {}", table.join(", "));
+    let (unused, reads) = match quantity.rheology() {
+        Rheology::MuI => (paper, names(MU_I_PARAMETERS.iter().map(|s| s.name).collect())),
+        Rheology::Paper => (mu_i, names(PARAMETERS.iter().map(|s| s.name).collect())),
+        _ => ([paper, mu_i].concat(), "no parameter (a fit to glass-bead data)".to_string()),
+    };
+    if unused.is_empty() {
+        return Ok(());
+    }
+    Err(Error::UnusedInput { consumer: quantity.name().to_string(), unused, reads }.into())
+}
+
 fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
     let quantity = Quantity::from_name(&args.quantity)?;
+    refuse_other_parameters(quantity, args)?;
     let params = args.params.params()?;
+    let mu_i = args.mu_i.params()?;
     let mu_loose = args.closure.chosen()?;
     let method = match args.method {
         MethodArg::Analytic => Method::Analytic,
         MethodArg::Numeric => Method::Numeric,
     };
-    let options = Options { method, mu_loose, ..Options::default() };
+    let options = Options { method, mu_loose, mu_i, ..Options::default() };
     let inputs = args.inputs.library();
     let evaluation = evaluate_with(quantity, &params, &inputs, &options)?;
     let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };
@@ -306,7 +328,11 @@ fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
         "value": value,
         "unit": quantity.unit().cli(),
         "inputs": args.inputs.given,
-        "params": params,
+        "params": match quantity.rheology() {
+            Rheology::Paper => json!(params),
+            Rheology::MuI => json!(mu_i),
+            _ => json!({}),
+        },
         "closure": closure_json(mu_loose, &params),
         "method": evaluation.method,
         "error_estimate": estimate,

@@ -118,6 +118,8 @@ fn input_mut(inputs: &mut Inputs, input: Input) -> &mut Option<f64> {
         Input::PhiW => &mut inputs.phi_w,
         Input::Q => &mut inputs.q,
         Input::PhiTop => &mut inputs.phi_top,
+        Input::InertialNumber => &mut inputs.inertial_number,
+        Input::HalfWidth => &mut inputs.half_width,
     }
 }
 

@@ -1,9 +1,9 @@
 //! The flow inputs and the model parameters, each defined once.
 //!
 //! Why: the CLI's flags, the scene files' `[inputs]` and `[params]` tables, eval's lookup,
-//! `granshear quantities` and the README's tables all name the same ten inputs and six
-//! parameters. They used to be listed in four places (with the parameter defaults copied
-//! twice); now [`INPUTS`] and [`PARAMETERS`] are the only lists, and everything else is
+//! `granshear quantities` and the README's tables all name the same twelve inputs, the six
+//! parameters of the paper's closure and the four of μ(I). They used to be listed in four places (with the parameter defaults copied
+//! twice); now [`INPUTS`], [`PARAMETERS`] and [`MU_I_PARAMETERS`] are the only lists, and everything else is
 //! generated from them: the CLI builds its flags from the rows, scenes look their keys up
 //! in them, and a test checks that [`Inputs`]' serde field names are the table's names.
 //!
@@ -25,6 +25,7 @@
 //! assert_eq!(Input::PhiW.spec().symbol, "φw");
 //! ```
 
+use super::mu_i::MuIParams;
 use super::Params;
 use serde::{Deserialize, Serialize};
 
@@ -119,6 +120,10 @@ pub enum Input {
     Q,
     /// φ(0), the top compaction of a moving profile.
     PhiTop,
+    /// I, the inertial number γ̇D/√(P/ρp) of a plane-shear state.
+    InertialNumber,
+    /// W, the half-width of a μ(I) chute.
+    HalfWidth,
 }
 
 /// Every input, one row each, in the order of [`Input::ALL`].
@@ -213,11 +218,29 @@ pub const INPUTS: &[InputSpec] = &[
         range: "(0, φM)",
         description: "top compaction of a moving gravity profile",
     },
+    InputSpec {
+        input: Input::InertialNumber,
+        name: "inertial_number",
+        flag: "inertial-number",
+        symbol: "I",
+        unit: Unit::One,
+        range: "[0, I_max), I_max = ((1 − F(φm)/P)/μN(φm))^½",
+        description: "inertial number γ̇D/√(P/ρp) of a plane-shear state (grain density ρp)",
+    },
+    InputSpec {
+        input: Input::HalfWidth,
+        name: "half_width",
+        flag: "half-width",
+        symbol: "W",
+        unit: Unit::Length,
+        range: "(0, μ2 P/φ)",
+        description: "half-width of a μ(I) chute (walls at x = ±W)",
+    },
 ];
 
 impl Input {
     /// Every input, in the order of [`INPUTS`].
-    pub const ALL: [Input; 10] = [
+    pub const ALL: [Input; 12] = [
         Input::Theta,
         Input::Z,
         Input::H,
@@ -228,6 +251,8 @@ impl Input {
         Input::PhiW,
         Input::Q,
         Input::PhiTop,
+        Input::InertialNumber,
+        Input::HalfWidth,
     ];
 
     /// Its row of [`INPUTS`].
@@ -301,6 +326,12 @@ pub struct Inputs {
     /// φ(0) of a moving profile.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub phi_top: Option<f64>,
+    /// I of a plane-shear state.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inertial_number: Option<f64>,
+    /// W of a μ(I) chute.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub half_width: Option<f64>,
 }
 
 impl Inputs {
@@ -346,6 +377,8 @@ impl Inputs {
             Input::PhiW => &mut self.phi_w,
             Input::Q => &mut self.q,
             Input::PhiTop => &mut self.phi_top,
+            Input::InertialNumber => &mut self.inertial_number,
+            Input::HalfWidth => &mut self.half_width,
         }
     }
 
@@ -361,6 +394,8 @@ impl Inputs {
             Input::PhiW => &self.phi_w,
             Input::Q => &self.q,
             Input::PhiTop => &self.phi_top,
+            Input::InertialNumber => &self.inertial_number,
+            Input::HalfWidth => &self.half_width,
         }
     }
 
@@ -377,9 +412,10 @@ impl Inputs {
     }
 }
 
-/// One row of the parameter table: a field of [`Params`].
-#[derive(Debug, Clone, Copy)]
-pub struct ParamSpec {
+/// One row of a parameter table: a field of [`Params`] (the paper's closure, the default
+/// `T`) or of [`MuIParams`] (the μ(I) rheology).
+#[derive(Debug)]
+pub struct ParamSpec<T: 'static = Params> {
     /// Its code name (`phi_m`, …), as in MODEL.md, scene files and the JSON output.
     pub name: &'static str,
     /// Its CLI flag without the dashes (`phi-m`).
@@ -391,23 +427,36 @@ pub struct ParamSpec {
     /// What it is, in one line.
     pub description: &'static str,
     /// Reads the field.
-    pub get: fn(&Params) -> f64,
+    pub get: fn(&T) -> f64,
     /// Writes the field.
-    pub set: fn(&mut Params, f64),
+    pub set: fn(&mut T, f64),
+}
+
+// Derived Clone/Copy would ask T: Clone; the row holds only references and fn pointers.
+impl<T> Clone for ParamSpec<T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T> Copy for ParamSpec<T> {}
+
+impl<T: Default> ParamSpec<T> {
+    /// The default value, from `T::default()` ([`Params::default`],
+    /// [`MuIParams::default`]; never copied elsewhere).
+    ///
+    /// ```
+    /// use granshear::model::inputs::{MU_I_PARAMETERS, PARAMETERS};
+    /// assert_eq!(PARAMETERS[4].name, "mu");
+    /// assert_eq!(PARAMETERS[4].default(), granshear::Params::default().mu);
+    /// assert_eq!(MU_I_PARAMETERS[2].name, "i0");
+    /// assert_eq!(MU_I_PARAMETERS[2].default(), granshear::model::mu_i::MuIParams::default().i0);
+    /// ```
+    pub fn default(&self) -> f64 {
+        (self.get)(&T::default())
+    }
 }
 
 impl ParamSpec {
-    /// The default value, from [`Params::default`] (never copied elsewhere).
-    ///
-    /// ```
-    /// use granshear::model::inputs::PARAMETERS;
-    /// assert_eq!(PARAMETERS[4].name, "mu");
-    /// assert_eq!(PARAMETERS[4].default(), granshear::Params::default().mu);
-    /// ```
-    pub fn default(&self) -> f64 {
-        (self.get)(&Params::default())
-    }
-
     /// The row of a code name, if there is one.
     ///
     /// ```
@@ -477,6 +526,48 @@ pub const PARAMETERS: &[ParamSpec] = &[
     },
 ];
 
+/// Every parameter of the μ(I) rheology (Jop, Forterre & Pouliquen 2006), one row each, in
+/// the order of the fields of [`MuIParams`]; a separate table because its rows read and
+/// write [`MuIParams`], not [`Params`]. The `mui-` quantities read these and no others.
+pub const MU_I_PARAMETERS: &[ParamSpec<MuIParams>] = &[
+    ParamSpec {
+        name: "mu_s",
+        flag: "mu-s",
+        symbol: "μs",
+        range: "[0, μ2)",
+        description: "μ(I) friction as I → 0 (tan θ1)",
+        get: |p| p.mu_s,
+        set: |p, v| p.mu_s = v,
+    },
+    ParamSpec {
+        name: "mu_2",
+        flag: "mu-2",
+        symbol: "μ2",
+        range: "(0, ∞)",
+        description: "μ(I) friction as I → ∞ (tan θ2)",
+        get: |p| p.mu_2,
+        set: |p, v| p.mu_2 = v,
+    },
+    ParamSpec {
+        name: "i0",
+        flag: "i0",
+        symbol: "I0",
+        range: "(0, ∞)",
+        description: "inertial number at which μ(I) = (μs + μ2)/2",
+        get: |p| p.i0,
+        set: |p, v| p.i0 = v,
+    },
+    ParamSpec {
+        name: "phi",
+        flag: "phi",
+        symbol: "φ",
+        range: "(0, 1]",
+        description: "bulk solid fraction of the incompressible μ(I) medium",
+        get: |p| p.phi,
+        set: |p, v| p.phi = v,
+    },
+];
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -515,6 +606,20 @@ mod tests {
             (spec.set)(&mut p, 123.0);
             assert_eq!((spec.get)(&p), 123.0);
             assert_eq!(serde_json::to_value(p).unwrap()[spec.name], 123.0, "{}", spec.name);
+        }
+    }
+
+    #[test]
+    fn mu_i_parameter_rows_read_and_write_their_own_field() {
+        let serialized = serde_json::to_value(MuIParams::default()).unwrap();
+        let keys: Vec<&str> = serialized.as_object().unwrap().keys().map(String::as_str).collect();
+        let names: Vec<&str> = MU_I_PARAMETERS.iter().map(|s| s.name).collect();
+        assert_eq!(keys, names);
+        for spec in MU_I_PARAMETERS {
+            let mut p = MuIParams::default();
+            (spec.set)(&mut p, 123.0);
+            assert_eq!(serde_json::to_value(p).unwrap()[spec.name], 123.0, "{}", spec.name);
+            assert_eq!(spec.flag, spec.name.replace('_', "-"));
         }
     }
 }

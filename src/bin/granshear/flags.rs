@@ -1,10 +1,11 @@
 //! The CLI flags built from the library's tables: one flag per row of
-//! [`granshear::model::inputs::INPUTS`] and [`PARAMETERS`], so that nothing is listed
-//! twice. Each subcommand offers only the inputs it can read (`profile` has no `--z`).
+//! [`granshear::model::inputs::INPUTS`], [`PARAMETERS`] and [`MU_I_PARAMETERS`], so that
+//! nothing is listed twice. Each subcommand offers only the inputs it can read (`profile` has no `--z`).
 
 use clap::{Arg, ArgMatches, Command, FromArgMatches};
 use granshear::eval::{Input, Inputs, Unit};
-use granshear::model::inputs::{ParamSpec, PARAMETERS};
+use granshear::model::inputs::{ParamSpec, MU_I_PARAMETERS, PARAMETERS};
+use granshear::model::mu_i::MuIParams;
 use granshear::report::profile::Flow;
 use granshear::{Error, Params};
 use std::marker::PhantomData;
@@ -96,27 +97,54 @@ impl<R: Reads> clap::Args for InputFlags<R> {
     }
 }
 
-/// The model parameters given; the others keep [`Params::default`].
-pub struct ParamFlags {
-    given: Vec<(&'static ParamSpec, f64)>,
+/// A parameter set with its table of rows: [`Params`] (the paper's closure) or
+/// [`MuIParams`] (μ(I)).
+pub trait ParamTable: Default + Sized + 'static {
+    /// The rows, one flag each.
+    const TABLE: &'static [ParamSpec<Self>];
+    /// Checks the assembled set.
+    fn validate(&self) -> Result<(), Error>;
 }
 
-impl ParamFlags {
+impl ParamTable for Params {
+    const TABLE: &'static [ParamSpec<Self>] = PARAMETERS;
+    fn validate(&self) -> Result<(), Error> {
+        Params::validate(self)
+    }
+}
+
+impl ParamTable for MuIParams {
+    const TABLE: &'static [ParamSpec<Self>] = MU_I_PARAMETERS;
+    fn validate(&self) -> Result<(), Error> {
+        MuIParams::validate(self)
+    }
+}
+
+/// The parameters given; the others keep `T::default()`.
+pub struct ParamFlags<T: ParamTable = Params> {
+    given: Vec<(&'static ParamSpec<T>, f64)>,
+}
+
+impl<T: ParamTable> ParamFlags<T> {
     /// The defaults with the given overrides, validated.
-    pub fn params(&self) -> Result<Params, Error> {
-        let mut params = Params::default();
+    pub fn params(&self) -> Result<T, Error> {
+        let mut params = T::default();
         for (spec, value) in &self.given {
             (spec.set)(&mut params, *value);
         }
         params.validate()?;
         Ok(params)
     }
+
+    /// The code names of the parameters given, in the table's order.
+    pub fn given_names(&self) -> Vec<&'static str> {
+        self.given.iter().map(|(spec, _)| spec.name).collect()
+    }
 }
 
-impl FromArgMatches for ParamFlags {
+impl<T: ParamTable> FromArgMatches for ParamFlags<T> {
     fn from_arg_matches(matches: &ArgMatches) -> Result<Self, clap::Error> {
-        let given =
-            PARAMETERS.iter().filter_map(|s| matches.get_one::<f64>(s.name).map(|&v| (s, v))).collect();
+        let given = T::TABLE.iter().filter_map(|s| matches.get_one::<f64>(s.name).map(|&v| (s, v))).collect();
         Ok(ParamFlags { given })
     }
 
@@ -126,9 +154,9 @@ impl FromArgMatches for ParamFlags {
     }
 }
 
-impl clap::Args for ParamFlags {
+impl<T: ParamTable> clap::Args for ParamFlags<T> {
     fn augment_args(mut cmd: Command) -> Command {
-        for s in PARAMETERS {
+        for s in T::TABLE {
             let help =
                 format!("{}, {}; valid {} [default: {}]", s.symbol, s.description, s.range, s.default());
             cmd = cmd.arg(number_flag(s.name, s.flag, s.symbol, help));
