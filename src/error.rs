@@ -148,6 +148,14 @@ pub enum Error {
         /// What is wrong, naming the field.
         message: String,
     },
+    /// A result larger than the largest double (≈ 1.8e308), with the input that makes it so.
+    #[error("{quantity} overflows (exceeds 1.8e308): caused by {cause}")]
+    Overflow {
+        /// The quantity asked for.
+        quantity: String,
+        /// The input (or inputs) that make it overflow, e.g. `"f0 (Q grows like F0^{5/2})"`.
+        cause: &'static str,
+    },
 }
 
 fn fmt_value(value: f64, angle: bool) -> String {

@@ -386,9 +386,17 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
         Quantity::HeapSurfaceVelocity => {
             closed(heap()?.surface_velocity(), "closed form (eq. vheap), exact series")
         }
-        Quantity::HeapFlux => closed(heap()?.flux(), "closed form (eq. qheap), exact series"),
+        Quantity::HeapFlux => closed(
+            heap::finite_or_overflow(heap()?.flux(), "heap-flux", "f0 (Q grows like F0^{5/2}/muT0^{1/2})")?,
+            "closed form (eq. qheap), exact series",
+        ),
         Quantity::PlateFluxSmallH => closed(
-            plate::Plate::new(params, need(Input::Theta)?, need(Input::H)?, need(Input::Vs)?)?.flux_small_h(),
+            heap::finite_or_overflow(
+                plate::Plate::new(params, need(Input::Theta)?, need(Input::H)?, need(Input::Vs)?)?
+                    .flux_small_h(),
+                "plate-flux-small-h",
+                "h or vs (Q grows like h^{5/2} and Vs h)",
+            )?,
             "small-h form (eq. qsimp)",
         ),
         Quantity::PlanePressure => closed(plane()?.pressure(), "closed form: P(S) (section Without gravity)"),
@@ -468,6 +476,10 @@ fn numeric<C: Closure>(quantity: Quantity, closure: &C, inputs: &Inputs) -> Resu
         if !i.converged {
             warnings
                 .push(format!("quadrature did not reach its tolerance after {} evaluations", i.evaluations));
+        }
+        if i.value == 0.0 && i.error_estimate > 0.0 {
+            // A deep-layer value below what a double carries (see FreeSurface::velocity_at_depth).
+            warnings.push(format!("underflow: the value is below {:e}, given as 0", i.error_estimate));
         }
         Evaluation { value: Some(i.value), method, error_estimate: Some(i.error_estimate), warnings }
     };

@@ -52,7 +52,11 @@ fn half_width(p: &Params, pressure: f64, plug: Compaction) -> f64 {
 /// ```
 pub fn layer_length(p: &Params) -> Result<f64> {
     p.validate()?;
-    Ok(star_length(p))
+    super::heap::finite_or_overflow(
+        star_length(p),
+        "chute-layer-length",
+        "f0/dilatancy (L* = F0/(dilatancy phi_M))",
+    )
 }
 
 fn star_length(p: &Params) -> f64 {

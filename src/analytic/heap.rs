@@ -41,7 +41,42 @@ pub fn theta_min(p: &Params) -> Result<f64> {
 /// ```
 pub fn theta_max(p: &Params) -> Result<f64> {
     p.validate()?;
-    Ok(tan_theta_max(p).to_f64().atan())
+    let tan_max = tan_theta_max(p).to_f64();
+    // μ + μT/μN may exceed the largest double while θmax = atan of it is π/2 − (less than
+    // 1e-308): the double nearest θmax is the double nearest π/2, which atan(∞) gives.
+    Ok(if tan_max.is_nan() { f64::INFINITY.atan() } else { tan_max.atan() })
+}
+
+/// The largest tanθ of a double angle below π/2, ≈ 1.6e16: a μ at or above it leaves no
+/// angle θmin < θ < π/2 to flow at, and is refused naming μ.
+pub(crate) fn largest_tan() -> f64 {
+    f64::from_bits(std::f64::consts::FRAC_PI_2.to_bits() - 1).tan()
+}
+
+/// Refuses a friction coefficient (or its supremum over the dense range) that leaves no
+/// double angle between θmin = atan μ and π/2.
+pub(crate) fn check_friction_below_vertical(mu: f64) -> Result<f64> {
+    check(
+        "mu",
+        mu,
+        Range::closed_open(0.0, largest_tan()),
+        "(theta_min = atan(mu) must be an angle below 90 degrees)",
+    )
+}
+
+/// `value` if finite, else [`Error::Overflow`] blaming `cause`.
+///
+/// ```
+/// use granshear::analytic::heap::finite_or_overflow;
+/// assert_eq!(finite_or_overflow(2.0, "heap-flux", "f0").unwrap(), 2.0);
+/// assert!(finite_or_overflow(f64::INFINITY, "heap-flux", "f0").is_err());
+/// ```
+pub fn finite_or_overflow(value: f64, quantity: &str, cause: &'static str) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::Overflow { quantity: quantity.to_string(), cause })
+    }
 }
 
 /// tanθmax = μ + 1/(μN/μT) in double-double.
@@ -202,6 +237,7 @@ impl Heap {
     /// ```
     pub fn new(params: &Params, theta: f64) -> Result<Self> {
         params.validate()?;
+        check_friction_below_vertical(params.mu)?;
         let params = *params;
         let range = Range::open(params.mu.atan(), tan_theta_max(&params).to_f64().atan()).as_angle();
         let out = || Error::out_of_range("theta", theta, range, "(theta_min, theta_max)");

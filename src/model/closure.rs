@@ -58,6 +58,36 @@ pub trait Closure {
     fn normal_coefficient(&self, c: Compaction) -> f64 {
         self.dilatancy(c) * self.shear_coefficient(c)
     }
+    /// F at the gap u = e^{ln u}, from ln u. Deep in a layer u underflows while ln u, the
+    /// state the depth ODEs integrate, does not, and F (which grows like ln(1/u) for the
+    /// paper's closure) must keep growing with it. The default evaluates F at e^{ln u},
+    /// right while u is a normal double; a closure singular at φM overrides it.
+    ///
+    /// ```
+    /// use granshear::{Params, model::{Closure, PaperClosure}};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// // F = F0 (ln Δ − ln u) at u = e^{-2000}, far below the smallest double.
+    /// let f = closure.contact_stress_at_log_gap(-2000.0);
+    /// assert!((f - (0.15f64.ln() + 2000.0)).abs() < 1e-12);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64 {
+        self.contact_stress(self.at_gap(log_gap.exp()))
+    }
+    /// u dF/dφ = −dF/d ln u at the gap u = e^{ln u}, from ln u: the compressibility scaled
+    /// by the gap, finite as u → 0 for a logarithmic F (F0 for the paper's closure) while
+    /// dF/dφ itself overflows. The default is u·F′(e^{ln u}), right while u is normal.
+    ///
+    /// ```
+    /// use granshear::{Params, model::{Closure, PaperClosure}};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// assert_eq!(closure.contact_stress_log_slope(-2000.0), 1.0);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    fn contact_stress_log_slope(&self, log_gap: f64) -> f64 {
+        let c = self.at_gap(log_gap.exp());
+        c.gap * self.contact_stress_slope(c)
+    }
     /// The compaction at gap u = φM − φ.
     fn at_gap(&self, gap: f64) -> Compaction {
         Compaction::from_gap(self.phi_max(), gap)
@@ -139,6 +169,12 @@ impl Closure for PaperClosure {
     fn contact_stress_slope(&self, c: Compaction) -> f64 {
         self.params.f0 / c.gap
     }
+    fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64 {
+        self.params.f0 * (self.params.delta().ln() - log_gap)
+    }
+    fn contact_stress_log_slope(&self, _log_gap: f64) -> f64 {
+        self.params.f0
+    }
     fn friction(&self, _c: Compaction) -> f64 {
         self.params.mu
     }
@@ -214,6 +250,12 @@ impl Closure for LinearFrictionClosure {
     }
     fn contact_stress_slope(&self, c: Compaction) -> f64 {
         self.paper.contact_stress_slope(c)
+    }
+    fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64 {
+        self.paper.contact_stress_at_log_gap(log_gap)
+    }
+    fn contact_stress_log_slope(&self, log_gap: f64) -> f64 {
+        self.paper.contact_stress_log_slope(log_gap)
     }
     fn friction(&self, c: Compaction) -> f64 {
         // Written from the dense end so that μ(φM) is exact.

@@ -26,6 +26,17 @@ use crate::numeric::quad::{Integral, TanhSinh};
 use crate::numeric::roots::Brent;
 use crate::special::double_double::{tan as tan_dd, DoubleDouble};
 
+/// Below this ln u (u ≈ 9.9e-305) the gap is too small for u·F′ and F′/u to be formed
+/// from u itself (F′ = F0/u overflows once u < F0/f64::MAX, and u underflows to 0 at
+/// ln u ≈ −745), so the depth ODE, the weight G = F/K and the slip term take F and u F′ from
+/// ln u ([`Closure::contact_stress_at_log_gap`], [`Closure::contact_stress_log_slope`]),
+/// and a heap velocity, V(u) ≤ V(e^{−700}) ≈ 1e-304, is given as 0 with that bound.
+const LOG_GAP_DEEP: f64 = -700.0;
+
+/// Below this ln u the depth ODE's rate is constant to the last bit (see
+/// [`FreeSurface::compactions`]), so ln u is continued as a line in z.
+const LOG_GAP_LINEAR: f64 = -800.0;
+
 /// Compactions found at requested depths, with the ODE's error estimate of each gap.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Compactions {
@@ -77,6 +88,13 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     /// ```
     pub fn new(closure: &'c C, theta: f64) -> Result<Self> {
         let (tan_low, tan_high) = closure.free_surface_tan_range();
+        crate::analytic::heap::check_friction_below_vertical(tan_low)?;
+        if tan_low.partial_cmp(&tan_high) != Some(std::cmp::Ordering::Less) {
+            return Err(Error::NoSolution(format!(
+                "no angle flows: sup mu(phi) = {tan_low} is not below inf(mu + muT/muN)(phi) = {tan_high} \
+                 (mu_loose and mu_dense must differ by less than muT/muN)"
+            )));
+        }
         let range = Range::open(tan_low.atan(), tan_high.atan()).as_angle();
         let out = || Error::out_of_range("theta", theta, range, "(theta_min, theta_max)");
         check("theta", theta, Range::open(0.0, std::f64::consts::FRAC_PI_2), "").map_err(|_| out())?;
@@ -145,6 +163,24 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     /// G′(φ) = F′/K − F K′/K², with K′ = −(μN/μT)′(tanθ − μ) + (μN/μT) μ′.
     pub fn weight_slope(&self, c: Compaction) -> f64 {
         self.node(c).weight_slope()
+    }
+
+    /// G = F/K at a compaction whose gap is e^{ln u}: from ln u where u is too small to
+    /// carry F ([`LOG_GAP_DEEP`]), so that τzz = cosθ G keeps its growth at any depth.
+    fn weight_at(&self, c: Compaction, log_gap: f64) -> f64 {
+        if log_gap < LOG_GAP_DEEP {
+            self.closure.contact_stress_at_log_gap(log_gap) * self.factors(c).1
+        } else {
+            self.weight_above(c)
+        }
+    }
+
+    /// u G′ = (u F′ − u F K′/K)/K from ln u, finite as u → 0 while G′ itself overflows: the
+    /// denominator of eq. (dens) written for ln u deep in a layer.
+    fn scaled_weight_slope(&self, c: Compaction, log_gap: f64) -> f64 {
+        let (_, inv_k, k_slope) = self.factors(c);
+        let gap_weight = c.gap * self.closure.contact_stress_at_log_gap(log_gap);
+        (self.closure.contact_stress_log_slope(log_gap) - gap_weight * k_slope * inv_k) * inv_k
     }
 
     /// |dV/dz| = (s F/(μT K))^{1/2} (eq. velo).
@@ -225,6 +261,12 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     /// # Ok::<(), granshear::Error>(())
     /// ```
     pub fn compactions(&self, depths: &[f64]) -> Result<Compactions> {
+        Ok(self.compactions_with_log_errors(depths)?.0)
+    }
+
+    /// [`FreeSurface::compactions`] and the estimated absolute error of each ln u (the
+    /// relative error of u), which stays finite where u underflows.
+    fn compactions_with_log_errors(&self, depths: &[f64]) -> Result<(Compactions, Vec<f64>)> {
         for &z in depths {
             check("z", z, Range::closed_open(0.0, f64::INFINITY), "")?;
         }
@@ -234,20 +276,70 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         let phi_max = self.closure.phi_max();
         let rate = |_z: f64, y: &State<1>| {
             let c = Compaction::from_gap(phi_max, y[0].exp());
-            State::<1>::new(-c.phi / (c.gap * self.weight_slope(c)))
+            let gap_slope = if y[0] < LOG_GAP_DEEP {
+                self.scaled_weight_slope(c, y[0])
+            } else {
+                c.gap * self.weight_slope(c)
+            };
+            State::<1>::new(-c.phi / gap_slope)
         };
-        let solution = self.ode.solve(rate, 0.0, State::<1>::new(self.delta().ln()), depths)?;
+        let surface = State::<1>::new(self.delta().ln());
+        // Below u = e^{-800} every closure factor is that of φM to the last bit (u is far
+        // below an ulp of φ) and u F → 0, so d ln u/dz is a constant and ln u is linear in z:
+        // the ODE runs to the depth where ln u < −800 at the latest (|d ln u/dz| is least at
+        // the surface for a closure whose u G′ decreases with depth, as the paper's does),
+        // and deeper points follow the line, which the ODE's steps could not reach.
+        let reach = (surface[0] - LOG_GAP_LINEAR) / rate(0.0, &surface)[0].abs();
+        let linear_from = depths.iter().position(|&z| z > reach).unwrap_or(depths.len());
+        let mut solved = depths[..linear_from].to_vec();
+        if linear_from < depths.len() {
+            solved.push(reach);
+        }
+        let mut solution = self.ode.solve(rate, 0.0, surface, &solved)?;
+        if linear_from < depths.len() {
+            let (y_reach, e_reach) = match (solution.y.pop(), solution.y_error.pop()) {
+                (Some(y), Some(e)) => (y[0], e[0]),
+                _ => return Err(Error::NoSolution("the depth ODE returned no point".to_string())),
+            };
+            let slope = rate(reach, &State::<1>::new(y_reach))[0];
+            // The line holds only where the ODE has gone deep enough; beyond f64::MAX/|slope|
+            // ln u itself overflows.
+            let deepest = reach + 0.5 * f64::MAX / slope.abs();
+            if y_reach > LOG_GAP_LINEAR || !slope.is_finite() || slope >= 0.0 {
+                return Err(Error::out_of_range(
+                    "z",
+                    depths[depths.len() - 1],
+                    Range::closed(0.0, reach),
+                    "(depths the ODE for u = phiM - phi reaches)",
+                ));
+            }
+            for &z in &depths[linear_from..] {
+                check("z", z, Range::closed(0.0, deepest), "(ln u = ln(phiM - phi) stays finite)")?;
+                solution.y.push(State::<1>::new(y_reach + slope * (z - reach)));
+                solution.y_error.push(State::<1>::new(e_reach));
+            }
+        }
         let points: Vec<Compaction> =
             solution.y.iter().map(|y| Compaction::from_gap(phi_max, y[0].exp())).collect();
         // The ODE's error in ln u is the relative error of u; to it add the rounding of the
         // state ln u itself, which dominates near the surface where F = F0 (ln Δ − ln u) is small.
-        let gap_errors = points
+        let log_errors: Vec<f64> = solution
+            .y
             .iter()
-            .zip(solution.y.iter().zip(&solution.y_error))
-            .map(|(c, (y, e))| c.gap * (e[0].abs() + f64::EPSILON * y[0].abs()))
+            .zip(&solution.y_error)
+            .map(|(y, e)| e[0].abs() + f64::EPSILON * y[0].abs())
             .collect();
+        let gap_errors = points.iter().zip(&log_errors).map(|(c, e)| c.gap * e).collect();
         let log_gaps = solution.y.iter().map(|y| y[0]).collect();
-        Ok(Compactions { points, gap_errors, log_gaps, evaluations: solution.evaluations })
+        Ok((Compactions { points, gap_errors, log_gaps, evaluations: solution.evaluations }, log_errors))
+    }
+
+    /// A bound on the velocity gained below u = e^{−700}, which is given as 0 (heap) or Vs
+    /// (plate): twice V_heap there plus its error estimate (the tanh-sinh rule need not
+    /// meet a relative tolerance on a value of 1e-302; the bound only needs its size).
+    fn deep_velocity_bound(&self) -> f64 {
+        let v = self.velocity_at_gap(LOG_GAP_DEEP.exp());
+        2.0 * v.value + v.error_estimate
     }
 
     /// V_heap at depth z: the compaction by [`FreeSurface::compactions`], then the tail
@@ -263,6 +355,16 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     /// ```
     pub fn velocity_at_depth(&self, z: f64) -> Result<Integral> {
         let found = self.compactions(&[z])?;
+        if found.log_gaps[0] < LOG_GAP_DEEP {
+            // V(u) increases with u: the velocity at u = e^{-700} bounds the one below.
+            let bound = self.deep_velocity_bound();
+            return Ok(Integral {
+                value: 0.0,
+                error_estimate: bound,
+                evaluations: found.evaluations,
+                converged: true,
+            });
+        }
         let (c, gap_error) = (found.points[0], found.gap_errors[0]);
         let tail = self.velocity_at_gap(c.gap);
         let edge = self.velocity_density(c).abs() * gap_error;
@@ -312,18 +414,41 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
         let found = self.compactions(depths)?;
         let compactions = found.points;
         let mut evaluations = found.evaluations;
-        let deepest = compactions.last().map_or(0.0, |c| c.gap);
-        let (start, mut error) = match base {
-            Some(vs) => (vs, 0.0),
+        // Depths from `deep` on have u < e^{-700}: their V is the base (0 for a heap, Vs for a
+        // plate) to within the velocity gained below u = e^{-700}, which the estimate adds.
+        let deep = found.log_gaps.iter().position(|&l| l < LOG_GAP_DEEP).unwrap_or(depths.len());
+        let mut warnings = Vec::new();
+        let mut error = 0.0;
+        if deep < depths.len() {
+            let bound = self.deep_velocity_bound();
+            error += bound;
+            warnings.push(format!(
+                "underflow: below z = {} (u = phiM - phi < e^-700) V - V(bottom) < {bound:e}, given as 0",
+                depths[deep]
+            ));
+        }
+        let deepest = compactions[..deep].last().map_or(0.0, |c| c.gap);
+        let start = match base {
+            // With deep points, V at the deepest shallow one is the base plus V_heap there
+            // (less V_heap at the bottom, within the bound above).
+            _ if deep < depths.len() && deep > 0 => {
+                let tail = self.velocity_at_gap(deepest);
+                evaluations += tail.evaluations;
+                error += tail.error_estimate;
+                base.unwrap_or(0.0) + tail.value
+            }
+            Some(vs) => vs,
+            None if deep < depths.len() => 0.0,
             None => {
                 let tail = self.velocity_at_gap(deepest);
                 evaluations += tail.evaluations;
-                (tail.value, tail.error_estimate)
+                error += tail.error_estimate;
+                tail.value
             }
         };
-        let upwards: Vec<f64> = compactions.iter().rev().map(|c| c.gap).collect();
-        let log_upwards: Vec<f64> = found.log_gaps.iter().rev().copied().collect();
-        let (mut velocity, spent, running_error) = super::running::running_integral_over_gaps(
+        let upwards: Vec<f64> = compactions[..deep].iter().rev().map(|c| c.gap).collect();
+        let log_upwards: Vec<f64> = found.log_gaps[..deep].iter().rev().copied().collect();
+        let (mut shallow, spent, running_error) = super::running::running_integral_over_gaps(
             &self.quadrature,
             &self.cumulative,
             self.closure.phi_max(),
@@ -332,11 +457,14 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
             &log_upwards,
             start,
         );
-        velocity.reverse();
+        shallow.reverse();
+        let mut velocity = shallow;
+        velocity.resize(depths.len(), base.unwrap_or(0.0));
         evaluations += spent;
         error += running_error;
         let (cos, tan) = (self.cos_theta, self.theta.tan());
-        let tau_zz: Vec<f64> = compactions.iter().map(|&c| cos * self.weight_above(c)).collect();
+        let tau_zz: Vec<f64> =
+            compactions.iter().zip(&found.log_gaps).map(|(&c, &l)| cos * self.weight_at(c, l)).collect();
         Ok(Profile {
             z: depths.to_vec(),
             phi: compactions.iter().map(|c| c.phi).collect(),
@@ -346,7 +474,7 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
             tau_zz,
             velocity_error: error,
             evaluations,
-            warnings: Vec::new(),
+            warnings,
         })
     }
 
@@ -371,16 +499,22 @@ impl<'c, C: Closure> FreeSurface<'c, C> {
     pub fn plate_flux(&self, h: f64, vs: f64) -> Result<Integral> {
         check("h", h, Range::positive_from(0.0), "")?;
         check("vs", vs, Range::at_least(0.0), "")?;
-        let found = self.compactions(&[h])?;
-        let (bottom, gap_error) = (found.points[0], found.gap_errors[0]);
-        let core =
-            self.integrate_gap(|c| self.node(c).flux_density(self.cos_theta), bottom.gap, self.delta());
-        // u(h)'s error moves the core's lower end and the slip term G(φ(h)) Vs, dG/du = −G′.
-        let slip = self.weight_above(bottom) * vs;
-        let edge = (self.weight_above(bottom) * self.velocity_density(bottom)
-            + self.weight_slope(bottom) * vs)
-            .abs()
-            * gap_error;
+        let (found, log_errors) = self.compactions_with_log_errors(&[h])?;
+        let (bottom, gap_error, log_gap) = (found.points[0], found.gap_errors[0], found.log_gaps[0]);
+        let deep = log_gap < LOG_GAP_DEEP;
+        // Deep, the core from u = 0 misses ∫₀^{u(h)} G|V′|G′/φ du < e^{-700} ln(Δ/u)^{3/2}, far
+        // below the rounding floor of the estimate.
+        let lower = if deep { 0.0 } else { bottom.gap };
+        let core = self.integrate_gap(|c| self.node(c).flux_density(self.cos_theta), lower, self.delta());
+        // u(h)'s error moves the core's lower end and the slip term G(φ(h)) Vs, dG/du = −G′;
+        // deep, G from ln u and dG/d ln u = −u G′ (the core's end moves by nothing).
+        let slip = self.weight_at(bottom, log_gap) * vs;
+        let edge = if deep {
+            (self.scaled_weight_slope(bottom, log_gap) * vs).abs() * log_errors[0]
+        } else {
+            (self.weight_above(bottom) * self.velocity_density(bottom) + self.weight_slope(bottom) * vs).abs()
+                * gap_error
+        };
         Ok(Integral {
             value: slip + core.value,
             error_estimate: core.error_estimate + edge + 8.0 * f64::EPSILON * (slip + core.value),

@@ -1,0 +1,150 @@
+//! The edges of issue 11: deep layers where u = φM − φ underflows, overflowing inputs,
+//! and the error estimates there. References from `tools/reference/edges.py` (mpmath,
+//! 40 digits, two routes each) in `tests/data/edges.json`.
+
+mod common;
+
+use granshear::eval::{evaluate_with, Inputs, Options, Quantity};
+use granshear::model::PaperClosure;
+use granshear::numeric::free_surface::FreeSurface;
+use granshear::Params;
+use serde::Deserialize;
+
+#[derive(Debug, Deserialize)]
+struct Case {
+    kind: String,
+    params: Params,
+    theta: f64,
+    #[serde(default)]
+    z: f64,
+    #[serde(default)]
+    h: f64,
+    #[serde(default)]
+    vs: f64,
+    value: f64,
+}
+
+fn cases(kind: &str) -> Vec<Case> {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).expect("tests/data/edges.json");
+    let all: Vec<Case> = serde_json::from_str(&text).expect("edges.json parses");
+    let picked: Vec<Case> = all.into_iter().filter(|c| c.kind == kind).collect();
+    assert!(!picked.is_empty(), "no {kind} cases");
+    picked
+}
+
+fn eval(q: &str, p: &Params, inputs: Inputs) -> granshear::error::Result<granshear::eval::Evaluation> {
+    let quantity = Quantity::from_name(q).expect("known quantity");
+    evaluate_with(quantity, p, &inputs, &Options::default())
+}
+
+#[test]
+fn deep_heap_stress_keeps_growing_and_velocity_is_finite() {
+    for case in cases("heap-tau-zz") {
+        let closure = PaperClosure::new(case.params).unwrap();
+        let flow = FreeSurface::new(&closure, case.theta).unwrap();
+        let profile = flow.profile(&[0.0, 0.5 * case.z, case.z]).unwrap();
+        let got = profile.tau_zz[2];
+        let err = common::relative_error(got, case.value);
+        assert!(err < 1e-11, "tau_zz at z = {}: {got} vs {} ({err:e})", case.z, case.value);
+        assert!((profile.tau_xz[2] - case.theta.tan() * got).abs() <= 1e-15 * got);
+        for v in &profile.velocity {
+            assert!(v.is_finite() && *v >= 0.0, "velocity {v} at depth");
+        }
+        // V(0) is the surface velocity, however deep the profile goes.
+        let surface = flow.surface_velocity().value;
+        assert!((profile.velocity[0] - surface).abs() < 1e-12 * surface);
+        assert!(profile.warnings.iter().any(|w| w.starts_with("underflow")));
+        assert!(profile.velocity_error.is_finite());
+    }
+}
+
+#[test]
+fn deep_heap_log_gap_matches_the_closed_form() {
+    for case in cases("heap-log-gap") {
+        let closure = PaperClosure::new(case.params).unwrap();
+        let found = FreeSurface::new(&closure, case.theta).unwrap().compactions(&[case.z]).unwrap();
+        let err = common::relative_error(found.log_gaps[0], case.value);
+        assert!(err < 1e-12, "ln u at z = {}: {} vs {} ({err:e})", case.z, found.log_gaps[0], case.value);
+    }
+}
+
+#[test]
+fn deep_heap_velocity_is_zero_with_an_underflow_warning() {
+    let p = Params::default();
+    for z in [2500.0, 1e5, 1e300] {
+        let inputs = Inputs { theta: Some(25f64.to_radians()), z: Some(z), ..Inputs::default() };
+        let e = eval("heap-velocity", &p, inputs).unwrap();
+        assert_eq!(e.value, Some(0.0), "z = {z}");
+        let estimate = e.error_estimate.unwrap();
+        assert!(estimate > 0.0 && estimate < 1e-300, "estimate {estimate:e}");
+        assert!(e.warnings.iter().any(|w| w.starts_with("underflow")), "{:?}", e.warnings);
+    }
+}
+
+#[test]
+fn deep_plate_flux_with_slip_matches_mpmath() {
+    for case in cases("plate-flux") {
+        let inputs =
+            Inputs { theta: Some(case.theta), h: Some(case.h), vs: Some(case.vs), ..Inputs::default() };
+        let e = eval("plate-flux", &case.params, inputs).unwrap();
+        let got = e.value.unwrap();
+        let err = (got - case.value).abs();
+        assert!(err < 1e-11 * case.value, "h = {}: {got} vs {} ({:e})", case.h, case.value, err / case.value);
+        let estimate = e.error_estimate.unwrap();
+        assert!(
+            err <= estimate.max(4.0 * f64::EPSILON * case.value),
+            "estimate {estimate:e} < error {err:e}"
+        );
+        assert!(estimate < 1e-6 * case.value, "absurd estimate {estimate:e}");
+    }
+}
+
+#[test]
+fn theta_max_is_finite_where_mu_plus_inverse_dilatancy_overflows() {
+    for case in cases("theta-max") {
+        let e = eval("theta-max", &case.params, Inputs::default()).unwrap();
+        assert_eq!(e.value, Some(case.value));
+    }
+}
+
+#[test]
+fn overflowing_results_are_typed_errors_naming_the_cause() {
+    use granshear::Error;
+    let theta = Some(25f64.to_radians());
+    let big_f0 = Params { f0: 1e308, ..Params::default() };
+    let e = eval("heap-flux", &big_f0, Inputs { theta, ..Inputs::default() }).unwrap_err();
+    assert!(matches!(&e, Error::Overflow { cause, .. } if cause.starts_with("f0")), "{e}");
+    let inputs = Inputs { theta, h: Some(1e308), vs: Some(0.0), ..Inputs::default() };
+    let e = eval("plate-flux-small-h", &Params::default(), inputs).unwrap_err();
+    assert!(matches!(&e, Error::Overflow { cause, .. } if cause.starts_with('h')), "{e}");
+    let long = Params { f0: 1e308, dilatancy: 1e-308, ..Params::default() };
+    let e = eval("chute-layer-length", &long, Inputs::default()).unwrap_err();
+    assert!(matches!(&e, Error::Overflow { cause, .. } if cause.contains("f0")), "{e}");
+}
+
+#[test]
+fn an_impossible_friction_blames_mu_not_theta() {
+    use granshear::Error;
+    let steep = Params { mu: 1e308, ..Params::default() };
+    let theta = Some(25f64.to_radians());
+    for options in
+        [Options::default(), Options { method: granshear::eval::Method::Numeric, ..Options::default() }]
+    {
+        let q = Quantity::from_name("heap-flux").unwrap();
+        let e = evaluate_with(q, &steep, &Inputs { theta, ..Inputs::default() }, &options).unwrap_err();
+        assert!(matches!(e, Error::OutOfRange { name: "mu", .. }), "{e}");
+    }
+}
+
+#[test]
+fn deep_depths_are_reached_or_refused_never_nan() {
+    let closure = PaperClosure::new(Params::default()).unwrap();
+    let flow = FreeSurface::new(&closure, 25f64.to_radians()).unwrap();
+    let found = flow.compactions(&[1e300]).unwrap();
+    assert!(found.log_gaps[0].is_finite() && found.log_gaps[0] < -1e299);
+    let profile = flow.profile(&[0.0, 1e300]).unwrap();
+    assert!(profile.tau_zz[1].is_finite() && profile.tau_zz[1] > 1e299);
+    // |d ln u/dz| < 1 here, so even the largest double depth keeps ln u finite.
+    let end = flow.compactions(&[f64::MAX]).unwrap();
+    assert!(end.log_gaps[0].is_finite() && end.points[0].gap == 0.0);
+}

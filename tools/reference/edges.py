@@ -1,0 +1,97 @@
+"""References for the deep-layer and edge cases of tests/edges.rs (issue 11).
+
+The paper's closure with constant mu and muN/muT, at 40 digits. Two routes each:
+
+- ln u at depth z: (A) the closed form of eq. (dens) for this closure,
+  dz = (F0/K) dphi/(phi u), so ln(phi/u) = ln(phim/Delta) + K phiM z/F0;
+  (B) the root v of z = int_{ln Delta}^{v} -F0/(K (phiM - e^t)) dt by quadrature.
+- tau_zz = cos(theta) F0 (ln Delta - ln u)/K (eq. tzz with tau_xz = tan(theta) tau_zz).
+- the plate flux with slip (eq. qplate): G(u(h)) Vs + int_{u(h)}^{Delta} G |V'| G'/phi du,
+  (A) by quadrature in u, (B) by quadrature in t = ln(Delta/u); they must agree to 1e-30.
+
+Writes tests/data/edges.json. Never uses granshear's output.
+"""
+
+import json
+import os
+
+from mpmath import mp, mpf
+
+from reference_common import OUT_DIR
+
+mp.dps = 40
+
+P = dict(phi_m=mpf("0.5"), phi_max=mpf("0.65"), f0=mpf(1), mu_t0=mpf(1), mu=mpf("0.36"), dilatancy=mpf("4.7"))
+PF = dict(phi_m=0.5, phi_max=0.65, f0=1.0, mu_t0=1.0, mu=0.36, dilatancy=4.7)
+
+
+def k_of(theta):
+    return 1 - P["dilatancy"] * (mp.tan(theta) - P["mu"])
+
+
+def log_gap_closed(theta, z):
+    d = P["phi_max"] - P["phi_m"]
+    log_ratio = mp.log(P["phi_m"] / d) + k_of(theta) * P["phi_max"] * z / P["f0"]
+    # phi/u = R, u = phiM/(1 + R): ln u = ln phiM - ln(1 + R), R = e^{log_ratio}.
+    return mp.log(P["phi_max"]) - (log_ratio + mp.log1p(mp.exp(-log_ratio)))
+
+
+def log_gap_quadrature(theta, z):
+    d = P["phi_max"] - P["phi_m"]
+    k = k_of(theta)
+    depth = lambda v: mp.quad(lambda t: -P["f0"] / (k * (P["phi_max"] - mp.exp(t))), [mp.log(d), v])
+    guess = log_gap_closed(theta, z)
+    return mp.findroot(lambda v: depth(v) - z, guess)
+
+
+def weight(theta, log_gap):
+    d = P["phi_max"] - P["phi_m"]
+    return P["f0"] * (mp.log(d) - log_gap) / k_of(theta)
+
+
+def flux_density_u(theta, u):
+    d = P["phi_max"] - P["phi_m"]
+    k = k_of(theta)
+    s = mp.sin(theta) - P["mu"] * mp.cos(theta)
+    f = P["f0"] * mp.log(d / u)
+    # |V'| G'/phi = sqrt(s F/K) * (u/(Delta sqrt(muT0))) * (F0/(u K)) / phi
+    w = mp.sqrt(s * f / k) * P["f0"] / (d * mp.sqrt(P["mu_t0"]) * k * (P["phi_max"] - u))
+    return f / k * w
+
+
+def plate_flux(theta, h, vs, route):
+    d = P["phi_max"] - P["phi_m"]
+    lu = log_gap_closed(theta, h)
+    slip = weight(theta, lu) * vs
+    if route == "u":
+        core = mp.quad(lambda u: flux_density_u(theta, u), [mp.exp(lu), d * mpf(10) ** -30, d * mpf("1e-8"), d])
+    else:
+        t_end = mp.log(d) - lu
+        core = mp.quad(lambda t: flux_density_u(theta, d * mp.exp(-t)) * d * mp.exp(-t), [0, 1, 20, 80, t_end])
+    return slip + core
+
+
+def main():
+    theta = mpf(float(mp.radians(25)))  # the double the tests pass
+    cases = []
+    for z in ["2500", "3500", "100000"]:
+        za, zb = log_gap_closed(theta, mpf(z)), log_gap_quadrature(theta, mpf(z))
+        assert abs(za - zb) < mpf(10) ** -30 * abs(za), (z, za, zb)
+        tau = mp.cos(theta) * weight(theta, za)
+        cases.append(dict(kind="heap-tau-zz", params=PF, theta=float(theta), z=float(z), value=float(tau)))
+        cases.append(dict(kind="heap-log-gap", params=PF, theta=float(theta), z=float(z), value=float(za)))
+    for h in ["2400", "3000", "100000"]:
+        qa, qb = plate_flux(theta, mpf(h), mpf("0.1"), "u"), plate_flux(theta, mpf(h), mpf("0.1"), "t")
+        assert abs(qa - qb) < mpf(10) ** -25 * qa, (h, qa, qb)
+        cases.append(dict(kind="plate-flux", params=PF, theta=float(theta), h=float(h), vs=0.1, value=float(qa)))
+    # theta_max = atan(mu + muT/muN) where the sum exceeds the largest double.
+    mu, dil = mpf(float("1e308")), mpf(float("1e-308"))
+    extreme = dict(PF, mu=1e308, dilatancy=1e-308)
+    cases.append(dict(kind="theta-max", params=extreme, theta=0.0, value=float(mp.atan(mu + 1 / dil))))
+    with open(os.path.join(OUT_DIR, "edges.json"), "w") as out:
+        json.dump(cases, out, indent=1)
+        out.write("\n")
+
+
+if __name__ == "__main__":
+    main()
