@@ -148,3 +148,25 @@ fn deep_depths_are_reached_or_refused_never_nan() {
     let end = flow.compactions(&[f64::MAX]).unwrap();
     assert!(end.log_gaps[0].is_finite() && end.points[0].gap == 0.0);
 }
+
+#[test]
+fn deep_gravity_layer_keeps_its_weight_and_solves() {
+    use granshear::numeric::gravity::GravityShear;
+    let p = Params::default();
+    let closure = PaperClosure::new(p).unwrap();
+    // At rest deep down, τzz = F(φ) with dτzz/dz = φ → φM: over the static logistic
+    // u/φ = (u*/φ*) e^{−(z − z_loc)/L0}, F0 ln(Δ/u) gains exactly φM Δz once u ≪ φM.
+    let profile = GravityShear::new(&closure, 5000.0, 0.6, 2.0).unwrap().profile(5).unwrap();
+    for i in 2..5 {
+        let gain = profile.tau_zz[i] - profile.tau_zz[i - 1];
+        let want = p.phi_max * (profile.z[i] - profile.z[i - 1]);
+        assert!((gain - want).abs() < 1e-11 * want, "tau_zz gain {gain} vs {want}");
+    }
+    // Thick layers: the drop of a localized layer does not depend on h, within the estimate.
+    let thin = GravityShear::new(&closure, 100.0, 0.6, 2.0).unwrap().solve().unwrap();
+    for h in [1e6, 1e8] {
+        let thick = GravityShear::new(&closure, h, 0.6, 2.0).unwrap().solve().unwrap();
+        let diff = (thick.velocity_drop - thin.velocity_drop).abs();
+        assert!(diff <= thick.velocity_drop_error + thin.velocity_drop_error, "h = {h}: {diff:e}");
+    }
+}

@@ -67,6 +67,22 @@ fn from_log_odds(phi_max: f64, y: f64) -> Compaction {
     Compaction { phi: phi_max / (1.0 + y.exp()), gap: phi_max / (1.0 + (-y).exp()) }
 }
 
+/// ln u of the compaction of log-odds y = ln(u/φ): ln φM − ln(1 + e^{−y}), finite where u
+/// itself underflows (y < −745), as deep in a thick layer.
+fn log_gap_of_odds(phi_max: f64, y: f64) -> f64 {
+    if y < 0.0 {
+        phi_max.ln() + y - y.exp().ln_1p()
+    } else {
+        phi_max.ln() - (-y).exp().ln_1p()
+    }
+}
+
+/// Below this ln u (u ≈ 1e-304), F′ = F0/u is near overflow and u near underflow: the
+/// density ODEs and τzz take F and u F′ from ln u ([`Closure::contact_stress_at_log_gap`],
+/// [`Closure::contact_stress_log_slope`]), so a thick layer keeps compacting and its
+/// pressure keeps growing with depth.
+const LOG_GAP_DEEP: f64 = -700.0;
+
 /// The solved layer.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct GravityShearSolution {
@@ -173,6 +189,47 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         (numerator_slope * lambda - numerator * lambda_slope) / (lambda * lambda)
     }
 
+    /// u H′(φ) at the compaction of log-odds y: from ln u deep in the layer (u F′ finite
+    /// where F′ overflows), else u times [`GravityShear::moving_pressure_slope`].
+    fn moving_gap_slope(&self, c: Compaction, y: f64) -> f64 {
+        let log_gap = log_gap_of_odds(self.closure.phi_max(), y);
+        if log_gap >= LOG_GAP_DEEP {
+            return c.gap * self.moving_pressure_slope(c);
+        }
+        let cl = self.closure;
+        let (ratio, lambda) = self.ratio_terms(c);
+        let numerator = ratio * self.s + cl.contact_stress_at_log_gap(log_gap);
+        let numerator_slope = c.gap * cl.dilatancy_slope(c) * self.s + cl.contact_stress_log_slope(log_gap);
+        let lambda_slope = c.gap * (cl.friction_slope(c) * ratio + cl.friction(c) * cl.dilatancy_slope(c));
+        (numerator_slope * lambda - numerator * lambda_slope) / (lambda * lambda)
+    }
+
+    /// u F′(φ) at the compaction of log-odds y, from ln u deep in the layer.
+    fn static_gap_slope(&self, c: Compaction, y: f64) -> f64 {
+        let log_gap = log_gap_of_odds(self.closure.phi_max(), y);
+        if log_gap >= LOG_GAP_DEEP {
+            c.gap * self.static_slope(c)
+        } else {
+            self.closure.contact_stress_log_slope(log_gap)
+        }
+    }
+
+    /// τzz at the compaction of log-odds y: H(φ) where the layer moves, F(φ) at rest, F
+    /// from ln u deep in the layer.
+    fn pressure_at(&self, c: Compaction, y: f64, moving: bool) -> f64 {
+        let log_gap = log_gap_of_odds(self.closure.phi_max(), y);
+        if log_gap >= LOG_GAP_DEEP {
+            return if moving { self.moving_pressure(c) } else { self.closure.contact_stress(c) };
+        }
+        let f = self.closure.contact_stress_at_log_gap(log_gap);
+        if moving {
+            let (ratio, lambda) = self.ratio_terms(c);
+            (ratio * self.s + f) / lambda
+        } else {
+            f
+        }
+    }
+
     /// φ* with S = μ(φ*)F(φ*), or None without friction (see [`phi_star`]).
     pub fn phi_star(&self) -> Result<Option<Compaction>> {
         phi_star(self.closure, self.s)
@@ -198,7 +255,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
     fn descend(
         &self,
         ode: &Dop853,
-        slope: impl Fn(Compaction) -> f64,
+        gap_slope: impl Fn(Compaction, f64) -> f64,
         start: Compaction,
         depth: f64,
         stop_gap: Option<f64>,
@@ -207,7 +264,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let bound = start.gap * depth;
         let rate = |_z: f64, y: &State<2>| {
             let c = from_log_odds(phi_max, y[0]);
-            State::<2>::new(-phi_max / (c.gap * slope(c)), c.gap / bound)
+            State::<2>::new(-phi_max / gap_slope(c, y[0]), c.gap / bound)
         };
         let y0 = State::<2>::new(log_odds(start), 0.0);
         let solution = match stop_gap {
@@ -240,10 +297,10 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         star: Option<Compaction>,
     ) -> Result<(Compaction, Option<f64>, f64, u32)> {
         let (end, reached, mass, evals) =
-            self.descend(ode, |c| self.moving_pressure_slope(c), top, self.h, star.map(|s| s.gap))?;
+            self.descend(ode, |c, y| self.moving_gap_slope(c, y), top, self.h, star.map(|s| s.gap))?;
         if reached < self.h {
             let (bottom, _, rest, more) =
-                self.descend(ode, |c| self.static_slope(c), end, self.h - reached, None)?;
+                self.descend(ode, |c, y| self.static_gap_slope(c, y), end, self.h - reached, None)?;
             return Ok((bottom, Some(reached), mass + rest, evals + more));
         }
         Ok((end, None, mass, evals))
@@ -279,7 +336,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
     fn conserving_top(&self, ode: &Dop853, star: Option<Compaction>) -> Result<(Compaction, f64, u32)> {
         let cl = self.closure;
         let (_, _, static_deficit, mut evaluations) =
-            self.descend(ode, |c| self.static_slope(c), self.rest_top, self.h, None)?;
+            self.descend(ode, |c, y| self.static_gap_slope(c, y), self.rest_top, self.h, None)?;
         // Search φ(0) in its log-odds ln(u/φ) (which resolves φ(0) ≪ φM to its own digits)
         // between φ* (or φM) and looser packings; mass conservation may put it below φm,
         // which is returned with a warning, never clamped.
@@ -342,7 +399,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         let cl = self.closure;
         if self.s <= cl.friction(self.rest_top) * cl.contact_stress(self.rest_top) {
             let (rest_bottom, _, _, evaluations) =
-                self.descend(&self.ode, |c| self.static_slope(c), self.rest_top, self.h, None)?;
+                self.descend(&self.ode, |c, y| self.static_gap_slope(c, y), self.rest_top, self.h, None)?;
             return Ok(GravityShearSolution {
                 state: ShearState::Static,
                 phi_top: self.rest_top,
@@ -423,19 +480,20 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         };
         let phi_max = cl.phi_max();
         // In the log-odds ln(u/φ), as in `descend`.
-        let integrate = |slope: &dyn Fn(Compaction) -> f64, start: Compaction, z0: f64, out: &[f64]| {
-            let rate = |_z: f64, y: &State<1>| {
-                let c = from_log_odds(phi_max, y[0]);
-                State::<1>::new(-phi_max / (c.gap * slope(c)))
+        let integrate =
+            |gap_slope: &dyn Fn(Compaction, f64) -> f64, start: Compaction, z0: f64, out: &[f64]| {
+                let rate = |_z: f64, y: &State<1>| {
+                    let c = from_log_odds(phi_max, y[0]);
+                    State::<1>::new(-phi_max / gap_slope(c, y[0]))
+                };
+                self.ode.solve(rate, z0, State::<1>::new(log_odds(start)), out)
             };
-            self.ode.solve(rate, z0, State::<1>::new(log_odds(start)), out)
-        };
         let (upper, lower): (Vec<f64>, Vec<f64>) =
             z.iter().partition(|&&x| x <= moving_end && moving_end > 0.0);
         let mut odds = Vec::with_capacity(points);
         let mut evaluations = solution.evaluations;
         if !upper.is_empty() {
-            let moving = integrate(&|c| self.moving_pressure_slope(c), solution.phi_top, 0.0, &upper)?;
+            let moving = integrate(&|c, y| self.moving_gap_slope(c, y), solution.phi_top, 0.0, &upper)?;
             evaluations += moving.evaluations;
             odds.extend(moving.y.iter().map(|y| y[0]));
         }
@@ -445,7 +503,7 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             } else {
                 (solution.phi_top, 0.0)
             };
-            let resting = integrate(&|c| self.static_slope(c), start, z0, &lower)?;
+            let resting = integrate(&|c, y| self.static_gap_slope(c, y), start, z0, &lower)?;
             evaluations += resting.evaluations;
             odds.extend(resting.y.iter().map(|y| y[0]));
         }
@@ -481,8 +539,9 @@ impl<'c, C: Closure> GravityShear<'c, C> {
         }
         let tau_zz = compactions
             .iter()
+            .zip(&odds)
             .enumerate()
-            .map(|(i, &c)| if i < moving_points { self.moving_pressure(c) } else { cl.contact_stress(c) })
+            .map(|(i, (&c, &y))| self.pressure_at(c, y, i < moving_points))
             .collect();
         Ok(Profile {
             z,
