@@ -170,3 +170,47 @@ fn deep_gravity_layer_keeps_its_weight_and_solves() {
         assert!(diff <= thick.velocity_drop_error + thin.velocity_drop_error, "h = {h}: {diff:e}");
     }
 }
+
+#[derive(Debug, Deserialize)]
+struct LayerCase {
+    kind: String,
+    params: Params,
+    h: f64,
+    phi0: f64,
+    s: f64,
+    phi_top: f64,
+    value: f64,
+}
+
+#[test]
+fn closed_form_localized_layers_near_phi_max_and_with_underflowing_u_star() {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let layers: Vec<LayerCase> = all
+        .into_iter()
+        .filter(|c| c["kind"] == "gravity-localized")
+        .map(|c| serde_json::from_value(c).unwrap())
+        .collect();
+    assert!(layers.len() >= 4);
+    for case in layers {
+        assert_eq!(case.kind, "gravity-localized");
+        let inputs = Inputs { h: Some(case.h), phi0: Some(case.phi0), s: Some(case.s), ..Inputs::default() };
+        let z = eval("gravity-localization-depth", &case.params, inputs).unwrap().value.unwrap();
+        let err = common::relative_error(z, case.value);
+        // z_loc = L ln(a(0)/a*): one ulp of S moves it by L S ε/(μF0), 6.5e-12 relative for
+        // the thin layer; 2e-12 covers every case with margin.
+        assert!(err < 2e-12, "h = {}, s = {}: z_loc {z} vs {} ({err:e})", case.h, case.s, case.value);
+        let top = eval("gravity-phi-top", &case.params, inputs).unwrap().value.unwrap();
+        assert!((top - case.phi_top).abs() <= 4.0 * f64::EPSILON, "phi(0) {top} vs {}", case.phi_top);
+    }
+}
+
+#[test]
+fn general_gravity_path_refuses_an_underflowing_u_star_naming_s() {
+    use granshear::Error;
+    let q = Quantity::from_name("gravity-localization-depth").unwrap();
+    let inputs = Inputs { h: Some(1000.0), phi0: Some(0.64999999), s: Some(300.0), ..Inputs::default() };
+    let numeric = Options { method: granshear::eval::Method::Numeric, ..Options::default() };
+    let e = evaluate_with(q, &Params::default(), &inputs, &numeric).unwrap_err();
+    assert!(matches!(e, Error::OutOfRange { name: "s", .. }), "{e}");
+}

@@ -205,7 +205,12 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
     }
     let uniform = phi_top_uniform(p, h, phi0)?;
     let uniform_bottom = logistic::profile(p.phi_max, uniform, h / l);
-    if p.mu == 0.0 || uniform_bottom.gap > phi_star(p, s)?.gap {
+    // Compared in logs: both gaps underflow in thick layers under a large S. Along the
+    // logistic, ln u(h) = ln φM + ln(a e^{−h/L}) − ln(1 + a e^{−h/L}), a = u(0)/φ(0).
+    let log_ae = uniform.gap.ln() - uniform.phi.ln() - h / l;
+    let log_bottom_gap = p.phi_max.ln() + log_ae - log_one_plus_exp(log_ae);
+    let log_star_gap = p.delta().ln() - s / (p.mu * p.f0);
+    if p.mu == 0.0 || log_bottom_gap > log_star_gap {
         let state = ShearState::Moving;
         return Ok(GravityLayer {
             state,
@@ -216,23 +221,42 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
         });
     }
     let star = phi_star(p, s)?;
-    let a_star = star.gap / star.phi;
+    // ln u* = ln Δ − S/(μF0), from the logarithm (above): u* itself underflows for
+    // S/(μF0) > 745 while the layer still localizes (its top within e^{-745} of φM).
+    // ln(φM/φ*) = −ln(1 − u*/φM), and ln a* = ln(u*/φ*).
+    let log_tight = -(-star.gap / p.phi_max).ln_1p();
+    let log_a_star = log_star_gap - p.phi_max.ln() + log_tight;
     // ln(1 − u0(1 − e^{−H})/φM), the rest mass deficit per φM L0.
     let rest_deficit = (rest_top.gap * (-h / l0).exp_m1() / p.phi_max).ln_1p();
-    let depth_of = |top: Compaction| l * (top.gap / top.phi / a_star).ln();
-    let excess = |log_gap: f64| {
-        let top = Compaction::from_gap(p.phi_max, log_gap.exp());
-        let rest = (h - depth_of(top)).max(0.0);
+    // The unknown is d = ln(u(0)/u*) ≥ 0, not ln u(0): the localization depth
+    // z_loc = L ln(a(0)/a*) = L (d − ln(φ(0)/φ*)) is then a difference of nothing but
+    // small terms, and Brent's relative tolerance on d is one on z_loc. Written in
+    // ln u(0) − ln u* and φ(0)/φ*, thin layers near φM lost up to 3.6e-4 of z_loc.
+    // ln(φ(0)/φ*) = ln(1 − (u(0) − u*)/φ*) = ln1p(−u* expm1(d)/φ*).
+    // u(0) − u* = u* expm1(d), or u(0) = e^{ln u* + d} itself where u* has underflowed.
+    let gap_excess =
+        |d: f64| if star.gap > 1e-290 { star.gap * d.exp_m1() } else { (log_star_gap + d).exp() - star.gap };
+    let log_phi_ratio = |d: f64| (-gap_excess(d) / star.phi).ln_1p();
+    let depth_of = |d: f64| l * (d - log_phi_ratio(d));
+    let excess = |d: f64| {
+        let rest = (h - depth_of(d)).max(0.0);
         let static_deficit = (star.gap * (-rest / l0).exp_m1() / p.phi_max).ln_1p();
-        l * (top.phi / star.phi).ln() + l0 * (static_deficit - rest_deficit)
+        l * log_phi_ratio(d) + l0 * (static_deficit - rest_deficit)
     };
-    // The top whose moving profile reaches φ* exactly at h: a(0) = a* e^{h/L}.
-    let deepest = p.phi_max / (1.0 + (-h / l).exp() / a_star);
+    // The top whose moving profile reaches φ* exactly at h: a(0) = a* e^{h/L}, so
+    // d = ln(u(0)/u*) = h/L + ln(φM/φ*) − ln(1 + a(0)).
+    let log_a_deep = log_a_star + h / l;
+    // Held where u(0) < φM (φ(0) > 0): for h ≫ L the top of that profile is φ(0) → 0, and
+    // rounding must not carry u(0) = e^{ln u* + d} past φM (ln u* + d rounds by ~|ln u*| ε).
+    let margin = 4.0 * f64::EPSILON * (2.0 + log_star_gap.abs());
+    let loosest = (p.phi_max * (1.0 - margin)).ln() - log_star_gap;
+    let deepest = (h / l + log_tight - log_one_plus_exp(log_a_deep)).min(loosest);
     let root = Brent::default()
-        .find(excess, star.gap.ln(), deepest.ln())
+        .find(excess, 0.0, deepest)
         .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
-    let top = Compaction::from_gap(p.phi_max, root.value.exp());
-    let depth = depth_of(top).clamp(0.0, h);
+    let log_top_gap = log_star_gap + root.value;
+    let top = Compaction::from_gap(p.phi_max, log_top_gap.exp());
+    let depth = depth_of(root.value).clamp(0.0, h);
     Ok(GravityLayer {
         state: ShearState::Localized,
         phi_top: top,
@@ -240,6 +264,15 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
         localization_depth: Some(depth),
         evaluations: root.evaluations,
     })
+}
+
+/// ln(1 + e^x) without overflow or loss of digits for either sign of x.
+fn log_one_plus_exp(x: f64) -> f64 {
+    if x < 0.0 {
+        x.exp().ln_1p()
+    } else {
+        x + (-x).exp().ln_1p()
+    }
 }
 
 /// The rest compaction at the upper plate must lie in [φm, φM).

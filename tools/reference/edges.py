@@ -19,10 +19,12 @@ from mpmath import mp, mpf
 
 from reference_common import OUT_DIR
 
-mp.dps = 40
+mp.dps = 50
 
-P = dict(phi_m=mpf("0.5"), phi_max=mpf("0.65"), f0=mpf(1), mu_t0=mpf(1), mu=mpf("0.36"), dilatancy=mpf("4.7"))
 PF = dict(phi_m=0.5, phi_max=0.65, f0=1.0, mu_t0=1.0, mu=0.36, dilatancy=4.7)
+# The doubles the tests pass, exactly: near phi_M, u0 = phi_M - phi0 moves by 2e-9 relative
+# between the decimal 0.65 and its double.
+P = {k: mpf(v) for k, v in PF.items()}
 
 
 def k_of(theta):
@@ -71,6 +73,44 @@ def plate_flux(theta, h, vs, route):
     return slip + core
 
 
+def gravity_layer(h, phi0, s, route):
+    """The localized layer of the paper's closure (analytic/gravity.rs's reading): the moving
+    logistic (length L) from phi(0) down to phi*, the static one (L0) below; the mass equals
+    the mass at rest. Route "closed": the logistic masses in closed form; route "quad": the
+    masses by quadrature of the profiles. Returns (phi(0), z_loc)."""
+    pm, d = P["phi_max"], P["phi_max"] - P["phi_m"]
+    l0 = P["f0"] / pm
+    l = l0 / (1 + P["mu"] * P["dilatancy"])
+    u_star = d * mp.exp(-s / (P["mu"] * P["f0"]))
+    a_star = u_star / (pm - u_star)
+    a0 = (pm - phi0) / phi0
+
+    def mass(a, length, depth):
+        if route == "closed":
+            return pm * length * mp.log((mp.exp(depth / length) + a) / (1 + a))
+        return mp.quad(lambda z: pm / (1 + a * mp.exp(-z / length)), [0, depth])
+
+    rest = mass(a0, l0, h)
+
+    def balance(log_a_top):
+        a_top = mp.exp(log_a_top)
+        z_loc = l * (log_a_top - mp.log(a_star))
+        return mass(a_top, l, z_loc) + mass(a_star, l0, h - z_loc) - rest, z_loc
+
+    lo, hi = mp.log(a_star), mp.log(a_star) + h / l
+    f_lo = balance(lo)[0]
+    assert f_lo * balance(hi)[0] < 0
+    for _ in range(400):  # bisection: slow, sure, and independent of granshear's Brent
+        mid = (lo + hi) / 2
+        if balance(mid)[0] * f_lo > 0:
+            lo = mid
+        else:
+            hi = mid
+    root = (lo + hi) / 2
+    a_top = mp.exp(root)
+    return pm / (1 + a_top), balance(root)[1]
+
+
 def main():
     theta = mpf(float(mp.radians(25)))  # the double the tests pass
     cases = []
@@ -84,6 +124,20 @@ def main():
         qa, qb = plate_flux(theta, mpf(h), mpf("0.1"), "u"), plate_flux(theta, mpf(h), mpf("0.1"), "t")
         assert abs(qa - qb) < mpf(10) ** -25 * qa, (h, qa, qb)
         cases.append(dict(kind="plate-flux", params=PF, theta=float(theta), h=float(h), vs=0.1, value=float(qa)))
+    for h, phi0, sh in [("1000", "0.64999999", "300"), ("1000", "0.64999999", "250"),
+                        ("5.7e-4", "0.64999987", "thin"), ("60", "0.55", "0.9")]:
+        hh, p0 = mpf(float(h)), mpf(float(phi0))
+        if sh == "thin":
+            # Just above S = mu F(phi0(0)), so that the thin layer localizes: ln(u0/u*) = h/(4L).
+            l = P["f0"] / P["phi_max"] / (1 + P["mu"] * P["dilatancy"])
+            u0 = P["phi_max"] - p0
+            sh = repr(float(P["mu"] * P["f0"] * (mp.log((P["phi_max"] - P["phi_m"]) / u0) + hh / (4 * l))))
+        ss = mpf(float(sh))
+        ta, za = gravity_layer(hh, p0, ss, "closed")
+        tb, zb = gravity_layer(hh, p0, ss, "quad") if float(h) < 100 else (ta, za)
+        assert abs(za - zb) < mpf(10) ** -25 * za and abs(ta - tb) < mpf(10) ** -28, (h, za, zb)
+        inputs = dict(h=float(h), phi0=float(phi0), s=float(sh))
+        cases.append(dict(kind="gravity-localized", params=PF, theta=0.0, **inputs, phi_top=float(ta), value=float(za)))
     # theta_max = atan(mu + muT/muN) where the sum exceeds the largest double.
     mu, dil = mpf(float("1e308")), mpf(float("1e-308"))
     extreme = dict(PF, mu=1e308, dilatancy=1e-308)

@@ -416,6 +416,17 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             });
         }
         let star = self.phi_star()?;
+        if let Some(st) = star.filter(|st| st.gap < f64::MIN_POSITIVE) {
+            // u* = φM − φ* below the smallest normal double: the stop of the moving law
+            // (and the profiles through φ*) cannot be placed from u*; refuse, naming S.
+            let top = cl.friction(st) * cl.contact_stress_at_log_gap(f64::MIN_POSITIVE.ln());
+            return Err(Error::out_of_range(
+                "s",
+                self.s,
+                Range::open(0.0, top),
+                "(the general path needs u* = phi_M - phi* above 2.2e-308; the paper closure's closed form goes further)",
+            ));
+        }
         let (top, bracket_error, mut evaluations) = self.conserving_top(&self.ode, star)?;
         // The ODE's share of the error: the same solve with tolerances 16 times looser,
         // whose difference over-estimates the error of the tighter one.
