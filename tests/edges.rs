@@ -214,3 +214,49 @@ fn general_gravity_path_refuses_an_underflowing_u_star_naming_s() {
     let e = evaluate_with(q, &Params::default(), &inputs, &numeric).unwrap_err();
     assert!(matches!(e, Error::OutOfRange { name: "s", .. }), "{e}");
 }
+
+#[derive(Debug, Deserialize)]
+struct ChuteCase {
+    kind: String,
+    params: Params,
+    p: f64,
+    phi_w: f64,
+    value: f64,
+}
+
+#[test]
+fn numeric_chute_estimates_cover_the_error_and_are_not_absurd_at_high_pressure() {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let numeric = Options { method: granshear::eval::Method::Numeric, ..Options::default() };
+    let mut seen = 0;
+    for raw in all.into_iter().filter(|c| c["kind"].as_str().is_some_and(|k| k.starts_with("chute-"))) {
+        let case: ChuteCase = serde_json::from_value(raw).unwrap();
+        let q = Quantity::from_name(&case.kind).unwrap();
+        let inputs = Inputs { p: Some(case.p), phi_w: Some(case.phi_w), ..Inputs::default() };
+        let e = evaluate_with(q, &case.params, &inputs, &numeric).unwrap();
+        let (got, estimate) = (e.value.unwrap(), e.error_estimate.expect("an estimate"));
+        let err = (got - case.value).abs();
+        assert!(
+            err < 1e-12 * case.value,
+            "{} P = {}: {got} vs {} ({:e})",
+            case.kind,
+            case.p,
+            case.value,
+            err / case.value
+        );
+        assert!(
+            err <= estimate.max(2.0 * f64::EPSILON * case.value),
+            "{}: estimate {estimate:e} < {err:e}",
+            case.kind
+        );
+        assert!(estimate < 1e-10 * case.value, "{} P = {}: absurd estimate {estimate:e}", case.kind, case.p);
+        seen += 1;
+    }
+    assert_eq!(seen, 8);
+    // Beyond u* = e^-680 the general path refuses P, naming the range.
+    let inputs = Inputs { p: Some(800.0), phi_w: Some(0.6), ..Inputs::default() };
+    let q = Quantity::from_name("chute-velocity-jump").unwrap();
+    let e = evaluate_with(q, &Params::default(), &inputs, &numeric).unwrap_err();
+    assert!(matches!(e, granshear::Error::OutOfRange { name: "p", .. }), "{e}");
+}

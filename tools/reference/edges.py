@@ -111,6 +111,25 @@ def gravity_layer(h, phi0, s, route):
     return pm / (1 + a_top), balance(root)[1]
 
 
+def chute(pressure, phi_w):
+    """Layer width (closed form of eq. denschute for constant mu, muN/muT:
+    (F0/(r phiM)) [ln(phi/u)] from phi_w to phi*) and velocity jump (eq. velochute by
+    quadrature in ln u, the integrand sqrt((P - F)/(r muT0)) F0/(Delta r phi) du)."""
+    pm, d, r = P["phi_max"], P["phi_max"] - P["phi_m"], P["dilatancy"]
+    log_star = mp.log(d) - pressure / P["f0"]
+    u_star, u_w = mp.exp(log_star), pm - phi_w
+    width = P["f0"] / (r * pm) * ((mp.log(pm - u_star) - log_star) - (mp.log(phi_w) - mp.log(u_w)))
+    def density(t):
+        u = mp.exp(t)
+        f = P["f0"] * (mp.log(d) - t)
+        return mp.sqrt(max(pressure - f, 0) / (r * P["mu_t0"])) * P["f0"] / (d * r * (pm - u)) * u
+    jump = mp.quad(density, mp.linspace(log_star, mp.log(u_w), 40))
+    # Second route for the width: quadrature of (F0/r) dphi/(phi u) in ln u.
+    width_b = mp.quad(lambda t: P["f0"] / r / (pm - mp.exp(t)), mp.linspace(log_star, mp.log(u_w), 40))
+    assert abs(width - width_b) < mpf(10) ** -30 * width
+    return width, jump
+
+
 def main():
     theta = mpf(float(mp.radians(25)))  # the double the tests pass
     cases = []
@@ -138,6 +157,10 @@ def main():
         assert abs(za - zb) < mpf(10) ** -25 * za and abs(ta - tb) < mpf(10) ** -28, (h, za, zb)
         inputs = dict(h=float(h), phi0=float(phi0), s=float(sh))
         cases.append(dict(kind="gravity-localized", params=PF, theta=0.0, **inputs, phi_top=float(ta), value=float(za)))
+    for pressure in ["40", "100", "300", "600"]:
+        width, jump = chute(mpf(float(pressure)), mpf(0.6))
+        cases.append(dict(kind="chute-layer-width", params=PF, theta=0.0, p=float(pressure), phi_w=0.6, value=float(width)))
+        cases.append(dict(kind="chute-velocity-jump", params=PF, theta=0.0, p=float(pressure), phi_w=0.6, value=float(jump)))
     # theta_max = atan(mu + muT/muN) where the sum exceeds the largest double.
     mu, dil = mpf(float("1e308")), mpf(float("1e-308"))
     extreme = dict(PF, mu=1e308, dilatancy=1e-308)

@@ -18,6 +18,9 @@ use crate::numeric::ode::{Dop853, State};
 use crate::numeric::quad::{Integral, TanhSinh};
 use crate::numeric::roots::{expand_bracket, Brent};
 
+/// ln u* below which [`ChuteSolver::new`] refuses P (see there).
+const LOG_GAP_FLOOR: f64 = -680.0;
+
 /// A vertical chute under pressure P for a closure, with its plug solved.
 ///
 /// ```
@@ -64,11 +67,26 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
         // F(φm) = 0 < P; F grows without bound as u → 0: step ln u down until F > P.
         let (a, b) = expand_bracket(excess, delta.ln(), -1.0, 2.0, 64)?;
         let root = Brent::default().find(excess, a, b)?;
+        // Deeper than u* = e^{-680} the layer integrands (F′ ~ 1/u, μT ~ 1/u²) leave the
+        // doubles: refuse P there, naming the reachable range.
+        if root.value < LOG_GAP_FLOOR {
+            let top = closure.contact_stress_at_log_gap(LOG_GAP_FLOOR);
+            return Err(Error::out_of_range(
+                "p",
+                pressure,
+                Range::open(0.0, top),
+                "(the general path needs u* = phi_M - phi* above e^-680; the paper closure's closed form goes further)",
+            ));
+        }
         let plug = closure.at_gap(root.value.exp());
         // F evaluated near φm goes through φ − φm, which carries φ's rounding, an ulp of
         // φM: in a narrow dense range (Δ ≪ φM) that, not F's own rounding, limits u*.
+        // A closure singular at φM computes F from the gap there (the paper's does below
+        // u = Δ/2), so the ulp of φ counts only in proportion to u*/(Δ/2): as an absolute
+        // 2εφM it made the estimate of P/F0 = 100 layers 1e28 (F′(u*) times it).
+        let via_phi = (2.0 * plug.gap / delta).min(1.0);
         let rounding = 4.0 * f64::EPSILON * pressure.max(1.0) / closure.contact_stress_slope(plug)
-            + 2.0 * f64::EPSILON * closure.phi_max();
+            + 2.0 * f64::EPSILON * closure.phi_max() * via_phi;
         let plug_gap_error = plug.gap * root.error_estimate.abs() + rounding;
         let quadrature = TanhSinh { rel_tol: 1e-14, ..TanhSinh::default() };
         let ode = Dop853 { rtol: 1e-13, atol: 1e-15, ..Dop853::default() };
@@ -98,7 +116,14 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
     /// |V′| = ((P − F)/μN)^{1/2} (eq. velochute); F ≤ P up to rounding at the plug edge.
     fn shear_rate(&self, c: Compaction) -> f64 {
         let cl = self.closure;
-        ((self.pressure - cl.contact_stress(c)) / cl.normal_coefficient(c)).max(0.0).sqrt()
+        let normal = cl.normal_coefficient(c);
+        if normal.is_finite() {
+            ((self.pressure - cl.contact_stress(c)) / normal).max(0.0).sqrt()
+        } else {
+            // μN = (μN/μT) μT overflows below u ≈ 1e-154 for the paper's closure; μT^{−1/2}
+            // does not.
+            ((self.pressure - cl.contact_stress(c)) / cl.dilatancy(c)).max(0.0).sqrt() * cl.shear_mobility(c)
+        }
     }
 
     fn check_wall(&self, phi_w: f64) -> Result<Compaction> {
@@ -129,7 +154,24 @@ impl<'c, C: Closure> ChuteSolver<'c, C> {
     fn layer_integral(&self, phi_w: f64, f: impl Fn(Compaction) -> f64) -> Result<Integral> {
         let wall = self.check_wall(phi_w)?;
         let edge = f(self.plug).abs() * self.plug_gap_error;
-        let integral = self.integrate_gap(f, self.plug.gap, wall.gap);
+        // The integrands grow like 1/u towards the plug edge; over more than e^{40} in u the
+        // rule in u loses digits (P/F0 = 300: 1.5e-9; 700: 3.5 %), so integrate in ln u,
+        // where u f(u) is smooth.
+        let (low, high) = (self.plug.gap.ln(), wall.gap.ln());
+        let integral = if high - low > 40.0 {
+            let phi_max = self.closure.phi_max();
+            let rule = self.quadrature.integrate(
+                |t, _, _| {
+                    let u = t.exp();
+                    u * f(Compaction::from_gap(phi_max, u))
+                },
+                low,
+                high,
+            );
+            Integral { error_estimate: rule.error_estimate + 8.0 * f64::EPSILON * rule.value.abs(), ..rule }
+        } else {
+            self.integrate_gap(f, self.plug.gap, wall.gap)
+        };
         Ok(Integral { error_estimate: integral.error_estimate + edge, ..integral })
     }
 
