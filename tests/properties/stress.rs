@@ -201,8 +201,11 @@ fn thicknesses_from_1e_minus_8_to_1e6() {
                     );
                     assert!(solution.phi_top.phi > 0.0 && solution.phi_bottom.gap >= 0.0);
                 }
-                // φM − φ underflows in the static descent: a typed error.
-                Err(Error::NoConvergence { .. } | Error::NoSolution(_)) if h > 700.0 * l0 => {}
+                // φM − φ underflows in the static descent: a typed error; or u* underflows
+                // and the layer would localize there: S refused with its range.
+                Err(
+                    Error::NoConvergence { .. } | Error::NoSolution(_) | Error::OutOfRange { name: "s", .. },
+                ) if h > 700.0 * l0 => {}
                 Err(e) => panic!("{p:?} h = {h}: {e}"),
             }
         }

@@ -416,9 +416,17 @@ impl<'c, C: Closure> GravityShear<'c, C> {
             });
         }
         let star = self.phi_star()?;
-        if let Some(st) = star.filter(|st| st.gap < f64::MIN_POSITIVE) {
-            // u* = φM − φ* below the smallest normal double: the stop of the moving law
-            // (and the profiles through φ*) cannot be placed from u*; refuse, naming S.
+        let (top, bracket_error, mut evaluations) = self.conserving_top(&self.ode, star)?;
+        // The ODE's share of the error: the same solve with tolerances 16 times looser,
+        // whose difference over-estimates the error of the tighter one.
+        let coarse = Dop853 { rtol: 16.0 * self.ode.rtol, atol: 16.0 * self.ode.atol, ..self.ode };
+        let (coarse_top, _, coarse_evaluations) = self.conserving_top(&coarse, star)?;
+        evaluations += coarse_evaluations;
+        let (bottom, localization_depth, _, evals) = self.layer_below(&self.ode, top, star)?;
+        if let Some(st) = star.filter(|st| st.gap < f64::MIN_POSITIVE && bottom.gap < f64::MIN_POSITIVE) {
+            // u* = φM − φ* below the smallest normal double and a moving profile that gets
+            // as deep: the stop of the moving law (and the profiles through φ*) cannot be
+            // placed from u*; refuse, naming S. A layer that stays looser than φ* is right.
             let top = cl.friction(st) * cl.contact_stress_at_log_gap(f64::MIN_POSITIVE.ln());
             return Err(Error::out_of_range(
                 "s",
@@ -427,13 +435,6 @@ impl<'c, C: Closure> GravityShear<'c, C> {
                 "(the general path needs u* = phi_M - phi* above 2.2e-308; the paper closure's closed form goes further)",
             ));
         }
-        let (top, bracket_error, mut evaluations) = self.conserving_top(&self.ode, star)?;
-        // The ODE's share of the error: the same solve with tolerances 16 times looser,
-        // whose difference over-estimates the error of the tighter one.
-        let coarse = Dop853 { rtol: 16.0 * self.ode.rtol, atol: 16.0 * self.ode.atol, ..self.ode };
-        let (coarse_top, _, coarse_evaluations) = self.conserving_top(&coarse, star)?;
-        evaluations += coarse_evaluations;
-        let (bottom, localization_depth, _, evals) = self.layer_below(&self.ode, top, star)?;
         // The bottom and the depth carry the ODE's error (the coarse solve differs by more)
         // and φ(0)'s: moving the top by δφ shifts the moving profile by δz = H′ δφ/φ.
         let (coarse_bottom, coarse_depth, _, coarse_layer) = self.layer_below(&coarse, coarse_top, star)?;
