@@ -68,6 +68,13 @@ impl Evaluation {
                 estimate.evaluations
             ));
         }
+        if estimate.value == 0.0 && estimate.error_estimate.is_some_and(|e| e > 0.0) {
+            // A deep-layer value below what a double carries (see FreeSurface::velocity_at_depth).
+            warnings.push(format!(
+                "underflow: the value is below {:e}, given as 0",
+                estimate.error_estimate.unwrap_or_default()
+            ));
+        }
         Evaluation { value: Some(estimate.value), method, error_estimate: estimate.error_estimate, warnings }
     }
 
@@ -464,11 +471,18 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
             Evaluation::estimated(heap_flow()?.surface_velocity, "closed form (eq. vheap), exact series")
         }
         Quantity::HeapFlux => {
-            Evaluation::estimated(heap_flow()?.flux, "closed form (eq. qheap), exact series")
+            let flux = heap_flow()?.flux;
+            heap::finite_or_overflow(flux.value, "heap-flux", "f0 (Q grows like F0^{5/2}/muT0^{1/2})")?;
+            Evaluation::estimated(flux, "closed form (eq. qheap), exact series")
         }
         Quantity::PlateFluxSmallH => {
             let (theta, h, vs) = (need(Input::Theta)?, need(Input::H)?, need(Input::Vs)?);
             let plate = paper(PlateFlow::new(params, paper_closure, theta, h, vs)?.closed_form())?;
+            heap::finite_or_overflow(
+                plate.flux.value,
+                "plate-flux-small-h",
+                "h or vs (Q grows like h^{5/2} and Vs h)",
+            )?;
             Evaluation::estimated(plate.flux, "small-h form (eq. qsimp)")
         }
         Quantity::PlanePressure => {

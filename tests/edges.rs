@@ -1,0 +1,262 @@
+//! The edges of issue 11: deep layers where u = φM − φ underflows, overflowing inputs,
+//! and the error estimates there. References from `tools/reference/edges.py` (mpmath,
+//! 40 digits, two routes each) in `tests/data/edges.json`.
+
+mod common;
+
+use granshear::eval::{evaluate_with, Inputs, Options, Quantity};
+use granshear::model::PaperClosure;
+use granshear::numeric::free_surface::FreeSurface;
+use granshear::Params;
+use serde::Deserialize;
+
+#[derive(Debug, Deserialize)]
+struct Case {
+    kind: String,
+    params: Params,
+    theta: f64,
+    #[serde(default)]
+    z: f64,
+    #[serde(default)]
+    h: f64,
+    #[serde(default)]
+    vs: f64,
+    value: f64,
+}
+
+fn cases(kind: &str) -> Vec<Case> {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).expect("tests/data/edges.json");
+    let all: Vec<Case> = serde_json::from_str(&text).expect("edges.json parses");
+    let picked: Vec<Case> = all.into_iter().filter(|c| c.kind == kind).collect();
+    assert!(!picked.is_empty(), "no {kind} cases");
+    picked
+}
+
+fn eval(q: &str, p: &Params, inputs: Inputs) -> granshear::error::Result<granshear::eval::Evaluation> {
+    let quantity = Quantity::from_name(q).expect("known quantity");
+    evaluate_with(quantity, p, &inputs, &Options::default())
+}
+
+#[test]
+fn deep_heap_stress_keeps_growing_and_velocity_is_finite() {
+    for case in cases("heap-tau-zz") {
+        let closure = PaperClosure::new(case.params).unwrap();
+        let flow = FreeSurface::new(&closure, case.theta).unwrap();
+        let profile = flow.profile(&[0.0, 0.5 * case.z, case.z]).unwrap();
+        let got = profile.tau_zz[2];
+        let err = common::relative_error(got, case.value);
+        assert!(err < 1e-11, "tau_zz at z = {}: {got} vs {} ({err:e})", case.z, case.value);
+        assert!((profile.tau_xz[2] - case.theta.tan() * got).abs() <= 1e-15 * got);
+        for v in &profile.velocity {
+            assert!(v.is_finite() && *v >= 0.0, "velocity {v} at depth");
+        }
+        // V(0) is the surface velocity, however deep the profile goes.
+        let surface = flow.surface_velocity().value;
+        assert!((profile.velocity[0] - surface).abs() < 1e-12 * surface);
+        assert!(profile.warnings.iter().any(|w| w.starts_with("underflow")));
+        assert!(profile.velocity_error.is_finite());
+    }
+}
+
+#[test]
+fn deep_heap_log_gap_matches_the_closed_form() {
+    for case in cases("heap-log-gap") {
+        let closure = PaperClosure::new(case.params).unwrap();
+        let found = FreeSurface::new(&closure, case.theta).unwrap().compactions(&[case.z]).unwrap();
+        let err = common::relative_error(found.log_gaps[0], case.value);
+        assert!(err < 1e-12, "ln u at z = {}: {} vs {} ({err:e})", case.z, found.log_gaps[0], case.value);
+    }
+}
+
+#[test]
+fn deep_heap_velocity_is_zero_with_an_underflow_warning() {
+    let p = Params::default();
+    for z in [2500.0, 1e5, 1e300] {
+        let inputs = Inputs { theta: Some(25f64.to_radians()), z: Some(z), ..Inputs::default() };
+        let e = eval("heap-velocity", &p, inputs).unwrap();
+        assert_eq!(e.value, Some(0.0), "z = {z}");
+        let estimate = e.error_estimate.unwrap();
+        assert!(estimate > 0.0 && estimate < 1e-300, "estimate {estimate:e}");
+        assert!(e.warnings.iter().any(|w| w.starts_with("underflow")), "{:?}", e.warnings);
+    }
+}
+
+#[test]
+fn deep_plate_flux_with_slip_matches_mpmath() {
+    for case in cases("plate-flux") {
+        let inputs =
+            Inputs { theta: Some(case.theta), h: Some(case.h), vs: Some(case.vs), ..Inputs::default() };
+        let e = eval("plate-flux", &case.params, inputs).unwrap();
+        let got = e.value.unwrap();
+        let err = (got - case.value).abs();
+        assert!(err < 1e-11 * case.value, "h = {}: {got} vs {} ({:e})", case.h, case.value, err / case.value);
+        let estimate = e.error_estimate.unwrap();
+        assert!(
+            err <= estimate.max(4.0 * f64::EPSILON * case.value),
+            "estimate {estimate:e} < error {err:e}"
+        );
+        assert!(estimate < 1e-6 * case.value, "absurd estimate {estimate:e}");
+    }
+}
+
+#[test]
+fn theta_max_is_finite_where_mu_plus_inverse_dilatancy_overflows() {
+    for case in cases("theta-max") {
+        let e = eval("theta-max", &case.params, Inputs::default()).unwrap();
+        assert_eq!(e.value, Some(case.value));
+    }
+}
+
+#[test]
+fn overflowing_results_are_typed_errors_naming_the_cause() {
+    use granshear::Error;
+    let theta = Some(25f64.to_radians());
+    let big_f0 = Params { f0: 1e308, ..Params::default() };
+    let e = eval("heap-flux", &big_f0, Inputs { theta, ..Inputs::default() }).unwrap_err();
+    assert!(matches!(&e, Error::Overflow { name: cause, .. } if cause.starts_with("f0")), "{e}");
+    let inputs = Inputs { theta, h: Some(1e308), vs: Some(0.0), ..Inputs::default() };
+    let e = eval("plate-flux-small-h", &Params::default(), inputs).unwrap_err();
+    assert!(matches!(&e, Error::Overflow { name: cause, .. } if cause.starts_with('h')), "{e}");
+    let long = Params { f0: 1e308, dilatancy: 1e-308, ..Params::default() };
+    let e = eval("chute-layer-length", &long, Inputs::default()).unwrap_err();
+    assert!(matches!(&e, Error::Overflow { name: cause, .. } if cause.contains("f0")), "{e}");
+}
+
+#[test]
+fn an_impossible_friction_blames_mu_not_theta() {
+    use granshear::Error;
+    let steep = Params { mu: 1e308, ..Params::default() };
+    let theta = Some(25f64.to_radians());
+    for options in
+        [Options::default(), Options { method: granshear::eval::Method::Numeric, ..Options::default() }]
+    {
+        let q = Quantity::from_name("heap-flux").unwrap();
+        let e = evaluate_with(q, &steep, &Inputs { theta, ..Inputs::default() }, &options).unwrap_err();
+        assert!(matches!(e, Error::OutOfRange { name: "mu", .. }), "{e}");
+    }
+}
+
+#[test]
+fn deep_depths_are_reached_or_refused_never_nan() {
+    let closure = PaperClosure::new(Params::default()).unwrap();
+    let flow = FreeSurface::new(&closure, 25f64.to_radians()).unwrap();
+    let found = flow.compactions(&[1e300]).unwrap();
+    assert!(found.log_gaps[0].is_finite() && found.log_gaps[0] < -1e299);
+    let profile = flow.profile(&[0.0, 1e300]).unwrap();
+    assert!(profile.tau_zz[1].is_finite() && profile.tau_zz[1] > 1e299);
+    // |d ln u/dz| < 1 here, so even the largest double depth keeps ln u finite.
+    let end = flow.compactions(&[f64::MAX]).unwrap();
+    assert!(end.log_gaps[0].is_finite() && end.points[0].gap == 0.0);
+}
+
+#[test]
+fn deep_gravity_layer_keeps_its_weight_and_solves() {
+    use granshear::numeric::gravity::GravityShear;
+    let p = Params::default();
+    let closure = PaperClosure::new(p).unwrap();
+    // At rest deep down, τzz = F(φ) with dτzz/dz = φ → φM: over the static logistic
+    // u/φ = (u*/φ*) e^{−(z − z_loc)/L0}, F0 ln(Δ/u) gains exactly φM Δz once u ≪ φM.
+    let profile = GravityShear::new(&closure, 5000.0, 0.6, 2.0).unwrap().profile(5).unwrap();
+    for i in 2..5 {
+        let gain = profile.tau_zz[i] - profile.tau_zz[i - 1];
+        let want = p.phi_max * (profile.z[i] - profile.z[i - 1]);
+        assert!((gain - want).abs() < 1e-11 * want, "tau_zz gain {gain} vs {want}");
+    }
+    // Thick layers: the drop of a localized layer does not depend on h, within the estimate.
+    let thin = GravityShear::new(&closure, 100.0, 0.6, 2.0).unwrap().solve().unwrap();
+    for h in [1e6, 1e8] {
+        let thick = GravityShear::new(&closure, h, 0.6, 2.0).unwrap().solve().unwrap();
+        let diff = (thick.velocity_drop - thin.velocity_drop).abs();
+        assert!(diff <= thick.velocity_drop_error + thin.velocity_drop_error, "h = {h}: {diff:e}");
+    }
+}
+
+#[derive(Debug, Deserialize)]
+struct LayerCase {
+    kind: String,
+    params: Params,
+    h: f64,
+    phi0: f64,
+    s: f64,
+    phi_top: f64,
+    value: f64,
+}
+
+#[test]
+fn closed_form_localized_layers_near_phi_max_and_with_underflowing_u_star() {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let layers: Vec<LayerCase> = all
+        .into_iter()
+        .filter(|c| c["kind"] == "gravity-localized")
+        .map(|c| serde_json::from_value(c).unwrap())
+        .collect();
+    assert!(layers.len() >= 4);
+    for case in layers {
+        assert_eq!(case.kind, "gravity-localized");
+        let inputs = Inputs { h: Some(case.h), phi0: Some(case.phi0), s: Some(case.s), ..Inputs::default() };
+        let z = eval("gravity-localization-depth", &case.params, inputs).unwrap().value.unwrap();
+        let err = common::relative_error(z, case.value);
+        // z_loc = L ln(a(0)/a*): one ulp of S moves it by L S ε/(μF0), 6.5e-12 relative for
+        // the thin layer; 2e-12 covers every case with margin.
+        assert!(err < 2e-12, "h = {}, s = {}: z_loc {z} vs {} ({err:e})", case.h, case.s, case.value);
+        let top = eval("gravity-phi-top", &case.params, inputs).unwrap().value.unwrap();
+        assert!((top - case.phi_top).abs() <= 4.0 * f64::EPSILON, "phi(0) {top} vs {}", case.phi_top);
+    }
+}
+
+#[test]
+fn general_gravity_path_refuses_an_underflowing_u_star_naming_s() {
+    use granshear::Error;
+    let q = Quantity::from_name("gravity-localization-depth").unwrap();
+    let inputs = Inputs { h: Some(1000.0), phi0: Some(0.64999999), s: Some(300.0), ..Inputs::default() };
+    let numeric = Options { method: granshear::eval::Method::Numeric, ..Options::default() };
+    let e = evaluate_with(q, &Params::default(), &inputs, &numeric).unwrap_err();
+    assert!(matches!(e, Error::OutOfRange { name: "s", .. }), "{e}");
+}
+
+#[derive(Debug, Deserialize)]
+struct ChuteCase {
+    kind: String,
+    params: Params,
+    p: f64,
+    phi_w: f64,
+    value: f64,
+}
+
+#[test]
+fn numeric_chute_estimates_cover_the_error_and_are_not_absurd_at_high_pressure() {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let numeric = Options { method: granshear::eval::Method::Numeric, ..Options::default() };
+    let mut seen = 0;
+    for raw in all.into_iter().filter(|c| c["kind"].as_str().is_some_and(|k| k.starts_with("chute-"))) {
+        let case: ChuteCase = serde_json::from_value(raw).unwrap();
+        let q = Quantity::from_name(&case.kind).unwrap();
+        let inputs = Inputs { p: Some(case.p), phi_w: Some(case.phi_w), ..Inputs::default() };
+        let e = evaluate_with(q, &case.params, &inputs, &numeric).unwrap();
+        let (got, estimate) = (e.value.unwrap(), e.error_estimate.expect("an estimate"));
+        let err = (got - case.value).abs();
+        assert!(
+            err < 1e-12 * case.value,
+            "{} P = {}: {got} vs {} ({:e})",
+            case.kind,
+            case.p,
+            case.value,
+            err / case.value
+        );
+        assert!(
+            err <= estimate.max(2.0 * f64::EPSILON * case.value),
+            "{}: estimate {estimate:e} < {err:e}",
+            case.kind
+        );
+        assert!(estimate < 1e-10 * case.value, "{} P = {}: absurd estimate {estimate:e}", case.kind, case.p);
+        seen += 1;
+    }
+    assert_eq!(seen, 8);
+    // Beyond u* = e^-680 the general path refuses P, naming the range.
+    let inputs = Inputs { p: Some(800.0), phi_w: Some(0.6), ..Inputs::default() };
+    let q = Quantity::from_name("chute-velocity-jump").unwrap();
+    let e = evaluate_with(q, &Params::default(), &inputs, &numeric).unwrap_err();
+    assert!(matches!(e, granshear::Error::OutOfRange { name: "p", .. }), "{e}");
+}
