@@ -158,7 +158,10 @@ pub fn report_markdown(
         let _ = writeln!(
             md,
             "### {}\n\n![{}]({}.svg)\n\n{}\n",
-            file.scene.title, file.scene.title, file.stem, file.scene.caption
+            super::figure::markup::plain(&file.scene.title),
+            super::figure::markup::plain(&file.scene.title),
+            file.stem,
+            file.scene.caption
         );
         let _ = writeln!(
             md,
@@ -176,7 +179,7 @@ pub fn report_markdown(
         let _ = writeln!(md, "Nothing.");
     }
     for (title, d) in departures {
-        let _ = writeln!(md, "- {title}: {d}");
+        let _ = writeln!(md, "- {}: {d}", super::figure::markup::plain(title));
     }
     if let Some(performance) = performance {
         let _ = writeln!(md, "\n## Performance\n\n{performance}");

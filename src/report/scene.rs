@@ -36,10 +36,11 @@
 //! and the field. Tested by `tests/scenes.rs` and by `granshear reproduce` (byte-identical
 //! reports in CI).
 
-use super::figure::{Figure, Panel, Series};
+use super::figure::{Figure, Marker, Panel, Series};
 use crate::analytic::chute::{self as closed_chute, VerticalChute};
 use crate::analytic::heap::Heap;
 use crate::analytic::plate::Plate;
+use crate::asymptotics::heap_surface;
 use crate::error::{Error, Result};
 use crate::eval::refuse_unused;
 use crate::model::inputs::{Input, Inputs, ParamSpec};
@@ -93,6 +94,8 @@ pub enum Output {
     Flux,
     /// l(θ) = φM L(θ)/D against θ.
     Thickness,
+    /// (V(0) − V)/V(0) on log–log axes with the z^{3/2} law of the Bagnold-like layer.
+    VelocityLoss,
 }
 
 impl Output {
@@ -104,6 +107,7 @@ impl Output {
             Output::Compaction => "compaction",
             Output::Flux => "flux",
             Output::Thickness => "thickness",
+            Output::VelocityLoss => "velocity_loss",
         }
     }
 }
@@ -145,7 +149,7 @@ pub const LAYOUTS: &[LayoutSpec] = &[
     LayoutSpec {
         flow: SceneFlow::Heap,
         layout: Layout::Profiles,
-        outputs: &[Output::Velocity, Output::VelocityFit, Output::Compaction],
+        outputs: &[Output::Velocity, Output::VelocityFit, Output::Compaction, Output::VelocityLoss],
         general: &[Output::Velocity],
         reads: &[Input::Theta],
         sweeps: Some(Input::Theta),
@@ -416,7 +420,11 @@ impl Scene {
             }
         };
         let (panels, evaluations) = panels;
-        Ok(Computed { figure: Figure::new(self.title.clone(), panels), evaluations, params })
+        Ok(Computed {
+            figure: Figure::new(self.title.clone(), panels).in_columns(self.columns()?),
+            evaluations,
+            params,
+        })
     }
 
     /// The panels of this scene's row of [`LAYOUTS`], one function per row, and the closure
@@ -447,6 +455,7 @@ impl Scene {
 
     fn heap_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
         let mut curves = Vec::new();
+        let mut loss = Vec::new();
         for theta in self.cases(Input::Theta)? {
             let heap = run.heap(theta)?;
             let l = match &heap {
@@ -456,13 +465,39 @@ impl Scene {
             let zeta = self.grid(self.extent.unwrap_or(5.0));
             let depths: Vec<f64> = zeta.iter().map(|x| x * l).collect();
             let tag = format!("θ = {theta}°");
-            if self.wants(Output::Velocity) {
+            let profile = if self.wants(Output::Velocity) || self.wants(Output::VelocityLoss) {
                 let profile = FreeSurface::new(run.closure, theta.to_radians())?.profile(&depths)?;
                 run.evaluations += u64::from(profile.evaluations);
+                Some(profile)
+            } else {
+                None
+            };
+            if let (true, Some(profile)) = (self.wants(Output::Velocity), &profile) {
                 let v0 = profile.velocity[0];
                 let points = zeta.iter().zip(&profile.velocity).map(|(&x, &v)| (x, v / v0)).collect();
                 curves.push(
                     series(format!("V/V(0), exact, {tag}"), points, false).with_parameter(THETA, theta),
+                );
+            }
+            if let (true, Some(profile)) = (self.wants(Output::VelocityLoss), &profile) {
+                // z = 0 has no place on the log axis; the law is the leading term of
+                // heap_surface::velocity_loss, its coefficient exact (not fitted).
+                let heap = paper_only(&heap)?;
+                let v0 = profile.velocity[0];
+                let below: Vec<_> =
+                    zeta.iter().zip(&depths).zip(&profile.velocity).filter(|((&x, _), _)| x > 0.0).collect();
+                let exact = below.iter().map(|((&x, _), &v)| (x, (v0 - v) / v0)).collect();
+                let law = below
+                    .iter()
+                    .map(|((&x, &z), _)| Ok((x, heap_surface::velocity_loss(heap, z)?.leading / v0)))
+                    .collect::<Result<_>>()?;
+                loss.push(
+                    series(format!("(V(0) − V)/V(0), exact, {tag}"), exact, false)
+                        .with_parameter(THETA, theta),
+                );
+                loss.push(
+                    series(format!("z^{{3/2}} law (Bagnold layer), {tag}"), law, true)
+                        .with_parameter(THETA, theta),
                 );
             }
             if self.wants(Output::VelocityFit) {
@@ -484,11 +519,19 @@ impl Scene {
                     .map(|(&x, &z)| Ok((x, heap.reduced_compaction(z)?)))
                     .collect::<Result<_>>()?;
                 curves.push(
-                    series(format!("(φ − φm)/(φM − φm), {tag}"), points, false).with_parameter(THETA, theta),
+                    series(format!("(φ − φ_{{m}})/(φ_{{M}} − φ_{{m}}), {tag}"), points, false)
+                        .with_parameter(THETA, theta),
                 );
             }
         }
-        Ok(vec![panel("z/L(θ)", "V/V(0), (φ − φm)/(φM − φm)", curves)])
+        let mut panels = Vec::new();
+        if !curves.is_empty() {
+            panels.push(panel("z/L(θ)", "V/V(0), (φ − φ_{m})/(φ_{M} − φ_{m})", curves));
+        }
+        if !loss.is_empty() {
+            panels.push(panel("z/L(θ)", "(V(0) − V)/V(0)", loss).log_x().log_y());
+        }
+        Ok(panels)
     }
 
     fn heap_sweep<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
@@ -497,14 +540,14 @@ impl Scene {
         let mut curves = Vec::new();
         if self.wants(Output::Flux) {
             let points = thetas.iter().zip(&heaps).map(|(&t, h)| (t, h.flux())).collect();
-            curves.push(series("Q_heap/(D√(gD))".to_string(), points, false));
+            curves.push(series("Q_{heap}/(D√(gD))".to_string(), points, false));
         }
         if self.wants(Output::Thickness) {
             let points =
                 thetas.iter().zip(&heaps).map(|(&t, h)| (t, run.params.phi_max * h.thickness())).collect();
-            curves.push(series("l(θ) = φM L(θ)/D".to_string(), points, false));
+            curves.push(series("l(θ) = φ_{M} L(θ)/D".to_string(), points, false));
         }
-        Ok(vec![panel("θ (degrees)", "Q_heap, l(θ)", curves).log_y()])
+        Ok(vec![panel("θ (deg)", "Q_{heap}/(D√(gD)), l(θ)", curves).log_y()])
     }
 
     fn heap_fit_error<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
@@ -528,7 +571,7 @@ impl Scene {
                     .with_parameter(THETA, theta),
             );
         }
-        Ok(vec![panel("z/L(θ)", "fit − exact, V/V(0)", curves)])
+        Ok(vec![panel("z/L(θ)", "V/V(0): fit − exact", curves)])
     }
 
     /// The chute's profiles and fit error share the exact profile, so one function draws
@@ -542,7 +585,7 @@ impl Scene {
         for p in self.cases(Input::P)? {
             let solver = ChuteSolver::new(run.closure, p)?;
             let fit = VerticalChute::new(&params, p, phi_w)?;
-            let tag = format!("P/(ρgDF0) = {}", p / params.f0);
+            let tag = format!("P/(ρgDF_{{0}}) = {}", p / params.f0);
             let needs_velocity = self.wants(Output::Velocity) || layout == Layout::FitError;
             let profile = if needs_velocity { Some(solver.profile(phi_w, self.points)?) } else { None };
             let z: Vec<f64> = self.grid(fit.wall_position());
@@ -578,56 +621,72 @@ impl Scene {
                         Ok((zz / length, closed_chute::compaction(&params, p, zz)?.phi / params.phi_max))
                     })
                     .collect::<Result<_>>()?;
-                compaction
-                    .push(series(format!("φ/φM, {tag}"), points, false).with_parameter(P, p / params.f0));
+                compaction.push(
+                    series(format!("φ/φ_{{M}}, {tag}"), points, false).with_parameter(P, p / params.f0),
+                );
             }
         }
-        let x = "z μN φM/(D μT F0)";
+        let x = "z μ_{N} φ_{M}/(D μ_{T} F_{0})";
         let mut panels = Vec::new();
         if !velocity.is_empty() {
-            let y = if layout == Layout::FitError { "fit − exact" } else { "(V − Vw)/(Vplug − Vw)" };
+            let y = if layout == Layout::FitError {
+                "(V − V_{w})/(V_{plug} − V_{w}): fit − exact"
+            } else {
+                "(V − V_{w})/(V_{plug} − V_{w})"
+            };
             panels.push(panel(x, y, velocity));
         }
         if !compaction.is_empty() {
-            panels.push(panel(x, "φ/φM", compaction));
+            panels.push(panel(x, "φ/φ_{M}", compaction));
         }
         Ok(panels)
     }
 
+    /// One column per S case (the paper's "left large S, right small S"), rows V, φ and
+    /// u = φM − φ on a log axis, where a localized layer's resting part shows as the static
+    /// law's steeper decay; the localization depth z_c from the solver marked.
     fn gravity_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
         let h = self.need(Input::H)?;
         let phi0 = self.need(Input::Phi0)?;
-        let mut velocity = Vec::new();
-        let mut compaction = Vec::new();
+        let (mut velocity, mut compaction, mut gap) = (Vec::new(), Vec::new(), Vec::new());
+        let x = "z/D (upper plate at 0)";
         for s in self.cases(Input::S)? {
-            let profile = GravityShear::new(run.closure, h, phi0, s)?.profile(self.points)?;
-            run.evaluations += u64::from(profile.evaluations);
-            let tag = format!("S/(ρgD) = {s}");
+            let shear = GravityShear::new(run.closure, h, phi0, s)?;
+            let solution = shear.solve()?;
+            let profile = shear.profile(self.points)?;
+            run.evaluations += u64::from(solution.evaluations) + u64::from(profile.evaluations);
+            let depth = solution.localization_depth.filter(|&d| d > 0.0 && d < h);
+            let tag = match depth {
+                Some(_) => format!("S/(ρgD) = {s}: localized"),
+                None => format!("S/(ρgD) = {s}: the whole layer moves"),
+            };
+            let mark = |panel: Panel| match depth {
+                Some(d) => panel.with_marker(Marker { x: d, label: format!("z_{{c}} = {d:.2} D") }),
+                None => panel,
+            };
+            let curve = |name: &str, values: &[f64]| {
+                let points = profile.z.iter().copied().zip(values.iter().copied()).collect();
+                vec![series(format!("{name}, {tag}"), points, false).with_parameter(S, s)]
+            };
             if self.wants(Output::Velocity) {
-                velocity.push(
-                    series(
-                        tag.clone(),
-                        profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect(),
-                        false,
-                    )
-                    .with_parameter(S, s),
-                );
+                // Linear: on a log axis the resting part's exact zeros and V(h)'s rounding
+                // residue would dominate; u below shows the two cases apart.
+                velocity.push(mark(panel(x, "V/√(gD)", curve("V", &profile.velocity))));
             }
             if self.wants(Output::Compaction) {
-                compaction.push(
-                    series(tag, profile.z.iter().copied().zip(profile.phi.iter().copied()).collect(), false)
-                        .with_parameter(S, s),
-                );
+                compaction.push(mark(panel(x, "φ (volume fraction)", curve("φ", &profile.phi))));
+                gap.push(mark(panel(x, "u = φ_{M} − φ", curve("u", &profile.gap)).log_y()));
             }
         }
-        let mut panels = Vec::new();
-        if !velocity.is_empty() {
-            panels.push(panel("z/D (upper plate at 0)", "V/√(gD)", velocity));
+        Ok(velocity.into_iter().chain(compaction).chain(gap).collect())
+    }
+
+    /// Panels per row: one column per case where the layout draws one (gravity), else one row.
+    fn columns(&self) -> Result<usize> {
+        match (self.flow, self.layout) {
+            (SceneFlow::Gravity, Layout::Profiles) => Ok(self.cases(Input::S)?.len()),
+            _ => Ok(0),
         }
-        if !compaction.is_empty() {
-            panels.push(panel("z/D (upper plate at 0)", "φ", compaction));
-        }
-        Ok(panels)
     }
 
     fn plate_ratio<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
@@ -649,10 +708,10 @@ impl Scene {
                 .push((r, Plate::new(&run.params, theta.to_radians(), r * l, 0.0)?.flux_small_h() / q_heap));
         }
         let curves = vec![
-            series("Q_plate/Q_heap, exact (eq. qplate)".to_string(), exact, false),
+            series("Q_{plate}/Q_{heap}, exact (eq. qplate)".to_string(), exact, false),
             series("h^{5/2} law (eq. qsimp)".to_string(), small_h, true),
         ];
-        Ok(vec![panel("h/L(θ)", "Q_plate/Q_heap (Vs = 0)", curves).log_x().log_y()])
+        Ok(vec![panel("h/L(θ)", "Q_{plate}/Q_{heap} (V_{s} = 0)", curves).log_x().log_y()])
     }
 
     fn plate_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
@@ -672,7 +731,11 @@ impl Scene {
         }
         if self.wants(Output::Compaction) {
             let points = profile.z.iter().copied().zip(profile.phi.iter().copied()).collect();
-            panels.push(panel("z/D (free surface at 0)", "φ", vec![series("φ".to_string(), points, false)]));
+            panels.push(panel(
+                "z/D (free surface at 0)",
+                "φ (volume fraction)",
+                vec![series("φ".to_string(), points, false)],
+            ));
         }
         Ok(panels)
     }
