@@ -2,6 +2,7 @@
 //! (`granshear scene`), the verification report (`granshear verify`, [`verify`]), and the
 //! reproduction of the paper (`granshear reproduce`).
 
+pub mod calibration;
 pub mod figure;
 pub mod profile;
 pub mod reproduce;

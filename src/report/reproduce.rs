@@ -232,8 +232,24 @@ pub fn reproduce(scenes_dir: &Path, out: &Path) -> Result<Written> {
     let table = super::verify::render_table(&super::verify::run()?);
     let performance = performance_section(scenes_dir.parent().unwrap_or(Path::new(".")))?;
     let (computed, mut files) = render_scenes(&scenes, out)?;
-    files
-        .push((out.join("REPORT.md"), report_markdown(&scenes, &computed, Some(&table), Some(&performance))));
+    let md = report_markdown(&scenes, &computed, Some(&table), Some(&performance));
+    let md = with_calibration(md, out, &mut files)?;
+    files.push((out.join("REPORT.md"), md));
     std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
     write_all(&files)
+}
+
+/// The report with its "Calibration" section ([`super::calibration::section`]) inserted
+/// before the performance section (or at the end), and the section's figures, SVG and CSV,
+/// added to `files`.
+fn with_calibration(md: String, out: &Path, files: &mut Vec<FileText>) -> Result<String> {
+    let (section, figures) = super::calibration::section()?;
+    for (stem, figure) in figures {
+        files.push((out.join(format!("{stem}.svg")), figure.to_svg()?));
+        files.push((out.join(format!("{stem}.csv")), figure.to_csv()));
+    }
+    Ok(match md.find("\n## Performance") {
+        Some(at) => format!("{}\n{}{}", &md[..at], section.trim_end(), &md[at..]),
+        None => format!("{md}\n{section}"),
+    })
 }
