@@ -15,7 +15,7 @@
 //!   the model's plate layer with no slip (Vs = 0, eq. qplate), whose depth-averaged
 //!   velocity is the mass-weighted mean
 //!   $$ \bar u(h) = \frac{Q_{plate}(h)}{\int_0^h \phi\,dz} = \frac{Q_{plate}(h)}{G(\phi(h))},
-//!      \qquad G = F/K, $$
+//!   \qquad G = F/K, $$
 //!   (∫₀ʰφ dz = G(φ(h)) by eq. dens), with the free parameters of [`FLOW_RULE_FREE`].
 //!
 //! Each fit's residuals (model − data) are drawn beside the fit, and the report text is
