@@ -99,7 +99,7 @@ pub fn with_fitted(base: &Params, result: &FitResult) -> Params {
 /// use granshear::{Params, report::calibration::plate_mean_velocity};
 /// let p = Params::default();
 /// // For h ≪ L(θ), φ ≈ φm and ū → (2/5) φm^{1/2} (s/μT0)^{1/2} h^{3/2} (eq. qsimp over φm h).
-/// let (theta, h) = (0.45f64, 1e-3);
+/// let (theta, h) = (0.45f64, 1e-3f64);
 /// let s = theta.sin() - p.mu * theta.cos();
 /// let small_h = 0.4 * p.phi_m.sqrt() * (s / p.mu_t0).sqrt() * h.powf(1.5);
 /// assert!((plate_mean_velocity(&p, theta, h)? / small_h - 1.0).abs() < 1e-2);
