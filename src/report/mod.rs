@@ -3,6 +3,8 @@
 //! reproduction of the paper (`granshear reproduce`). Figures need the `plots` feature,
 //! scenes and `reproduce` the `scenes` feature (both default).
 
+#[cfg(feature = "scenes")]
+pub mod calibration;
 #[cfg(feature = "plots")]
 pub mod figure;
 pub mod profile;
