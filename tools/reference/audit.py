@@ -370,6 +370,15 @@ def cond_of(fn, p, x, value, deps=PARAM_KEYS):
 
 def ref_single(name, p, x):
     fn = CF.get(name) or NF[name]
+    if name == "plate-sliding-angle":
+        # nf brackets the root 1e-30 (tmax - theta) below theta_max: with theta 1e-12 from
+        # theta_max that needs more than 40 digits
+        with mp.workdps(70):
+            return ref_single_at(name, fn, p, x)
+    return ref_single_at(name, fn, p, x)
+
+
+def ref_single_at(name, fn, p, x):
     try:
         if name in CF and name in cf.QUAD_BASED:
             with mp.workdps(50):   # two quadratures compared to 1e-32 inside cf
@@ -377,7 +386,7 @@ def ref_single(name, p, x):
         elif name in CF:
             v = guarded(fn, p, x)
         else:
-            with mp.workdps(40):   # two quadratures compared inside (1e-30)
+            with mp.workdps(max(40, mp.dps)):   # two quadratures compared inside (1e-30)
                 v = fn(p, x, check=True)
         b = route_b(name, p, x)
         if b is not None:
@@ -562,10 +571,20 @@ def run():
     t_start = time.time()
     cases, rejected, timing = [], [], []
     only = os.environ.get("AUDIT_ONLY")
+    cache = os.environ.get("AUDIT_CACHE")  # development only: per-quantity results kept there
     for name, family, ins in QUANTITIES:
         if only and name not in only.split(","):
             continue
         t0 = time.time()
+        part = cache and os.path.join(cache, name + ".json")
+        if part and os.path.exists(part):
+            with open(part, encoding="utf-8") as fh:
+                saved = json.load(fh)
+            cases += saved["cases"]
+            rejected += saved["rejected"]
+            continue
+        first = len(cases)
+        first_rejected = len(rejected)
         r = random.Random("%d:%s" % (SEED, name))
         n_done, tries = 0, 0
         wanted = N_EXPENSIVE if name in EXPENSIVE else N_CASES
@@ -598,7 +617,7 @@ def run():
                 rejected.append("%s %s %s: a check of closed_forms.py/numeric_flows.py failed"
                                 " (printed above)" % (name, json.dumps(pf), json.dumps(xf)))
                 continue
-            except (DomainError, Rejected) as e:
+            except (DomainError, Rejected, TypeError, ValueError, ZeroDivisionError) as e:
                 rejected.append("%s %s %s: %s" % (name, json.dumps(pf), json.dumps(xf), e))
                 continue
             for q, v, c in items:
@@ -608,6 +627,10 @@ def run():
                 cases.append(case)
             n_done += 1
         timing.append((name, n_done, time.time() - t0))
+        if part:
+            os.makedirs(cache, exist_ok=True)
+            with open(part, "w", encoding="utf-8") as fh:
+                json.dump({"cases": cases[first:], "rejected": rejected[first_rejected:]}, fh)
         sys.stderr.write("%-28s %3d cases %6.1fs\n" % (name, n_done, time.time() - t0))
     lines = [json.dumps(c, separators=(",", ":")) for c in cases]
     text = ('{"generator":"%s","seed":%d,"cases_per_quantity":[%d,%d],"route_rel":"1e-22","cases":[\n'

@@ -1,0 +1,236 @@
+//! The random audit of issue 11 (item 6): every quantity of `granshear quantities`, over
+//! random parameter sets and inputs with a third of the draws at the edges of the valid
+//! space, against the 30+-digit mpmath references of `tools/reference/audit.py` (each
+//! computed by two independent routes; `tests/data/audit.json`, one case per line).
+//!
+//! Every case is evaluated through the public eval API by the default method and, where the
+//! quantity has one, by `Method::Numeric`. A value must be within max(1e-12, 4κ·2⁻⁵³)
+//! relative of the reference (κ: the case's condition number, so 4κ·2⁻⁵³ is the error that
+//! rounding the inputs alone can cause), or, for a numeric result, within its
+//! `error_estimate` plus that rounding floor. An estimate must never be exceeded (beyond the
+//! floor) and never be absurd: not larger than the value where the value is accurate. A
+//! reference `null` ("does not exist", e.g. no localization) must come back as `None`.
+//!
+//! Violations of the quantities and paths listed in [`KNOWN_OPEN`] (open bullets of issue
+//! 11) are printed, not asserted; every other violation fails the test. Run with
+//! `cargo test --release --test audit -- --nocapture` for the per-quantity table.
+
+use granshear::eval::{evaluate_with, Inputs, Method, Options, Quantity};
+use granshear::{Error, Params};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+/// One reference case of `tests/data/audit.json`.
+#[derive(Debug, Deserialize)]
+struct Case {
+    quantity: String,
+    family: String,
+    /// Which edge the draw sits at (empty for an interior draw).
+    edge: String,
+    params: Params,
+    inputs: Inputs,
+    /// The double nearest the exact value; `None`: the quantity does not exist.
+    value: Option<f64>,
+    /// κ = Σ|x ∂f/∂x|/|f| over every input and parameter.
+    cond: Option<f64>,
+    /// The exact value is below the smallest normal double (subnormal or flushed to 0).
+    tiny: bool,
+}
+
+#[derive(Debug, Deserialize)]
+struct AuditFile {
+    cases: Vec<Case>,
+}
+
+/// Which evaluation path a known-open entry covers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Path {
+    Default,
+    Numeric,
+}
+
+/// Open bullets of issue 11, measured by this audit on `main`: (quantity, path, reason).
+/// Their violations are printed in the table (column "open"), not asserted. The coordinator
+/// removes an entry when the fix lands; an entry with no violation left is reported as
+/// stale so that it is removed.
+const KNOWN_OPEN: &[(&str, Path, &str)] = &[
+    // Issue 11, "Deep layers", bullet `eval plate-flux` with h/L ≳ 710: a plate of h = 3666
+    // (θ 1e-11 above θmin) returns a NaN error estimate. plate-flux has no closed form, so
+    // the default path is the numeric one.
+    ("plate-flux", Path::Default, "issue 11 deep layers: plate-flux for h/L beyond ~700 (NaN estimate)"),
+    ("plate-flux", Path::Numeric, "issue 11 deep layers: plate-flux for h/L beyond ~700 (NaN estimate)"),
+    // Issue 11, "Accuracy and honesty", first bullet: the closed-form localization depth
+    // loses 1e-9..1e-8 relative on thin layers (h ~ 1e-2 L0) with φ0 near φm, beyond the
+    // input-rounding floor; the numeric path is right there.
+    (
+        "gravity-localization-depth",
+        Path::Default,
+        "issue 11 accuracy: closed-form localization depth on thin layers near the threshold",
+    ),
+];
+
+/// 2⁻⁵³, the unit roundoff of a double.
+const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
+
+/// The accuracy every value must reach.
+const ABSOLUTE_FLOOR: f64 = 1e-12;
+
+fn load() -> AuditFile {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/audit.json");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// What one evaluation of one case measured.
+#[derive(Default)]
+struct Tally {
+    cases: usize,
+    errors: Vec<f64>,
+    estimate_violations: usize,
+    violations: Vec<String>,
+    without_estimate: usize,
+}
+
+/// Checks one evaluation against the reference; returns the violations (empty: it passed).
+fn check(case: &Case, path: Path, tally: &mut Tally) -> Option<Vec<String>> {
+    let quantity = Quantity::from_name(&case.quantity).expect("the generator writes known names");
+    let method = if path == Path::Numeric { Method::Numeric } else { Method::Analytic };
+    let options = Options { method, ..Options::default() };
+    let result = match evaluate_with(quantity, &case.params, &case.inputs, &options) {
+        Err(Error::Unavailable { .. }) if path == Path::Numeric => return None,
+        Err(e) => return Some(vec![format!("error: {e}")]),
+        Ok(r) => r,
+    };
+    tally.cases += 1;
+    let (got, want) = match (result.value, case.value) {
+        (None, None) => return Some(vec![]),
+        (Some(got), Some(want)) => (got, want),
+        (got, want) => return Some(vec![format!("value {got:?}, reference {want:?}")]),
+    };
+    if !got.is_finite() {
+        return Some(vec![format!("non-finite value {got}")]);
+    }
+    let kappa = case.cond.unwrap_or(0.0);
+    let rounding = 4.0 * kappa * UNIT_ROUNDOFF;
+    let floor = ABSOLUTE_FLOOR.max(rounding);
+    let diff = (got - want).abs();
+    // Tiny references: the double is subnormal or 0, so only an absolute bound at the
+    // scale of the smallest normal double is meaningful (a flushed 0 passes).
+    let scale = if case.tiny { f64::MIN_POSITIVE } else { want.abs() };
+    let err = if scale == 0.0 { diff } else { diff / scale };
+    tally.errors.push(err);
+    let mut found = Vec::new();
+    match result.error_estimate {
+        Some(estimate) => {
+            let covered = diff <= estimate + rounding * scale;
+            if !(estimate >= 0.0 && estimate.is_finite()) {
+                tally.estimate_violations += 1;
+                found.push(format!("error estimate {estimate:e} is not a finite bound"));
+            } else if !covered {
+                tally.estimate_violations += 1;
+                found.push(format!("error {diff:.2e} exceeds the estimate {estimate:.2e}"));
+            } else if err <= floor && want != 0.0 && estimate > got.abs() {
+                tally.estimate_violations += 1;
+                found.push(format!(
+                    "absurd estimate {estimate:.2e} > |value| {:.2e} (error {err:.1e})",
+                    got.abs()
+                ));
+            }
+            if err > floor && !covered {
+                found.push(format!("value {got:e}, reference {want:e}: error {err:.2e} > {floor:.1e}"));
+            }
+        }
+        None => {
+            if path == Path::Numeric && !result.method.starts_with("closed form") {
+                tally.without_estimate += 1;
+            }
+            if err > floor {
+                found.push(format!("value {got:e}, reference {want:e}: error {err:.2e} > {floor:.1e}"));
+            }
+        }
+    }
+    Some(found)
+}
+
+fn median(values: &mut [f64]) -> f64 {
+    if values.is_empty() {
+        return f64::NAN;
+    }
+    values.sort_by(f64::total_cmp);
+    values[values.len() / 2]
+}
+
+#[test]
+fn every_quantity_against_the_random_audit() {
+    let file = load();
+    let mut per_quantity: BTreeMap<(usize, Path), (Tally, Vec<String>)> = BTreeMap::new();
+    let index = |name: &str| Quantity::ALL.iter().position(|q| q.name() == name).expect("known quantity");
+    for case in &file.cases {
+        for path in [Path::Default, Path::Numeric] {
+            let key = (index(&case.quantity), path);
+            let (tally, open) = per_quantity.entry(key).or_default();
+            let Some(found) = check(case, path, tally) else { continue };
+            let label = format!(
+                "{} [{path:?}] {} params {:?} inputs {:?}{}",
+                case.quantity,
+                case.family,
+                case.params,
+                case.inputs,
+                if case.edge.is_empty() { String::new() } else { format!(" ({})", case.edge) }
+            );
+            let known = KNOWN_OPEN.iter().any(|(q, p, _)| *q == case.quantity && *p == path);
+            for violation in found {
+                if known {
+                    open.push(format!("{label}: {violation}"));
+                } else {
+                    tally.violations.push(format!("{label}: {violation}"));
+                }
+            }
+        }
+    }
+    // Every quantity is audited, on the default path with enough cases.
+    let mut failures = Vec::new();
+    for q in Quantity::ALL {
+        let n = per_quantity.get(&(index(q.name()), Path::Default)).map_or(0, |(t, _)| t.cases);
+        if n < 15 {
+            failures.push(format!("{}: only {n} audit cases", q.name()));
+        }
+    }
+    println!(
+        "{:<27} {:>7} {:>5} {:>9} {:>9} {:>8} {:>6} {:>6} {:>6}",
+        "quantity", "path", "cases", "max err", "median", "est.viol", "no-est", "fail", "open"
+    );
+    let mut open_all = Vec::new();
+    for ((i, path), (tally, open)) in per_quantity.iter_mut() {
+        if tally.cases == 0 {
+            continue;
+        }
+        let name = Quantity::ALL[*i].name();
+        let max = tally.errors.iter().copied().fold(0.0, f64::max);
+        println!(
+            "{:<27} {:>7} {:>5} {:>9.1e} {:>9.1e} {:>8} {:>6} {:>6} {:>6}",
+            name,
+            format!("{path:?}").to_lowercase(),
+            tally.cases,
+            max,
+            median(&mut tally.errors),
+            tally.estimate_violations,
+            tally.without_estimate,
+            tally.violations.len(),
+            open.len()
+        );
+        failures.append(&mut tally.violations);
+        open_all.append(open);
+    }
+    for (q, p, reason) in KNOWN_OPEN {
+        let still = open_all.iter().any(|v| v.starts_with(&format!("{q} [{p:?}]")));
+        println!(
+            "known open {q} [{p:?}]: {reason}{}",
+            if still { "" } else { " (STALE: no violation left)" }
+        );
+    }
+    for v in &open_all {
+        println!("open: {v}");
+    }
+    assert!(failures.is_empty(), "{} audit violations:\n{}", failures.len(), failures.join("\n"));
+}
