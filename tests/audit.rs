@@ -13,7 +13,9 @@
 //!
 //! Violations of the quantities and paths listed in [`KNOWN_OPEN`] (open bullets of issue
 //! 11) are printed, not asserted; every other violation fails the test. Run with
-//! `cargo test --release --test audit -- --nocapture` for the per-quantity table.
+//! `cargo test --release --test audit -- --nocapture` for the per-quantity table (max and
+//! median relative error, the worst error over its allowed bound, estimate violations,
+//! numeric results without an estimate, failures, known-open violations).
 
 use granshear::eval::{evaluate_with, Inputs, Method, Options, Quantity};
 use granshear::{Error, Params};
@@ -86,6 +88,8 @@ fn load() -> AuditFile {
 struct Tally {
     cases: usize,
     errors: Vec<f64>,
+    /// The largest error relative to the allowed max(1e-12, 4κ·2⁻⁵³).
+    worst_ratio: f64,
     estimate_violations: usize,
     violations: Vec<String>,
     without_estimate: usize,
@@ -119,6 +123,7 @@ fn check(case: &Case, path: Path, tally: &mut Tally) -> Option<Vec<String>> {
     let scale = if case.tiny { f64::MIN_POSITIVE } else { want.abs() };
     let err = if scale == 0.0 { diff } else { diff / scale };
     tally.errors.push(err);
+    tally.worst_ratio = tally.worst_ratio.max(err / floor);
     let mut found = Vec::new();
     match result.error_estimate {
         Some(estimate) => {
@@ -197,8 +202,8 @@ fn every_quantity_against_the_random_audit() {
         }
     }
     println!(
-        "{:<27} {:>7} {:>5} {:>9} {:>9} {:>8} {:>6} {:>6} {:>6}",
-        "quantity", "path", "cases", "max err", "median", "est.viol", "no-est", "fail", "open"
+        "{:<27} {:>7} {:>5} {:>9} {:>9} {:>9} {:>8} {:>6} {:>6} {:>6}",
+        "quantity", "path", "cases", "max err", "median", "err/bound", "est.viol", "no-est", "fail", "open"
     );
     let mut open_all = Vec::new();
     for ((i, path), (tally, open)) in per_quantity.iter_mut() {
@@ -208,12 +213,13 @@ fn every_quantity_against_the_random_audit() {
         let name = Quantity::ALL[*i].name();
         let max = tally.errors.iter().copied().fold(0.0, f64::max);
         println!(
-            "{:<27} {:>7} {:>5} {:>9.1e} {:>9.1e} {:>8} {:>6} {:>6} {:>6}",
+            "{:<27} {:>7} {:>5} {:>9.1e} {:>9.1e} {:>9.2} {:>8} {:>6} {:>6} {:>6}",
             name,
             format!("{path:?}").to_lowercase(),
             tally.cases,
             max,
             median(&mut tally.errors),
+            tally.worst_ratio,
             tally.estimate_violations,
             tally.without_estimate,
             tally.violations.len(),
