@@ -56,6 +56,10 @@ enum Path {
 /// removes an entry when the fix lands; an entry with no violation left is reported as
 /// stale so that it is removed.
 const KNOWN_OPEN: &[(&str, Path, &str)] = &[
+    // Issue 11, "Deep layers", bullet `eval heap-velocity --theta 25 --z 2500`: V(z) is NaN
+    // once z/L ≳ 710 (5 of the 20 cases, the deep-layer draws z/L in [500, 1000]).
+    ("heap-velocity", Path::Default, "issue 11 deep layers: heap-velocity NaN for z/L beyond ~710"),
+    ("heap-velocity", Path::Numeric, "issue 11 deep layers: heap-velocity NaN for z/L beyond ~710"),
     // Issue 11, "Deep layers", bullet `eval plate-flux` with h/L ≳ 710: a plate of h = 3666
     // (θ 1e-11 above θmin) returns a NaN error estimate. plate-flux has no closed form, so
     // the default path is the numeric one.

@@ -312,8 +312,8 @@ CF = {  # quantity -> closed_forms.py function
 def heap_velocity(p, x, check=True):
     """V_heap(z) (eq. velo, dens, plog; eq. vprof): sqrt(s/K)/K int_0^{u(z)} (F/mu_T)^(1/2)
     F'/phi du. Route A: tanh-sinh after u = u(z) e^-t (smooth at any depth); route B:
-    Gauss-Legendre after u = Delta e^(-y^2) (nf's variant b, which removes the square-root
-    end point at u = Delta). nf's tanh-sinh in u itself keeps only ~19 digits below
+    Gauss-Legendre after u = Delta e^(-y^2) near the surface (nf's variant b, which removes
+    the square-root end point at u = Delta), Gauss-Legendre in t deeper down. nf's tanh-sinh in u itself keeps only ~19 digits below
     z ~ 200 L, so it is not used here."""
     th, z = x["theta"], x["z"]
     cf.check_theta(p, th)
@@ -322,9 +322,16 @@ def heap_velocity(p, x, check=True):
     c = nf.PaperClosure(p)
     u_z = nf.heap_u(p, th, z)
     g = lambda u: mp.sqrt(c.F(u) / c.muT(u)) * c.Fp(u) / (c.pM - u)
-    ia = mp.quad(lambda t: g(u_z * mp.exp(-t)) * u_z * mp.exp(-t),
-                 [0, 0.5, 1, 2, 4, 8, 16, 32, 64, 128])
-    if check:
+    # u(z) is factored out: mp.quad's tolerance is absolute (~10^-dps), so an integrand
+    # of size e^(-z/L) would stop it before any digit is right
+    f_t = lambda t: g(u_z * mp.exp(-t)) * mp.exp(-t)
+    ia = u_z * mp.quad(f_t, [0, 0.5, 1, 2, 4, 8, 16, 32, 64, 128])
+    if check and u_z < c.d / 8:
+        # deep (ln(Delta/u) > 2: no end point singularity in t): Gauss-Legendre in t
+        ib = u_z * mp.quad(f_t, [0, 1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128],
+                           method="gauss-legendre")
+        require(ia, ib, "heap-velocity: tanh-sinh vs Gauss-Legendre in t")
+    elif check:
         def g_y(y):
             u = c.d * mp.exp(-y * y)
             return g(u) * 2 * y * u
@@ -508,6 +515,9 @@ QUANTITIES = [
 ]
 
 
+DEEP = ("heap-velocity",)  # Q_plate at h/L > 500: nf's reference takes minutes a case
+
+
 def draw_inputs(name, r, p, edge):
     """(inputs as floats, edge description)."""
     d, pM = cf.delta(p), p["phi_max"]
@@ -517,10 +527,15 @@ def draw_inputs(name, r, p, edge):
         x["theta"], t = draw_theta(r, p, edge)
         tags.append(t)
         L = cf.heap_L(p, mpf(x["theta"]))
+        # half of the interior draws of V(z) (a third of all) are deep layers,
+        # z/L in [500, 1000], where u and V leave the range of doubles (issue 11)
+        deep = name in DEEP and not edge and r.random() < 0.5
+        if deep:
+            tags.append("deep layer")
         if "z" in ins:
-            x["z"] = 0.0 if r.random() < 0.1 else depth(r, L)
+            x["z"] = dbl(mpf(r.uniform(500, 1000)) * L) if deep else (0.0 if r.random() < 0.1 else depth(r, L))
         if "h" in ins:
-            x["h"] = depth(r, L)
+            x["h"] = dbl(mpf(r.uniform(500, 1000)) * L) if deep else depth(r, L)
             x["vs"] = 0.0 if r.random() < 0.3 else loguni(r, 1e-3, 10)
         if "q" in ins:
             th = mpf(x["theta"])
