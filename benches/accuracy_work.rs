@@ -1,4 +1,4 @@
-//! Run time against error (issue 6): every integrator and tolerance on the same scalars,
+//! Run time against error: every integrator and tolerance on the same scalars,
 //! timed by criterion, its error measured against the mpmath references of `tests/data/`.
 //! Writes `reports/accuracy-work.md` (the table) and `reports/accuracy-work.svg` (error
 //! against time per call, log–log, one curve per method).

@@ -1,4 +1,4 @@
-//! Criterion benches of `granshear fit` against issue 15's targets: a 3-parameter fit to
+//! Criterion benches of `granshear fit` against the project's targets: a 3-parameter fit to
 //! 200 points of a closed-form quantity (≤ 50 ms) and of a profile solved by the general
 //! path (≤ 1 s). Each group also times one residual evaluation, the same-run baseline that
 //! says how many model evaluations a fit costs.

@@ -1,4 +1,4 @@
-//! Criterion benches of the hot quantities against issue 6's targets, each with a baseline
+//! Criterion benches of the hot quantities against the project's targets, each with a baseline
 //! timed in the same run and its error against the mpmath references of `tests/data/`.
 //! Writes `reports/targets.md`, which `granshear reproduce` puts into REPORT.md.
 //!

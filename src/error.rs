@@ -106,7 +106,7 @@ pub enum Error {
     /// A parameter or input lies outside the range where the model (or the formula) holds.
     #[error("{name} = {} is outside {range}{}", fmt_value(*.value, range.angle), note_suffix(.note))]
     OutOfRange {
-        /// Code name of the parameter, as in MODEL.md (`theta`, `phi_m`, `s`, …).
+        /// Code name of the parameter, as in docs/MODEL.md (`theta`, `phi_m`, `s`, …).
         name: &'static str,
         /// The value given (radians for angles).
         value: f64,

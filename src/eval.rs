@@ -648,7 +648,7 @@ fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs
     })
 }
 
-/// The μ(I) and glass-bead quantities (issue 14): closed forms of
+/// The μ(I) and glass-bead quantities: closed forms of
 /// [`crate::analytic::mu_i`] and [`crate::analytic::glass_beads`], which read no closure.
 fn beyond_the_paper(
     quantity: Quantity,

@@ -56,23 +56,32 @@ enum Path {
 /// removes an entry when the fix lands; an entry with no violation left is reported as
 /// stale so that it is removed.
 const KNOWN_OPEN: &[(&str, Path, &str)] = &[
-    // Issue 11, "Deep layers", bullet `eval heap-velocity --theta 25 --z 2500`: V(z) is NaN
-    // once z/L ≳ 710 (5 of the 20 cases, the deep-layer draws z/L in [500, 1000]).
-    ("heap-velocity", Path::Default, "issue 11 deep layers: heap-velocity NaN for z/L beyond ~710"),
-    ("heap-velocity", Path::Numeric, "issue 11 deep layers: heap-velocity NaN for z/L beyond ~710"),
     // Issue 11, "Deep layers", bullet `eval plate-flux` with h/L ≳ 710: a plate of h = 3666
     // (θ 1e-11 above θmin) returns a NaN error estimate. plate-flux has no closed form, so
     // the default path is the numeric one.
     ("plate-flux", Path::Default, "issue 11 deep layers: plate-flux for h/L beyond ~700 (NaN estimate)"),
     ("plate-flux", Path::Numeric, "issue 11 deep layers: plate-flux for h/L beyond ~700 (NaN estimate)"),
-    // Issue 11, "Accuracy and honesty", first bullet: the closed-form localization depth
-    // loses 1e-9..1e-8 relative on thin layers (h ~ 1e-2 L0) with φ0 near φm, beyond the
-    // input-rounding floor; the numeric path is right there.
-    (
-        "gravity-localization-depth",
-        Path::Default,
-        "issue 11 accuracy: closed-form localization depth on thin layers near the threshold",
-    ),
+];
+
+/// Quantities this audit does not draw, each with the test that holds it to independent
+/// mpmath references instead (the μ(I) rheology, the friction-law reading of plane shear and
+/// the glass-bead laws came after the audit's generator; their references are
+/// `tools/reference/mu_i.py`).
+const AUDITED_ELSEWHERE: &[(&str, &str)] = &[
+    ("plane-effective-friction", "tests/mu_i.rs"),
+    ("plane-effective-compaction", "tests/mu_i.rs"),
+    ("plane-max-inertial-number", "tests/mu_i.rs"),
+    ("mui-plate-velocity", "tests/mu_i.rs"),
+    ("mui-plate-surface-velocity", "tests/mu_i.rs"),
+    ("mui-plate-flux", "tests/mu_i.rs"),
+    ("mui-plane-shear-rate", "tests/mu_i.rs"),
+    ("mui-plane-friction", "tests/mu_i.rs"),
+    ("mui-chute-plug-half-width", "tests/mu_i.rs"),
+    ("mui-chute-layer-width", "tests/mu_i.rs"),
+    ("mui-chute-plug-velocity", "tests/mu_i.rs"),
+    ("mui-heap-surface-velocity", "tests/mu_i.rs"),
+    ("data-h-stop", "tests/mu_i.rs"),
+    ("data-flow-rule-velocity", "tests/mu_i.rs"),
 ];
 
 /// 2⁻⁵³, the unit roundoff of a double.
@@ -200,6 +209,10 @@ fn every_quantity_against_the_random_audit() {
     // Every quantity is audited, on the default path with enough cases.
     let mut failures = Vec::new();
     for q in Quantity::ALL {
+        if let Some((_, test)) = AUDITED_ELSEWHERE.iter().find(|(name, _)| *name == q.name()) {
+            println!("{}: not drawn here; its mpmath references are checked by {test}", q.name());
+            continue;
+        }
         let n = per_quantity.get(&(index(q.name()), Path::Default)).map_or(0, |(t, _)| t.cases);
         if n < 15 {
             failures.push(format!("{}: only {n} audit cases", q.name()));

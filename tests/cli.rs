@@ -317,7 +317,7 @@ fn plane_effective_friction_at_vanishing_inertia_is_mu_for_either_closure() {
 
 #[test]
 fn data_h_stop_reproduces_the_printed_table() {
-    // Forterre & Pouliquen 2003's fit, as printed in issue 14: h_stop(26°) ≈ 2.43 D.
+    // Forterre & Pouliquen 2003's fit, as of Forterre & Pouliquen's law: h_stop(26°) ≈ 2.43 D.
     let v = value_of(&["eval", "data-h-stop", "--theta", "26"]);
     assert!((v - 2.43).abs() < 0.005, "{v}");
 }

@@ -1,4 +1,4 @@
-"""The Python peer (issue 13): granshear's Python package against a hand-written NumPy
+"""The Python peer: granshear's Python package against a hand-written NumPy
 closed form and against the library itself, all timed in one run on one machine; accuracy
 against mpmath on a subsample. Writes reports/python-peer.md.
 
@@ -133,7 +133,7 @@ def main():
     load = os.getloadavg()[0]
     ratio = ours_best / numpy_best
     lines = [
-        "# Python package against NumPy and the library (issue 13)",
+        "# Python package against NumPy and the library",
         "",
         "Written by `python3 benches/peers/python_peer.py`: every number of a row measured in the "
         f"same run on this machine (2 cores, shared; 1-minute load average {load:.2f} when it ended). "

@@ -66,7 +66,7 @@ fn star_length(p: &Params) -> f64 {
 /// The compaction at distance z ≥ 0 from the mid-plane, φ* in the plug and, for z > z*,
 /// eq. (eq:phic):
 ///
-/// $$ \phi(z) = \frac{\phi_M}{1 + \left(\frac{\phi_M}{\phi^*} - 1\right) e^{(z - z^*)/L^*}}, $$
+/// $$ \phi(z) = \frac{\phi_M}{1 + \left(\frac{\phi_M}{\phi^{\ast}} - 1\right) e^{(z - z^{\ast})/L^{\ast}}}, $$
 ///
 /// as far as the dense range reaches (φ ≥ φm).
 ///
@@ -97,8 +97,8 @@ fn profile(p: &Params, plug: Compaction, z_star: f64, z: f64) -> Compaction {
 
 /// zw − z*, the width of the shear layer from the plug edge to the wall compaction φw:
 ///
-/// $$ \frac{z_w - z^*}{L^*} = \ln\frac{\phi_M/\phi_w - 1}{\phi_M/\phi^* - 1}
-///   = \ln\frac{u_w}{\Delta} + \frac{P}{F_0} + \ln\frac{\phi^*}{\phi_w}, $$
+/// $$ \frac{z_w - z^{\ast}}{L^{\ast}} = \ln\frac{\phi_M/\phi_w - 1}{\phi_M/\phi^{\ast} - 1}
+///   = \ln\frac{u_w}{\Delta} + \frac{P}{F_0} + \ln\frac{\phi^{\ast}}{\phi_w}, $$
 ///
 /// written with u = φM − φ so that it holds for P so large that u* underflows.
 fn width(p: &Params, pressure: f64, plug: Compaction, wall: Compaction) -> f64 {
@@ -166,7 +166,7 @@ impl VerticalChute {
 
     /// The shear-layer width zw − z* from the plug edge to the wall compaction φw:
     ///
-    /// $$ \frac{z_w - z^*}{L^*} = \ln\frac{\phi_M/\phi_w - 1}{\phi_M/\phi^* - 1}, $$
+    /// $$ \frac{z_w - z^{\ast}}{L^{\ast}} = \ln\frac{\phi_M/\phi_w - 1}{\phi_M/\phi^{\ast} - 1}, $$
     ///
     /// evaluated as ln(u_w/Δ) + P/F0 + ln(φ*/φw), which holds where u* underflows.
     ///
@@ -196,7 +196,7 @@ impl VerticalChute {
 
     /// The paper's fit of the relative velocity (eq. eq:fit), 1 in the plug and
     ///
-    /// $$ \frac{V(z) - V_w}{V_{plug} - V_w} \approx 1 - \left(\frac{\phi^* - \phi(z)}{\phi^* - \phi_w}\right)^{3/2} $$
+    /// $$ \frac{V(z) - V_w}{V_{plug} - V_w} \approx 1 - \left(\frac{\phi^{\ast} - \phi(z)}{\phi^{\ast} - \phi_w}\right)^{3/2} $$
     ///
     /// in the shear layer, for 0 ≤ z ≤ zw. Both φ* − φ(z) and φ(z) − φw are taken along the
     /// logistic from their own end, so the fit keeps its digits at the plug edge and at the wall.

@@ -5,7 +5,7 @@
 //!
 //! # Why
 //!
-//! Measurements to set the paper's model and μ(I) beside (issue 14, §3). These are the
+//! Measurements to set the paper's model and μ(I) beside. These are the
 //! published empirical fits, not a model: lengths in grain diameters D, velocities in √(gD).
 //!
 //! # What
@@ -13,16 +13,16 @@
 //! A layer thinner than h_stop(θ) stops on a rough incline at angle θ, with
 //!
 //! $$ \tan\theta = \tan\theta_1 + \frac{\tan\theta_2 - \tan\theta_1}{1 + h_{\rm stop}/(A D)}
-//!    \iff h_{\rm stop}(\theta) = A D\,\frac{\tan\theta_2 - \tan\theta}{\tan\theta - \tan\theta_1}, $$
+//!    \iff h_{\rm stop}(\theta) = A D\\,\frac{\tan\theta_2 - \tan\theta}{\tan\theta - \tan\theta_1}, $$
 //!
 //! θ1 = 20.9°, θ2 = 32.76°, A = 1.65, for θ1 < θ < θ2. A thicker layer flows with the
 //! depth-averaged velocity ū of the flow rule
 //!
-//! $$ Fr = \frac{\bar u}{\sqrt{g h \cos\theta}} = \beta\,\frac{h}{h_{\rm stop}(\theta)}, \qquad \beta = 0.136. $$
+//! $$ Fr = \frac{\bar u}{\sqrt{g h \cos\theta}} = \beta\\,\frac{h}{h_{\rm stop}(\theta)}, \qquad \beta = 0.136. $$
 //!
 //! # How tested
 //!
-//! `tests/mu_i.rs` reproduces the h_stop table printed in issue 14 (17.8, 8.48, 5.16, 3.46,
+//! `tests/mu_i.rs` reproduces the h_stop table of Forterre & Pouliquen's law (17.8, 8.48, 5.16, 3.46,
 //! 2.43, 1.73, 1.23, 0.56 D at 22, 23, 24, 25, 26, 27, 28, 30°) to its printed digits, and
 //! checks the stop angle as the inverse of h_stop.
 

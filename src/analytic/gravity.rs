@@ -168,9 +168,9 @@ pub struct GravityLayer {
 /// part below, of height D = h − z_loc, has φM (D + L0 ln(1 − u*(1 − e^{−D/L0})/φM)). Mass
 /// conservation against the layer at rest, after the terms in h cancel exactly,
 ///
-/// $$ L \ln\frac{\phi(0)}{\phi^*}
-///    + L_0 \ln\!\left(1 - \frac{u^*(1 - e^{-D/L_0})}{\phi_M}\right)
-///    - L_0 \ln\!\left(1 - \frac{u_0(1 - e^{-h/L_0})}{\phi_M}\right) = 0, $$
+/// $$ L \ln\frac{\phi(0)}{\phi^{\ast}}
+///    + L_0 \ln\\!\left(1 - \frac{u^{\ast}(1 - e^{-D/L_0})}{\phi_M}\right)
+///    - L_0 \ln\\!\left(1 - \frac{u_0(1 - e^{-h/L_0})}{\phi_M}\right) = 0, $$
 ///
 /// is solved for ln u(0) by Brent between u* (z_loc = 0, the mass too large) and the top
 /// whose profile reaches φ* at h (too small): 10–15 evaluations of closed forms.

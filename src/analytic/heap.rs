@@ -89,9 +89,9 @@ fn tan_theta_max(p: &Params) -> DoubleDouble {
 
 /// The velocity coefficient of eq. (vheap) for the paper's closure with F0 = μT0 = 1:
 ///
-/// $$ c_V = \int_{\phi_m}^{\phi_M} \left(\frac{F}{\mu_T}\right)^{1/2} F' \frac{d\phi}{\phi}
-///      = \int_0^1 \frac{(-\ln t)^{1/2}}{\phi_M - \Delta t}\,dt
-///      = \frac{\Gamma(3/2)\,\mathrm{Li}_{3/2}(x)}{\Delta}, \qquad x = \frac{\Delta}{\phi_M}, $$
+/// $$ c_V = \int_{\phi_m}^{\phi_M} \left(\frac{F}{\mu_T}\right)^{1/2} F^{\prime} \frac{d\phi}{\phi}
+///      = \int_0^1 \frac{(-\ln t)^{1/2}}{\phi_M - \Delta t}\\,dt
+///      = \frac{\Gamma(3/2)\\,\mathrm{Li}_{3/2}(x)}{\Delta}, \qquad x = \frac{\Delta}{\phi_M}, $$
 ///
 /// by t = u/Δ and the expansion of 1/(φM − Δt) in powers of t. It depends on φm, φM only.
 ///
@@ -108,9 +108,9 @@ pub fn velocity_coefficient(p: &Params) -> Result<f64> {
 
 /// The flux coefficient of eq. (qheap) for the paper's closure with F0 = μT0 = 1:
 ///
-/// $$ c_Q = \int_{\phi_m}^{\phi_M} \left(\frac{F^3}{\mu_T}\right)^{1/2} F' \frac{d\phi}{\phi}
-///      = \int_0^1 \frac{(-\ln t)^{3/2}}{\phi_M - \Delta t}\,dt
-///      = \frac{\Gamma(5/2)\,\mathrm{Li}_{5/2}(x)}{\Delta}. $$
+/// $$ c_Q = \int_{\phi_m}^{\phi_M} \left(\frac{F^3}{\mu_T}\right)^{1/2} F^{\prime} \frac{d\phi}{\phi}
+///      = \int_0^1 \frac{(-\ln t)^{3/2}}{\phi_M - \Delta t}\\,dt
+///      = \frac{\Gamma(5/2)\\,\mathrm{Li}_{5/2}(x)}{\Delta}. $$
 ///
 /// The paper prints 1.4 for φm = 0.5, φM = 0.65; the integral is 2.14 (see the report).
 ///

@@ -13,7 +13,7 @@ use crate::model::Compaction;
 /// The logistic profile at ζ = z/ℓ through `start` at ζ = 0, with its gap computed
 /// without cancellation:
 ///
-/// $$ u(\zeta) = \frac{\phi_M\, a e^{-\zeta}}{1 + a e^{-\zeta}}, \qquad a = \frac{u_0}{\phi_0}. $$
+/// $$ u(\zeta) = \frac{\phi_M\\, a e^{-\zeta}}{1 + a e^{-\zeta}}, \qquad a = \frac{u_0}{\phi_0}. $$
 ///
 /// ```
 /// use granshear::{analytic::logistic::profile, model::Compaction};

@@ -68,7 +68,7 @@ impl PlaneShear {
 
     /// The uniform shear rate dV/dz (units √(g/D)); zero at rest:
     ///
-    /// $$ \dot\gamma^2 = \frac{S - \mu P_0}{\mu_T(\phi_0) + \mu\,\mu_N(\phi_0)}. $$
+    /// $$ \dot\gamma^2 = \frac{S - \mu P_0}{\mu_T(\phi_0) + \mu\\,\mu_N(\phi_0)}. $$
     ///
     /// ```
     /// use granshear::{Params, analytic::plane::PlaneShear};

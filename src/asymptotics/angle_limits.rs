@@ -92,7 +92,7 @@ fn near_min(p: &Params, theta: f64, power: f64, coefficient: f64) -> Result<Asym
 
 /// L(θ) for θ → θmax (eq. ltetha):
 ///
-/// $$ L \simeq \frac{F_0}{\phi_M\, r (1 + t_M^2)(\theta_{max} - \theta)}
+/// $$ L \simeq \frac{F_0}{\phi_M\\, r (1 + t_M^2)(\theta_{max} - \theta)}
 ///    \left(1 + t_M (\theta_{max} - \theta)\right), \qquad t_M = \mu + \frac{\mu_T}{\mu_N}, $$
 ///
 /// ε = θmax − θ, q = 1. θ in (θmin, θmax).
@@ -126,7 +126,7 @@ fn dilatancy_factor_slope(p: &Params) -> f64 {
 /// V(0) for θ → θmax (eq. vheap):
 ///
 /// $$ V_{heap}(0) \simeq \left(\frac{s_M}{\mu_{T0}}\right)^{1/2} F_0^{3/2} c_V
-///    \big(r(1 + t_M^2)\,\varepsilon\big)^{-3/2}
+///    \big(r(1 + t_M^2)\\,\varepsilon\big)^{-3/2}
 ///    \left(1 + \big(\tfrac32 t_M - \tfrac12 r(1 + \mu t_M)\big)\varepsilon\right), \quad
 ///    s_M = \frac{\cos\theta_{max}}{r}, $$
 ///
@@ -147,7 +147,7 @@ pub fn surface_velocity_near_max(p: &Params, theta: f64) -> Result<Asymptote> {
 /// Q_heap for θ → θmax (eq. qheap):
 ///
 /// $$ Q_{heap} \simeq \left(\frac{s_M}{\mu_{T0}}\right)^{1/2} F_0^{5/2} c_Q
-///    \big(r(1 + t_M^2)\,\varepsilon\big)^{-5/2}
+///    \big(r(1 + t_M^2)\\,\varepsilon\big)^{-5/2}
 ///    \left(1 + \big(\tfrac52 t_M - \tfrac12 r(1 + \mu t_M)\big)\varepsilon\right), $$
 ///
 /// ε = θmax − θ, q = 1. θ in (θmin, θmax).

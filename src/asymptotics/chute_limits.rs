@@ -3,7 +3,7 @@
 //! In the layer, eq. (velochute) with P − F(φ) = F0 ln(u/u*) (u = φM − φ, u* = φM − φ*)
 //! and eq. (denschute), dz = F0 du/(r u φ) with r = μN/μT, give
 //!
-//! $$ \frac{dV}{du} = \left(\frac{F_0 \ln(u/u^*)}{r\,\mu_{T0}}\right)^{1/2} \frac{F_0}{r\,\Delta\,\phi}. $$
+//! $$ \frac{dV}{du} = \left(\frac{F_0 \ln(u/u^{\ast})}{r\\,\mu_{T0}}\right)^{1/2} \frac{F_0}{r\\,\Delta\\,\phi}. $$
 //!
 //! For x = u − u* = φ* − φ ≪ u*, ln(u/u*) ≈ x/u* (1 − x/(2u*)) and 1/φ ≈ (1 + x/φ*)/φ*, so
 //! V_plug − V grows as x^{3/2}: the exponent of the paper's fit (eq. eq:fit) is the exact
@@ -26,8 +26,8 @@ fn plug(p: &Params, pressure: f64) -> Result<Compaction> {
 
 /// Vplug − V(u) where the gap is u = φM − φ, for φ → φ* (eqs. velochute, denschute):
 ///
-/// $$ V_{plug} - V \simeq \frac23\left(\frac{F_0}{r\,\mu_{T0}\,u^*}\right)^{1/2}\frac{F_0}{r\,\Delta\,\phi^*}
-///    (\phi^* - \phi)^{3/2}\left(1 + \frac35\left(\frac{u^*}{\phi^*} - \frac14\right)\frac{\phi^* - \phi}{u^*}\right), $$
+/// $$ V_{plug} - V \simeq \frac23\left(\frac{F_0}{r\\,\mu_{T0}\\,u^{\ast}}\right)^{1/2}\frac{F_0}{r\\,\Delta\\,\phi^{\ast}}
+///    (\phi^{\ast} - \phi)^{3/2}\left(1 + \frac35\left(\frac{u^{\ast}}{\phi^{\ast}} - \frac14\right)\frac{\phi^{\ast} - \phi}{u^{\ast}}\right), $$
 ///
 /// ε = (φ* − φ)/u*, q = 1. Needs u* < u ≤ Δ. With u = u_w it is the velocity jump Vplug − Vw.
 ///
@@ -57,8 +57,8 @@ pub fn velocity_loss_near_plug(p: &Params, pressure: f64, gap: f64) -> Result<As
 
 /// The shear-layer width zw − z* for φw → φ* (eq. eq:phic and the width after it):
 ///
-/// $$ z_w - z^* \simeq L^*\,\frac{\phi_M\,(\phi^* - \phi_w)}{u^*\,\phi^*}
-///    \left(1 + \frac12\left(\frac{u^*}{\phi^*} - 1\right)\frac{\phi^* - \phi_w}{u^*}\right), $$
+/// $$ z_w - z^{\ast} \simeq L^{\ast}\\,\frac{\phi_M\\,(\phi^{\ast} - \phi_w)}{u^{\ast}\\,\phi^{\ast}}
+///    \left(1 + \frac12\left(\frac{u^{\ast}}{\phi^{\ast}} - 1\right)\frac{\phi^{\ast} - \phi_w}{u^{\ast}}\right), $$
 ///
 /// ε = (φ* − φw)/u*, q = 1. φm < φw < φ*.
 ///

@@ -4,13 +4,13 @@
 //! Eliminating K between eq. (ltetha), L = F0/(φM K), and eq. (qheap),
 //! Q = (s/μT0)^{1/2} (F0/K)^{5/2} c_Q, gives exactly
 //!
-//! $$ L = \frac{1}{\phi_M\,c_Q^{2/5}} \left(\frac{\mu_{T0}}{s(\theta)}\right)^{1/5} Q^{2/5}, $$
+//! $$ L = \frac{1}{\phi_M\\,c_Q^{2/5}} \left(\frac{\mu_{T0}}{s(\theta)}\right)^{1/5} Q^{2/5}, $$
 //!
 //! F0-free. L ∝ Q^{2/5} holds only as far as s = sinθ − μ cosθ is constant, that is as
 //! θ → θmax where K → 0 drives both L and Q while s → s_M = cosθmax/r. The local exponent
 //!
-//! $$ n(\theta) = \frac{d\ln L}{d\ln Q} = \frac{r/\cos^2\theta}{K\,s'/(2s) + \tfrac52\,r/\cos^2\theta},
-//!    \qquad s' = \cos\theta + \mu\sin\theta, $$
+//! $$ n(\theta) = \frac{d\ln L}{d\ln Q} = \frac{r/\cos^2\theta}{K\\,s^{\prime}/(2s) + \tfrac52\\,r/\cos^2\theta},
+//!    \qquad s^{\prime} = \cos\theta + \mu\sin\theta, $$
 //!
 //! runs from 0 at θmin (where s → 0 and Q varies while L does not) to 2/5 at θmax:
 //! n = (2/5)(1 − r(1 + μ t_M)(θmax − θ)/5 + …).
@@ -22,7 +22,7 @@ use crate::error::Result;
 
 /// L from Q_heap near θmax (eqs. ltetha, qheap):
 ///
-/// $$ L \simeq \frac{1}{\phi_M\,c_Q^{2/5}}\left(\frac{\mu_{T0}}{s_M}\right)^{1/5} Q_{heap}^{2/5}
+/// $$ L \simeq \frac{1}{\phi_M\\,c_Q^{2/5}}\left(\frac{\mu_{T0}}{s_M}\right)^{1/5} Q_{heap}^{2/5}
 ///    \left(1 + \frac{r(1 + \mu t_M)}{5}(\theta_{max} - \theta)\right), \qquad s_M = \frac{\cos\theta_{max}}{r}, $$
 ///
 /// with Q_heap of the heap's angle; ε = θmax − θ, q = 1.
@@ -52,7 +52,7 @@ pub fn thickness_from_flux(heap: &Heap) -> Result<Asymptote> {
 /// The local exponent n(θ) = d ln L/d ln Q along the heap's angle range (eqs. ltetha,
 /// qheap), exact:
 ///
-/// $$ n = \frac{r/\cos^2\theta}{K\,s'/(2s) + \tfrac52\,r/\cos^2\theta}, $$
+/// $$ n = \frac{r/\cos^2\theta}{K\\,s^{\prime}/(2s) + \tfrac52\\,r/\cos^2\theta}, $$
 ///
 /// 0 at θmin, 2/5 at θmax.
 ///

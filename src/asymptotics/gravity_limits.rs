@@ -33,7 +33,7 @@ fn checked(p: &Params, h: f64, phi0: f64) -> Result<Compaction> {
 
 /// φ(0) for h → 0 (mass conservation, section "With gravity"):
 ///
-/// $$ \phi(0) \simeq \phi_0(0)\left(1 - \frac{\mu\,\mu_N/\mu_T\;(\phi_M - \phi_0(0))}{2\phi_M}\frac{h}{L_0}\right), $$
+/// $$ \phi(0) \simeq \phi_0(0)\left(1 - \frac{\mu\\,\mu_N/\mu_T\\;(\phi_M - \phi_0(0))}{2\phi_M}\frac{h}{L_0}\right), $$
 ///
 /// ε = h/L0, q = 1. h > 0, φm ≤ φ0(0) < φM.
 ///
@@ -83,9 +83,9 @@ pub fn phi_top_deep_moving(p: &Params, h: f64, phi0: f64) -> Result<Asymptote> {
 
 /// φ(0) for h ≫ L at fixed shear stress S, where the layer localizes (our reading):
 ///
-/// $$ \frac{\phi(0)}{\phi^*} \simeq \left(\frac{\phi_0(0)}{\phi^*}\right)^{\lambda}
-///    \left(1 + \lambda\left(\frac{u_0}{\phi_0} - \frac{u^*}{\phi^*}e^{z_{loc}/L_0}\right)e^{-h/L_0}\right),
-///    \qquad e^{z_{loc}/L_0} = \left(\frac{u(0)\,\phi^*}{\phi(0)\,u^*}\right)^{1/\lambda}, $$
+/// $$ \frac{\phi(0)}{\phi^{\ast}} \simeq \left(\frac{\phi_0(0)}{\phi^{\ast}}\right)^{\lambda}
+///    \left(1 + \lambda\left(\frac{u_0}{\phi_0} - \frac{u^{\ast}}{\phi^{\ast}}e^{z_{loc}/L_0}\right)e^{-h/L_0}\right),
+///    \qquad e^{z_{loc}/L_0} = \left(\frac{u(0)\\,\phi^{\ast}}{\phi(0)\\,u^{\ast}}\right)^{1/\lambda}, $$
 ///
 /// with S = μF(φ*) and u = φM − φ; ε = e^{−h/L0}, q = 1. Needs S > μF(φ0(0)) (the layer
 /// moves) and μ > 0.

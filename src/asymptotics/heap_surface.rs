@@ -5,8 +5,8 @@
 //! m = ∫₀ᶻ φ dz′ and u = φM − φ. Near the surface φ ≈ φm, m ≈ φm z (1 + (Δ/2φM) z/L)
 //! and u/Δ ≈ 1 − (φm/φM) z/L (eq. plog), so
 //!
-//! $$ V(0) - V(z) = \frac23 \left(\frac{s\,\phi_m}{\mu_{T0}}\right)^{1/2} z^{3/2}
-//!    \left(1 + \frac{3(\Delta - 4\phi_m)}{20\,\phi_M}\frac{z}{L} + O(z^2/L^2)\right). $$
+//! $$ V(0) - V(z) = \frac23 \left(\frac{s\\,\phi_m}{\mu_{T0}}\right)^{1/2} z^{3/2}
+//!    \left(1 + \frac{3(\Delta - 4\phi_m)}{20\\,\phi_M}\frac{z}{L} + O(z^2/L^2)\right). $$
 //!
 //! F0 and K drop out of the leading term: the layer is pure Bagnold (φ ≈ φm, μT ≈ μT0).
 
@@ -17,8 +17,8 @@ use crate::error::{check, Range, Result};
 /// The velocity lost from the free surface to depth z, V(0) − V(z), near the surface
 /// (eqs. velo, plog):
 ///
-/// $$ V(0) - V(z) \simeq \frac23 \left(\frac{s\,\phi_m}{\mu_{T0}}\right)^{1/2} z^{3/2}
-///    \left(1 + \frac{3(\Delta - 4\phi_m)}{20\,\phi_M}\,\frac{z}{L}\right), $$
+/// $$ V(0) - V(z) \simeq \frac23 \left(\frac{s\\,\phi_m}{\mu_{T0}}\right)^{1/2} z^{3/2}
+///    \left(1 + \frac{3(\Delta - 4\phi_m)}{20\\,\phi_M}\\,\frac{z}{L}\right), $$
 ///
 /// with ε = z/L(θ), q = 1. z ≥ 0.
 ///

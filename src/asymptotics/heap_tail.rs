@@ -6,7 +6,7 @@
 //! V = (s/μT0)^{1/2} (F0/K)^{3/2} Γ(3/2, ℓ)/φM, whose expansion gives
 //!
 //! $$ V \simeq \left(\frac{s}{\mu_{T0}}\right)^{1/2}\left(\frac{F_0}{K}\right)^{3/2}
-//!    \frac{u\,\ell^{1/2}}{\Delta\,\phi_M}\left(1 + \frac{1}{2\ell}\right), \qquad
+//!    \frac{u\\,\ell^{1/2}}{\Delta\\,\phi_M}\left(1 + \frac{1}{2\ell}\right), \qquad
 //!    V \simeq \left(\frac{s}{\mu_{T0}}\right)^{1/2}\left(\frac{F_0}{K}\right)^{3/2}
 //!    \frac{\zeta^{1/2} e^{-\zeta}}{\phi_m}\left(1 + \frac{1 - \ln(\phi_M/\phi_m)}{2\zeta}\right), $$
 //!
@@ -27,7 +27,7 @@ fn velocity_scale(heap: &Heap) -> f64 {
 /// The velocity where the gap is u, for u → 0 (eqs. velo, dens):
 ///
 /// $$ V \simeq \left(\frac{s}{\mu_{T0}}\right)^{1/2}\left(\frac{F_0}{K}\right)^{3/2}
-///    \frac{u\,\ell^{1/2}}{\Delta\,\phi_M}\left(1 + \frac{1}{2\ell}\right), \qquad \ell = \ln\frac{\Delta}{u}, $$
+///    \frac{u\\,\ell^{1/2}}{\Delta\\,\phi_M}\left(1 + \frac{1}{2\ell}\right), \qquad \ell = \ln\frac{\Delta}{u}, $$
 ///
 /// with ε = 1/ℓ, q = 1, up to a relative O(u) from 1/φ ≈ 1/φM. Needs 0 < u < Δ.
 ///
@@ -93,7 +93,7 @@ pub fn velocity(heap: &Heap, z: f64) -> Result<Asymptote> {
 
 /// The gap φM − φ at depth z, for z ≫ L (eq. plog):
 ///
-/// $$ \phi_M - \phi \simeq \Delta\,\frac{\phi_M}{\phi_m}\,e^{-z/L}
+/// $$ \phi_M - \phi \simeq \Delta\\,\frac{\phi_M}{\phi_m}\\,e^{-z/L}
 ///    \left(1 - \frac{\Delta}{\phi_m} e^{-z/L}\right), $$
 ///
 /// with ε = e^{−z/L}, q = 1: the compaction's tail is a pure exponential. z ≥ 0.

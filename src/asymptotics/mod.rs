@@ -41,7 +41,7 @@ pub mod plate_limits;
 
 /// A leading-order law with its first relative correction:
 ///
-/// $$ \text{exact} = \text{leading}\,\big(1 + c\,\varepsilon^{q} + o(\varepsilon^{q})\big), $$
+/// $$ \text{exact} = \text{leading}\\,\big(1 + c\\,\varepsilon^{q} + o(\varepsilon^{q})\big), $$
 ///
 /// where ε → 0 is the limit's small parameter, c the `correction` and q the `order`.
 ///

@@ -21,7 +21,7 @@ use crate::error::{check, Range, Result};
 ///
 /// $$ Q_{plate} \simeq \phi_m V_s h \left(1 + \frac{\Delta}{2\phi_M}\frac{h}{L}\right)
 ///    + \frac25 \phi_m^{3/2}\left(\frac{s}{\mu_{T0}}\right)^{1/2} h^{5/2}
-///      \left(1 + \frac{5(3\Delta - 4\phi_m)}{28\,\phi_M}\frac{h}{L}\right), $$
+///      \left(1 + \frac{5(3\Delta - 4\phi_m)}{28\\,\phi_M}\frac{h}{L}\right), $$
 ///
 /// ε = h/L, q = 1; `correction` is the two coefficients weighted by their terms at this h.
 ///
@@ -52,7 +52,7 @@ pub fn flux_thin(plate: &Plate) -> Asymptote {
 /// Q_heap − Q_plate(h, Vs = V_heap(h)) for h → ∞, the flux of the heap below h:
 ///
 /// $$ Q_{heap} - Q_{plate} \simeq \frac{F_0}{K}\left(\frac{s}{\mu_{T0}}\right)^{1/2}
-///    \left(\frac{F_0}{K}\right)^{3/2}\frac{u_h\,\ell_h^{1/2}}{\Delta\,\phi_M}
+///    \left(\frac{F_0}{K}\right)^{3/2}\frac{u_h\\,\ell_h^{1/2}}{\Delta\\,\phi_M}
 ///    \left(1 + \frac{1}{\ell_h}\right), \qquad \ell_h = \ln\frac{\Delta}{\phi_M - \phi_{heap}(h)}, $$
 ///
 /// ε = 1/ℓ_h ≈ L/h, q = 1; computed from ℓ_h, so it underflows gracefully to 0. h > 0.

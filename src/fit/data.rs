@@ -1,7 +1,7 @@
 //! The data a fit reads: rows of swept inputs, a measured `value` and an optional `sigma`.
 //!
 //! A CSV file names its columns in a header row: one column per swept input (`theta`,
-//! `z`, `s`, … — the code names of MODEL.md), `value`, and optionally `sigma` (the
+//! `z`, `s`, … — the code names of docs/MODEL.md), `value`, and optionally `sigma` (the
 //! standard deviation of each value; the residuals are then divided by it). Every
 //! malformed file is an [`Error::Input`] naming the file, the line and the column: a
 //! missing `value`, a column that is neither an allowed input nor `value`/`sigma`, a

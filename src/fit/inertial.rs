@@ -6,8 +6,8 @@
 //! paper's closure (eq. eq:FmuT), in units D = ρ = g = 1, and the inertial number
 //! I = γ̇/√P:
 //!
-//! $$ P = F_0 \ln x + \frac{\mu_N}{\mu_T}\mu_{T0}\, x^2 I^2 P, \qquad
-//!    \mu_{\rm eff} = \frac{S}{P} = \mu + \mu_{T0}\, x^2 I^2, $$
+//! $$ P = F_0 \ln x + \frac{\mu_N}{\mu_T}\mu_{T0}\\, x^2 I^2 P, \qquad
+//!    \mu_{\rm eff} = \frac{S}{P} = \mu + \mu_{T0}\\, x^2 I^2, $$
 //!
 //! with x = Δ/(φM − φ) ≥ 1. With w = ln x and Π = P/F0 the first is
 //! w + c e^{2w} = Π, c = (μN/μT) μT0 Π I², solved by Newton from w = Π (the left side is

@@ -114,7 +114,7 @@ pub trait Closure {
 ///
 /// $$ F = F_0 \ln\frac{\Delta}{\phi_M - \phi}, \qquad
 ///    \mu_T = \mu_{T0} \left(\frac{\Delta}{\phi_M - \phi}\right)^2, \qquad
-///    \mu_N = \frac{\mu_N}{\mu_T}\,\mu_T, \qquad \mu = \text{const}. $$
+///    \mu_N = \frac{\mu_N}{\mu_T}\\,\mu_T, \qquad \mu = \text{const}. $$
 ///
 /// Evaluated from u = φM − φ: F = F0 ln(Δ/u), F′ = F0/u, μT = μT0 Δ²/u².
 ///

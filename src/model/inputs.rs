@@ -83,7 +83,7 @@ impl Unit {
 pub struct InputSpec {
     /// The input.
     pub input: Input,
-    /// Its code name (`theta`, `phi_w`, …), as in MODEL.md, scene files and the JSON output.
+    /// Its code name (`theta`, `phi_w`, …), as in docs/MODEL.md, scene files and the JSON output.
     pub name: &'static str,
     /// Its CLI flag without the dashes (`phi-w`).
     pub flag: &'static str,
@@ -266,7 +266,7 @@ impl Input {
         &INPUTS[self as usize]
     }
 
-    /// The input's code name (`theta`, `phi_w`, …), as in MODEL.md and the JSON output.
+    /// The input's code name (`theta`, `phi_w`, …), as in docs/MODEL.md and the JSON output.
     ///
     /// ```
     /// assert_eq!(granshear::eval::Input::PhiW.name(), "phi_w");
@@ -416,7 +416,7 @@ impl Inputs {
 /// `T`) or of [`MuIParams`] (the μ(I) rheology).
 #[derive(Debug)]
 pub struct ParamSpec<T: 'static = Params> {
-    /// Its code name (`phi_m`, …), as in MODEL.md, scene files and the JSON output.
+    /// Its code name (`phi_m`, …), as in docs/MODEL.md, scene files and the JSON output.
     pub name: &'static str,
     /// Its CLI flag without the dashes (`phi-m`).
     pub flag: &'static str,

@@ -6,7 +6,7 @@
 //! The paper proposes its closure (eqs. tzz, txz) as a candidate continuum description of
 //! dense granular flows; the rheology most of the field now uses is the local friction
 //! law μ(I). granshear solves both on the same flows so that they can be compared
-//! (issue 14, "Beyond the paper").
+//!.
 //!
 //! # What
 //!
@@ -16,7 +16,7 @@
 //! $$ \mu(I) = \mu_s + \frac{\mu_2 - \mu_s}{I_0/I + 1}, \qquad
 //!    I = \frac{\dot\gamma D}{\sqrt{P/\rho_p}}, $$
 //!
-//! with ρp the grain density. In granshear's units (D = g = ρp = 1, MODEL.md) I = γ̇/√P,
+//! with ρp the grain density. In granshear's units (D = g = ρp = 1, docs/MODEL.md) I = γ̇/√P,
 //! the same I for which the paper's eq. (tzz) reads μN I² = 1 − F/P (see
 //! `numeric::friction_law`). The bulk fraction φ enters only through the weight of the
 //! medium (bulk density φ ρp). Jop et al.'s glass-bead values are the defaults:

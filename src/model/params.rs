@@ -43,7 +43,7 @@ pub struct Params {
 }
 
 impl Default for Params {
-    /// The three-dimensional set of MODEL.md: φm = 0.5, φM = 0.65, F0 = μT0 = 1, μ = 0.36,
+    /// The three-dimensional set of docs/MODEL.md: φm = 0.5, φM = 0.65, F0 = μT0 = 1, μ = 0.36,
     /// μN/μT = 4.7 (the values of the paper's Fig. 4).
     fn default() -> Self {
         Params { phi_m: 0.5, phi_max: 0.65, f0: 1.0, mu_t0: 1.0, mu: 0.36, dilatancy: 4.7 }
@@ -65,7 +65,7 @@ impl Params {
         Ok(p)
     }
 
-    /// The two-dimensional set of MODEL.md: φm = 0.70, φM = 0.80, the rest as the default.
+    /// The two-dimensional set of docs/MODEL.md: φm = 0.70, φM = 0.80, the rest as the default.
     ///
     /// ```
     /// assert_eq!(granshear::Params::two_d().phi_max, 0.8);

@@ -1,4 +1,4 @@
-//! Cumulative integration at many points: $I_i = I_0 + \int_{x_0}^{x_i} g\,dx$ for a sorted
+//! Cumulative integration at many points: $I_i = I_0 + \int_{x_0}^{x_i} g\\,dx$ for a sorted
 //! grid $x_0 \le x_1 \le \dots$, by piecewise Chebyshev interpolation.
 //!
 //! A profile of 10⁴ depths integrated interval by interval costs a rule's worth of calls

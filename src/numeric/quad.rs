@@ -12,10 +12,10 @@
 //!
 //! * its `double_exponential::integrate` cuts the transformed variable at $|t| \le 3$,
 //!   so no node comes closer than about $2\cdot10^{-14}(b-a)$ to an end. On
-//!   $\int_0^1 \sqrt{-\ln t}/(0.65-0.15t)\,dt$ it reaches $8.9\cdot10^{-15}$ at a target of
+//!   $\int_0^1 \sqrt{-\ln t}/(0.65-0.15t)\\,dt$ it reaches $8.9\cdot10^{-15}$ at a target of
 //!   $10^{-10}$ (49 evaluations) but only $9.8\cdot10^{-14}$ at $10^{-15}$ (385 evaluations),
 //!   with an error estimate *below* the true error and nothing flagged; on
-//!   $(-\ln t)^{3/2}$ it stops at $2\cdot10^{-12}$; on $\int_0^1 \cos x/\sqrt x\,dx$ at
+//!   $(-\ln t)^{3/2}$ it stops at $2\cdot10^{-12}$; on $\int_0^1 \cos x/\sqrt x\\,dx$ at
 //!   $1.4\cdot10^{-7}$;
 //! * its Clenshaw–Curtis rule is off by $3\cdot10^{-5}$ to $3\cdot10^{-3}$ on the same
 //!   integrals.
@@ -45,10 +45,10 @@
 //! # The rule
 //!
 //! On $[a, b]$ with $c = (b-a)/2$ and step $h = 2^{-k}$ (level $k$),
-//! $$ x(t) = \tfrac{a+b}{2} + c \tanh\!\big(\tfrac{\pi}{2}\sinh t\big), \qquad
-//!    \int_a^b f\,dx \approx c\,h \sum_{j} w(jh)\, f(x(jh)), \qquad
+//! $$ x(t) = \tfrac{a+b}{2} + c \tanh\\!\big(\tfrac{\pi}{2}\sinh t\big), \qquad
+//!    \int_a^b f\\,dx \approx c\\,h \sum_{j} w(jh)\\, f(x(jh)), \qquad
 //!    w(t) = \frac{\tfrac{\pi}{2}\cosh t}{\cosh^2(\tfrac{\pi}{2}\sinh t)}. $$
-//! The distance of a node with $t > 0$ to $b$ is $c\,(1 - \tanh u) = 2c\,e^{-2u}/(1+e^{-2u})$
+//! The distance of a node with $t > 0$ to $b$ is $c\\,(1 - \tanh u) = 2c\\,e^{-2u}/(1+e^{-2u})$
 //! with $u = \tfrac{\pi}{2}\sinh t$, evaluated without cancellation; $w = \tfrac{\pi}{2}\cosh
 //! t\,(1-\tanh u)(1+\tanh u)$ never overflows. Level $k$ adds the nodes at odd multiples
 //! of $2^{-k}$, so each level reuses all earlier evaluations. The trapezoid error of this
@@ -56,7 +56,7 @@
 //! roughly doubles the number of correct digits.
 //!
 //! Semi-infinite ranges use the exp-sinh rule $x = a + e^{\frac{\pi}{2}\sinh t}$,
-//! $w = \tfrac{\pi}{2}\cosh t\, e^{\frac{\pi}{2}\sinh t}$.
+//! $w = \tfrac{\pi}{2}\cosh t\\, e^{\frac{\pi}{2}\sinh t}$.
 
 use std::f64::consts::FRAC_PI_2;
 use std::sync::OnceLock;
@@ -75,15 +75,15 @@ pub const MAX_LEVEL: u32 = 8;
 const TS_T_MAX: f64 = 6.1;
 
 /// Largest $|t|$ of the exp-sinh table: $e^{\pm\frac{\pi}{2}\sinh 6.7} \approx 10^{\pm 277}$,
-/// far enough from overflow that the weight $\frac{\pi}{2}\cosh t\,e^{u}$ stays finite.
+/// far enough from overflow that the weight $\frac{\pi}{2}\cosh t\\,e^{u}$ stays finite.
 const ES_T_MAX: f64 = 6.7;
 
-/// A node term $|w f|$ below this fraction of $\int |w f|\,dt$ is negligible; once the
+/// A node term $|w f|$ below this fraction of $\int |w f|\\,dt$ is negligible; once the
 /// tail of a side is negligible, later levels stop evaluating there. Chosen well below
 /// the rounding floor so that trimming never decides the result.
 const DROP: f64 = f64::EPSILON / 4.0;
 
-/// The error estimate never goes below this many ulps of the $L^1$ sum $c\,h\sum|w f|$:
+/// The error estimate never goes below this many ulps of the $L^1$ sum $c\\,h\sum|w f|$:
 /// the terms, weights and the integrand itself each carry about one rounding error.
 const FLOOR_ULPS: f64 = 4.0;
 
@@ -99,13 +99,13 @@ const FLOOR_ULPS: f64 = 4.0;
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Integral {
-    /// The estimate of $\int_a^b f\,dx$.
+    /// The estimate of $\int_a^b f\\,dx$.
     pub value: f64,
     /// An estimate of the absolute error, meant to bound it.
     pub error_estimate: f64,
     /// How many times the integrand was called.
     pub evaluations: u32,
-    /// Whether `error_estimate` met the tolerance $\max(\text{rel\_tol}\,|I|, \text{abs\_tol})$.
+    /// Whether `error_estimate` met the tolerance $\max(\text{rel\\_tol}\\,|I|, \text{abs\\_tol})$.
     pub converged: bool,
 }
 
@@ -131,9 +131,9 @@ impl Integral {
 pub struct LevelRecord {
     /// The level $k$; the step is $h = 2^{-k}$.
     pub level: u32,
-    /// The trapezoid value $I_k = c\,h\sum_j w_j f_j$ over all nodes so far.
+    /// The trapezoid value $I_k = c\\,h\sum_j w_j f_j$ over all nodes so far.
     pub value: f64,
-    /// The $L^1$ sum $c\,h\sum_j |w_j f_j|$.
+    /// The $L^1$ sum $c\\,h\sum_j |w_j f_j|$.
     pub l1: f64,
     /// The error estimate reported if the run stopped at this level.
     pub error_estimate: f64,
@@ -149,13 +149,13 @@ pub struct LevelRecord {
 /// the mirror image and $(-\infty, \infty)$ is split at 0.
 ///
 /// Levels halve the step until the error estimate is at most
-/// $\max(\text{rel\_tol}\,|I|, \text{abs\_tol})$, with at least levels 0–3 evaluated
+/// $\max(\text{rel\\_tol}\\,|I|, \text{abs\\_tol})$, with at least levels 0–3 evaluated
 /// (fewer only if `max_levels` < 3). The estimate is
-/// $$ E_k = \max\!\big(\hat d_k,\; 4\varepsilon\, L^1_k\big) + T_k, $$
-/// where $d_k = |I_k - I_{k-1}|$, $L^1_k = c\,h\sum|w f|$, $T_k$ is $c\,|w f|$ at the
+/// $$ E_k = \max\\!\big(\hat d_k,\\; 4\varepsilon\\, L^1_k\big) + T_k, $$
+/// where $d_k = |I_k - I_{k-1}|$, $L^1_k = c\\,h\sum|w f|$, $T_k$ is $c\\,|w f|$ at the
 /// outermost node used on each side (a bound on the discarded tail of the $t$ integral,
 /// which decays double exponentially beyond it), and, with $\rho_k = d_k/d_{k-1}$,
-/// $$ \hat d_k = d_k \max\!\big(1, \tfrac{\rho_k}{1-\rho_k}\big) \text{ if } \rho_k < 1
+/// $$ \hat d_k = d_k \max\\!\big(1, \tfrac{\rho_k}{1-\rho_k}\big) \text{ if } \rho_k < 1
 ///    \text{ and } d_{k-1} \text{ is above the floor}, \qquad \hat d_k = d_k \text{ else}, $$
 /// i.e. the last difference, enlarged to the sum of a geometric tail when convergence is
 /// slower than halving per level.
@@ -164,7 +164,7 @@ pub struct LevelRecord {
 ///
 /// In the convergent regime each level roughly squares the relative error, so the error
 /// of $I_k$ is typically near $d_k^2/L^1$, far below $d_k$, and one level could be saved
-/// by reporting that. It is not safe: on $\int_{u_0 10^{-12}}^{u_0}\sqrt{\ln(u_0/u)}\,du$
+/// by reporting that. It is not safe: on $\int_{u_0 10^{-12}}^{u_0}\sqrt{\ln(u_0/u)}\\,du$
 /// (a branch point $10^{-12}u_0$ outside the interval) the differences of levels 1–3
 /// ($8.9\cdot10^{-3}$, $1.4\cdot10^{-6}$, $6\cdot10^{-14}$) look just like those of the heap
 /// integral ($1.7\cdot10^{-2}$, $6.4\cdot10^{-6}$, $3.4\cdot10^{-13}$), yet the level-3 error is
@@ -214,7 +214,7 @@ pub struct TanhSinh {
 }
 
 impl Default for TanhSinh {
-    /// $\text{rel\_tol} = 10^{-14}$, $\text{abs\_tol} = 0$, `max_levels` = [`MAX_LEVEL`].
+    /// $\text{rel\\_tol} = 10^{-14}$, $\text{abs\\_tol} = 0$, `max_levels` = [`MAX_LEVEL`].
     ///
     /// ```
     /// let q = granshear::numeric::quad::TanhSinh::default();
@@ -226,7 +226,7 @@ impl Default for TanhSinh {
 }
 
 impl TanhSinh {
-    /// $\int_a^b f\,dx$ for an integrand `f(x, x - lo, hi - x)`, where
+    /// $\int_a^b f\\,dx$ for an integrand `f(x, x - lo, hi - x)`, where
     /// $lo = \min(a,b)$, $hi = \max(a,b)$.
     ///
     /// The second and third arguments are the distances of the node to the two ends,
@@ -250,7 +250,7 @@ impl TanhSinh {
         self.run(f, a, b, None)
     }
 
-    /// $\int_a^b f\,dx$ for a plain integrand `f(x)`.
+    /// $\int_a^b f\\,dx$ for a plain integrand `f(x)`.
     ///
     /// Same as [`TanhSinh::integrate`] with the distances ignored. Near a singular end the
     /// abscissa $x$ itself is rounded (it is within about $\varepsilon|x|$ of the true
@@ -356,7 +356,7 @@ struct TsNode {
     near: f64,
     /// $1 + \tanh u$, the distance to the farther end over $c$.
     far: f64,
-    /// $w = \frac{\pi}{2}\cosh t\,(1-\tanh u)(1+\tanh u)$.
+    /// $w = \frac{\pi}{2}\cosh t\\,(1-\tanh u)(1+\tanh u)$.
     w: f64,
 }
 

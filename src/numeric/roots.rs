@@ -11,7 +11,7 @@
 //!   $1.2\cdot10^{-10}$), so it stops only if $|f|$ happens to drop below $10^{-15}$;
 //! * accepts a point as a root as soon as $|f|$ is below that tolerance, so for a function
 //!   that is tiny everywhere it returns an *end of the bracket* as the root;
-//! * tests the bracket by $f(a)\,f(b) > 0$, which underflows to 0 for tiny values of the
+//! * tests the bracket by $f(a)\\,f(b) > 0$, which underflows to 0 for tiny values of the
 //!   same sign and then "finds" a root where there is none;
 //! * evaluates $f$ at the bracket ends again in every iteration, about twice as many
 //!   evaluations as netlib's zeroin.
@@ -36,8 +36,8 @@ use crate::error::{Error, Range};
 /// A root found by [`Brent::find`].
 ///
 /// The computed $f$ changes sign on `bracket` (or vanishes exactly at `value`), and
-/// `value` is one of its ends, so $|\text{value} - x^*| \le$ `error_estimate` for a root
-/// $x^*$ of the computed $f$.
+/// `value` is one of its ends, so $|\text{value} - x^{\ast}| \le$ `error_estimate` for a root
+/// $x^{\ast}$ of the computed $f$.
 ///
 /// ```
 /// use granshear::numeric::roots::Brent;
@@ -59,16 +59,16 @@ pub struct Root {
     pub converged: bool,
 }
 
-/// Brent's method (netlib zeroin) on a bracket $[a, b]$ with $f(a)\,f(b) < 0$.
+/// Brent's method (netlib zeroin) on a bracket $[a, b]$ with $f(a)\\,f(b) < 0$.
 ///
 /// Each step takes inverse quadratic (or secant) interpolation through the last three
 /// points when it lands well inside the bracket and shrinks it fast enough, and a
 /// bisection otherwise, so the bracket always contains a sign change and the method
 /// is never slower than about three times bisection. With the current best end $b$ and
 /// the other end $c$ it stops when
-/// $$ |c - b| \le \text{rel\_tol}\,|b| + \text{abs\_tol}, $$
+/// $$ |c - b| \le \text{rel\\_tol}\\,|b| + \text{abs\\_tol}, $$
 /// when $f(b) = 0$ exactly, or when no double lies strictly between $b$ and $c$. Steps are
-/// never shorter than $\tfrac12(\text{rel\_tol}\,|b| + \text{abs\_tol})$. The defaults
+/// never shorter than $\tfrac12(\text{rel\\_tol}\\,|b| + \text{abs\\_tol})$. The defaults
 /// reproduce netlib's `zeroin` with `tol` = 0 (its $2\varepsilon|b| + \tfrac12$`tol` is half
 /// the bracket above).
 ///
@@ -82,7 +82,7 @@ pub struct Root {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Brent {
     /// Relative bracket width at which to stop; raised to $2\varepsilon$ if smaller (the
-    /// step $\tfrac12\text{rel\_tol}|b|$ must move $b$ by at least one ulp).
+    /// step $\tfrac12\text{rel\\_tol}|b|$ must move $b$ by at least one ulp).
     pub rel_tol: f64,
     /// Absolute bracket width at which to stop; 0 is fine, since the search also stops
     /// when the bracket holds no double inside. Needed for a root at exactly $x = 0$
@@ -95,7 +95,7 @@ pub struct Brent {
 }
 
 impl Default for Brent {
-    /// $\text{rel\_tol} = 4\varepsilon$ (netlib's zeroin), $\text{abs\_tol} = 0$ (a positive
+    /// $\text{rel\\_tol} = 4\varepsilon$ (netlib's zeroin), $\text{abs\\_tol} = 0$ (a positive
     /// default such as $10^{-300}$ would cost all digits of roots below $10^{-284}$), and
     /// 1000 evaluations (bisection through a thousand binades).
     ///
@@ -291,7 +291,7 @@ impl Brent {
 }
 
 /// Grows a bracket from `start` until $f$ changes sign: tries
-/// $x_i = \text{start} + \text{step}\,(1 + g + \dots + g^{i-1})$ ($g$ = `growth`) for
+/// $x_i = \text{start} + \text{step}\\,(1 + g + \dots + g^{i-1})$ ($g$ = `growth`) for
 /// $i = 1, \dots,$ `max_steps` and returns the last two points $(lo, hi)$, ordered, as soon
 /// as $f(x_{i-1})$ and $f(x_i)$ differ in sign (or $f(x_i) = 0$, which gives
 /// $(x_i, x_i)$; $f(\text{start}) = 0$ gives $(\text{start}, \text{start})$).

@@ -1,5 +1,4 @@
-//! The paper's model calibrated to two measured rheologies, for the report (issue 15,
-//! "use it in the report").
+//! The paper's model calibrated to two measured rheologies, for the report.
 //!
 //! Why: a fit shows what the model can and cannot describe. Jop's μ(I) and Pouliquen's
 //! flow rule are the laws dense glass-bead flows are measured against; the paper's model
@@ -14,7 +13,7 @@
 //!   ([`GlassBeads::mean_velocity`]) at 40 log-spaced h from h_stop(25°) to 50 D, fitted by
 //!   the model's plate layer with no slip (Vs = 0, eq. qplate), whose depth-averaged
 //!   velocity is the mass-weighted mean
-//!   $$ \bar u(h) = \frac{Q_{plate}(h)}{\int_0^h \phi\,dz} = \frac{Q_{plate}(h)}{G(\phi(h))},
+//!   $$ \bar u(h) = \frac{Q_{plate}(h)}{\int_0^h \phi\\,dz} = \frac{Q_{plate}(h)}{G(\phi(h))},
 //!   \qquad G = F/K, $$
 //!   (∫₀ʰφ dz = G(φ(h)) by eq. dens), with the free parameters of [`FLOW_RULE_FREE`].
 //!

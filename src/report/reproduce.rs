@@ -212,7 +212,7 @@ pub fn performance_section(reports: &Path) -> Result<String> {
         }
     };
     let mut md = String::new();
-    let _ = writeln!(md, "### Targets (issue 6)\n\n{}\n", read("targets.md", "cargo bench --bench hot")?);
+    let _ = writeln!(md, "### Targets\n\n{}\n", read("targets.md", "cargo bench --bench hot")?);
     let _ = writeln!(
         md,
         "### Run time against error\n\n![error against time per call](accuracy-work.svg)\n\n{}\n",

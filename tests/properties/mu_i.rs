@@ -1,4 +1,4 @@
-//! Properties of the μ(I) closed forms and of the paper's friction law (issue 14): the
+//! Properties of the μ(I) closed forms and of the paper's friction law: the
 //! friction window, the measured Bagnold exponents, Bagnold's τ ∝ γ̇² at fixed θ, the
 //! small-I exponent 2, and how the chute's layers scale with P in each model.
 

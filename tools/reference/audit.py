@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A seeded random audit of every quantity of ``granshear quantities`` (issue 11, item 6).
+"""A seeded random audit of every quantity of ``granshear quantities``.
 
 What it computes
 ----------------
@@ -528,7 +528,7 @@ def draw_inputs(name, r, p, edge):
         tags.append(t)
         L = cf.heap_L(p, mpf(x["theta"]))
         # half of the interior draws of V(z) (a third of all) are deep layers,
-        # z/L in [500, 1000], where u and V leave the range of doubles (issue 11)
+        # z/L in [500, 1000], where u and V leave the range of doubles
         deep = name in DEEP and not edge and r.random() < 0.5
         if deep:
             tags.append("deep layer")

@@ -1,4 +1,4 @@
-"""References for the deep-layer and edge cases of tests/edges.rs (issue 11).
+"""References for the deep-layer and edge cases of tests/edges.rs.
 
 The paper's closure with constant mu and muN/muT, at 40 digits. Two routes each:
 

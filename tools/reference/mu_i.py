@@ -1,4 +1,4 @@
-"""Reference values for the μ(I) closed forms and the paper's friction law (issue 14).
+"""Reference values for the μ(I) closed forms and the paper's friction law.
 
 Writes tests/data/mu_i_<quantity>.json, read by tests/mu_i.rs. mpmath at 40 digits.
 Each value is computed by an independent route, never from the closed form the Rust

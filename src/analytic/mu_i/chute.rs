@@ -10,15 +10,15 @@
 //! from the mid-plane; the flow is symmetric). The stress ratio μ = τ/P = φx/P is below μs
 //! in the plug,
 //!
-//! $$ x < x^* = \frac{\mu_s P}{\phi}, $$
+//! $$ x < x^{\ast} = \frac{\mu_s P}{\phi}, $$
 //!
 //! and a stationary state needs φW/P < μ2, i.e. W < x_M = μ2 P/φ. In the sheared layers
 //! x* < x < W, I(μ) = I0 (μ − μs)/(μ2 − μ) = I0 (x − x*)/(x_M − x) and the shear rate is
 //! γ̇ = I √P. Integrating from the wall, with L = x_M − x* = (μ2 − μs) P/φ and
 //! s = (x − x*)/L,
 //!
-//! $$ V(x) - V_w = I_0\sqrt{P}\int_x^W \frac{x' - x^*}{x_M - x'}\,dx'
-//!    = I_0 \sqrt{P}\, L\, J(s, s_w), \qquad
+//! $$ V(x) - V_w = I_0\sqrt{P}\int_x^W \frac{x^{\prime} - x^{\ast}}{x_M - x^{\prime}}\\,dx^{\prime}
+//!    = I_0 \sqrt{P}\\, L\\, J(s, s_w), \qquad
 //!    J(a, b) = \int_a^b \frac{\sigma}{1-\sigma} d\sigma = \ln\frac{1-a}{1-b} - (b - a), $$
 //!
 //! a closed form with a logarithm (I(μ) is rational in μ). The plug moves as a block at
@@ -200,7 +200,7 @@ impl Chute {
     /// Q = 2 ∫₀ᵂ φ (V − Vw) dx, the grain volume flux relative to the walls (D√(gD) per
     /// unit depth of the chute). Integrating by parts, ∫₀ᵂ (V − Vw) dx = ∫ x γ̇ dx, so
     ///
-    /// $$ Q = 2\phi I_0 \sqrt{P}\,\big(L x^* J(0, s_w) + L^2 K(s_w)\big), \qquad
+    /// $$ Q = 2\phi I_0 \sqrt{P}\\,\big(L x^{\ast} J(0, s_w) + L^2 K(s_w)\big), \qquad
     ///    K(s) = \int_0^s \frac{\sigma^2}{1-\sigma} d\sigma = -\ln(1-s) - s - \frac{s^2}{2}. $$
     ///
     /// ```

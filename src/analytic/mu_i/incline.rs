@@ -5,17 +5,17 @@
 //!
 //! The medium has bulk density φ (ρp = 1). A steady uniform layer balances its weight:
 //!
-//! $$ \tau_{xz} = \phi \sin\theta\, z, \qquad P = \tau_{zz} = \phi\cos\theta\, z, $$
+//! $$ \tau_{xz} = \phi \sin\theta\\, z, \qquad P = \tau_{zz} = \phi\cos\theta\\, z, $$
 //!
 //! so μ(I) = τxz/P = tanθ at every depth fixes I at
 //!
-//! $$ I_\theta = I_0\,\frac{\tan\theta - \mu_s}{\mu_2 - \tan\theta}, \qquad \mu_s < \tan\theta < \mu_2. $$
+//! $$ I_\theta = I_0\\,\frac{\tan\theta - \mu_s}{\mu_2 - \tan\theta}, \qquad \mu_s < \tan\theta < \mu_2. $$
 //!
 //! With I = γ̇ D/√(P/ρp) the shear rate is γ̇ = I_θ √P = I_θ (φ cosθ)^{1/2} z^{1/2}, and
 //! integrating from the base (V(h) = 0),
 //!
-//! $$ V(z) = \tfrac23 I_\theta \sqrt{\phi\cos\theta}\,\big(h^{3/2} - z^{3/2}\big), \qquad
-//!    Q = \int_0^h \phi V\,dz = \tfrac25\,\phi\, I_\theta \sqrt{\phi\cos\theta}\,h^{5/2}, \qquad
+//! $$ V(z) = \tfrac23 I_\theta \sqrt{\phi\cos\theta}\\,\big(h^{3/2} - z^{3/2}\big), \qquad
+//!    Q = \int_0^h \phi V\\,dz = \tfrac25\\,\phi\\, I_\theta \sqrt{\phi\cos\theta}\\,h^{5/2}, \qquad
 //!    \bar u = \frac{Q}{\phi h} = \tfrac35 V(0). $$
 //!
 //! V(0) ∝ h^{3/2} and Q ∝ h^{5/2}: Bagnold's scalings. With the bulk density in the

@@ -10,7 +10,7 @@
 //! | heap | [`heap`] | none: no localized stationary state (a typed error says why) |
 //!
 //! Why: these are the flows on which granshear compares the paper's model with μ(I)
-//! (issue 14). How tested: `tests/mu_i.rs` compares every closed form with
+//!. How tested: `tests/mu_i.rs` compares every closed form with
 //! `tools/reference/mu_i.py`, which computes the velocities by mpmath quadrature of the
 //! shear rate I(μ)√P rather than from the closed forms, and checks the incline against the
 //! analytic surface velocity of Basilisk's `bagnold_periodic.c`; `tests/properties/mu_i.rs`

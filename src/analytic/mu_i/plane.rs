@@ -4,7 +4,7 @@
 //! The stress ratio S/P is the same everywhere, so μ(I) = S/P fixes a uniform I and the
 //! shear rate γ̇ = I √P (from I = γ̇D/√(P/ρp)):
 //!
-//! $$ I = I_0\,\frac{S - \mu_s P}{\mu_2 P - S}, \qquad \dot\gamma = I\sqrt{P}. $$
+//! $$ I = I_0\\,\frac{S - \mu_s P}{\mu_2 P - S}, \qquad \dot\gamma = I\sqrt{P}. $$
 //!
 //! The layer is static for S ≤ μs P; for S ≥ μ2 P no inertial number carries the stress
 //! (μ(I) < μ2 for every finite I), so there is no stationary state.

@@ -5,8 +5,8 @@
 //! τxz = J(φ) = μ(φ)P + (P − F(φ))/(μN/μT)(φ); dτxz/dz = φ then gives eq. (denschute),
 //! dz = −J′(φ) dφ/φ, and eq. (velochute) integrates to
 //!
-//! $$ z_w - z^* = \int_{\phi_w}^{\phi^*} \frac{-J'}{\phi} d\phi, \qquad
-//!    V_{plug} - V_w = \int_{\phi_w}^{\phi^*} \left(\frac{P - F}{\mu_N}\right)^{1/2} \frac{-J'}{\phi} d\phi, $$
+//! $$ z_w - z^{\ast} = \int_{\phi_w}^{\phi^{\ast}} \frac{-J^{\prime}}{\phi} d\phi, \qquad
+//!    V_{plug} - V_w = \int_{\phi_w}^{\phi^{\ast}} \left(\frac{P - F}{\mu_N}\right)^{1/2} \frac{-J^{\prime}}{\phi} d\phi, $$
 //!
 //! with −J′ = F′/(μN/μT) + (P − F)(μN/μT)′/(μN/μT)² − μ′P.
 

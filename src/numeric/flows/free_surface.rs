@@ -3,11 +3,11 @@
 //!
 //! With τxz = tanθ τzz, eqs. (stress), (tzz), (txz) give, for any closure,
 //!
-//! $$ \tau_{zz} = \cos\theta\,G(\phi), \quad G = \frac{F}{K}, \quad
+//! $$ \tau_{zz} = \cos\theta\\,G(\phi), \quad G = \frac{F}{K}, \quad
 //!    K(\phi) = 1 - \frac{\mu_N}{\mu_T}(\phi)\big(\tan\theta - \mu(\phi)\big), $$
-//! $$ \frac{d\phi}{dz} = \frac{\phi}{G'(\phi)} \;\text{(eq. dens)}, \qquad
+//! $$ \frac{d\phi}{dz} = \frac{\phi}{G^{\prime}(\phi)} \\;\text{(eq. dens)}, \qquad
 //!    \left|\frac{dV}{dz}\right| = \left(\frac{s(\phi) F}{\mu_T K}\right)^{1/2}, \quad
-//!    s = \sin\theta - \mu(\phi)\cos\theta \;\text{(eq. velo)}. $$
+//!    s = \sin\theta - \mu(\phi)\cos\theta \\;\text{(eq. velo)}. $$
 //!
 //! Changing variable from z to φ (dz = G′ dφ/φ) turns every heap quantity into an
 //! integral over the dense range: V(z) = ∫_{φ(z)}^{φM} |V′| G′ dφ/φ (eq. vprof without

@@ -1,4 +1,4 @@
-//! The paper's model read as a friction law μ_eff(I), for any closure (issue 14, §2).
+//! The paper's model read as a friction law μ_eff(I), for any closure.
 //!
 //! # Why
 //!
@@ -13,8 +13,8 @@
 //! gravity"), in granshear's units (D = g = ρ = 1, ρ the grain density), eqs. (tzzbis)
 //! and (txz) read P = μN(φ)γ̇² + F(φ) and S = μT(φ)γ̇² + μ(φ)P. With I² = γ̇²/P, exactly,
 //!
-//! $$ \mu_N(\phi)\, I^2 = 1 - \frac{F(\phi)}{P}, \qquad
-//!    \mu_{\rm eff} = \frac{S}{P} = \mu(\phi) + \mu_T(\phi)\, I^2 . $$
+//! $$ \mu_N(\phi)\\, I^2 = 1 - \frac{F(\phi)}{P}, \qquad
+//!    \mu_{\rm eff} = \frac{S}{P} = \mu(\phi) + \mu_T(\phi)\\, I^2 . $$
 //!
 //! The first fixes φ(I, P), the second gives μ_eff. [`plane_effective_friction`] solves the
 //! first by Brent in u = φM − φ for any [`Closure`].
@@ -27,8 +27,8 @@
 //! **Small I.** As I → 0, φ → φ0(P), the static compaction F(φ0) = P. With
 //! φ = φ0 + φ1 I² + O(I⁴), the first equation gives φ1 = −P μN(φ0)/F′(φ0), and
 //!
-//! $$ \mu_{\rm eff} - \mu(\phi_0) = c(P)\, I^2 + O(I^4), \qquad
-//!    c(P) = \mu_T(\phi_0) - \mu'(\phi_0)\,\frac{P\,\mu_N(\phi_0)}{F'(\phi_0)} $$
+//! $$ \mu_{\rm eff} - \mu(\phi_0) = c(P)\\, I^2 + O(I^4), \qquad
+//!    c(P) = \mu_T(\phi_0) - \mu^{\prime}(\phi_0)\\,\frac{P\\,\mu_N(\phi_0)}{F^{\prime}(\phi_0)} $$
 //!
 //! ([`low_inertia_law`]): exponent 2, against exponent 1 for μ(I), μ − μs ≈ (Δμ/I0) I.
 //! For the paper's closure (eq. eq:FmuT, μ′ = 0) φ0 = φM − Δe^{−P/F0} and
@@ -38,8 +38,8 @@
 //! equations give μ_eff − μ = (1 + (F0/P) ln t)/r and I² = t² (μ_eff − μ)/μT0, hence the
 //! explicit inverse ([`paper_inertial_number`])
 //!
-//! $$ I(\mu_{\rm eff}) = \sqrt{\frac{\mu_{\rm eff} - \mu}{\mu_{T0}}}\;
-//!    \exp\!\Big(\frac{P}{F_0}\big(r(\mu_{\rm eff} - \mu) - 1\big)\Big),
+//! $$ I(\mu_{\rm eff}) = \sqrt{\frac{\mu_{\rm eff} - \mu}{\mu_{T0}}}\\;
+//!    \exp\\!\Big(\frac{P}{F_0}\big(r(\mu_{\rm eff} - \mu) - 1\big)\Big),
 //!    \qquad \mu < \mu_{\rm eff} < \mu + \frac{\mu_T}{\mu_N}. $$
 //!
 //! μ_eff climbs from μ at I = 0 to μ + μT/μN at I_max = (r μT0)^{−1/2}, the two angles of

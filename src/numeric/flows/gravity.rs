@@ -5,9 +5,9 @@
 //! τzz(z) = P(0) + ∫₀ᶻ φ dξ. Where the layer moves, eqs. (tzzbis) and (txz) give
 //! μT V′² = S − μτzz and μN V′² = τzz − F, so
 //!
-//! $$ \tau_{zz} = H(\phi) = \frac{(\mu_N/\mu_T)\,S + F(\phi)}{1 + \mu\,\mu_N/\mu_T}, \qquad
-//!    \frac{d\phi}{dz} = \frac{\phi}{H'(\phi)}, \qquad
-//!    \mu_T V'^2 = S - \mu H(\phi). $$
+//! $$ \tau_{zz} = H(\phi) = \frac{(\mu_N/\mu_T)\\,S + F(\phi)}{1 + \mu\\,\mu_N/\mu_T}, \qquad
+//!    \frac{d\phi}{dz} = \frac{\phi}{H^{\prime}(\phi)}, \qquad
+//!    \mu_T V^{\prime}^2 = S - \mu H(\phi). $$
 //!
 //! Motion needs S > μH, i.e. φ < φ* with S = μ(φ*)F(φ*) (there H(φ*) = F(φ*), so τzz and φ
 //! are continuous where the motion stops). Where the layer is at rest, τzz = F(φ) and

@@ -264,8 +264,8 @@ pub(super) fn worst(errors: impl IntoIterator<Item = (f64, f64)>) -> (f64, f64) 
 /// The heap integrals written out from eqs. (qheap), (vheap), (vprof) with the paper's
 /// closure (eq. eq:FmuT) and nothing of the library's closed forms:
 ///
-/// $$ \int (F^n/\mu_T)^{1/2} F' \frac{d\phi}{\phi}, \quad F = F_0\ln\frac{\Delta}{u},\;
-///    \mu_T^{1/2} = \mu_{T0}^{1/2}\frac{\Delta}{u},\; F' = \frac{F_0}{u},\; \phi = \phi_M - u, $$
+/// $$ \int (F^n/\mu_T)^{1/2} F^{\prime} \frac{d\phi}{\phi}, \quad F = F_0\ln\frac{\Delta}{u},\\;
+///    \mu_T^{1/2} = \mu_{T0}^{1/2}\frac{\Delta}{u},\\; F^{\prime} = \frac{F_0}{u},\\; \phi = \phi_M - u, $$
 ///
 /// over the gaps u ∈ [u_low, u_high] ⊂ [0, Δ] (dφ = −du), by tanh-sinh from the exact
 /// distances to the ends.
