@@ -71,6 +71,7 @@ pub mod flows;
 pub mod format;
 pub mod model;
 pub mod numeric;
+pub mod profile;
 pub mod report;
 pub mod special;
 

@@ -2,7 +2,7 @@
 //! inputs, and one column of a flow profile over z.
 //!
 //! This file is the only one of [`crate::fit`] that calls the evaluation API
-//! ([`crate::eval`], [`crate::report::profile`]), so that a change there is adapted here
+//! ([`crate::eval`], [`crate::profile`]), so that a change there is adapted here
 //! alone.
 //!
 //! Free names are the six parameters of [`Params`] (`phi_m`, `phi_max`, `f0`, `mu_t0`,
@@ -25,7 +25,7 @@ use super::problem::FitProblem;
 use crate::error::{Error, Range, Result};
 use crate::eval::{evaluate_with, Input, Inputs, Method, Options, Quantity};
 use crate::model::Params;
-use crate::report::profile::{flow_profile, Flow};
+use crate::profile::{flow_profile, Flow};
 
 /// The parameters that can be freed, in [`Params`] order.
 pub const PARAMETERS: [&str; 6] = ["phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy"];

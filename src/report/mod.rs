@@ -7,7 +7,9 @@
 pub mod calibration;
 #[cfg(feature = "plots")]
 pub mod figure;
-pub mod profile;
+/// Flow profiles by name live one layer down, in [`crate::profile`] (the fit module reads
+/// them too); this path stays for callers of `report::profile`.
+pub use crate::profile;
 #[cfg(feature = "scenes")]
 pub mod reproduce;
 #[cfg(feature = "scenes")]
