@@ -40,19 +40,8 @@ pub fn params_from(v: &[f64; 6]) -> Params {
 /// Sets one input. θ arrives in degrees, as on the CLI, and is converted exactly as the
 /// CLI converts it (`f64::to_radians`), so both give the same bits.
 pub fn set_input(inputs: &mut Inputs, input: Input, value: f64) {
-    let slot = match input {
-        Input::Theta => return inputs.theta = Some(value.to_radians()),
-        Input::Z => &mut inputs.z,
-        Input::H => &mut inputs.h,
-        Input::Vs => &mut inputs.vs,
-        Input::Phi0 => &mut inputs.phi0,
-        Input::S => &mut inputs.s,
-        Input::P => &mut inputs.p,
-        Input::PhiW => &mut inputs.phi_w,
-        Input::Q => &mut inputs.q,
-        Input::PhiTop => &mut inputs.phi_top,
-    };
-    *slot = Some(value);
+    let value = if input == Input::Theta { value.to_radians() } else { value };
+    inputs.set(input, value);
 }
 
 /// The closure an evaluation or a profile uses.
