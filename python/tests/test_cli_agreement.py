@@ -20,9 +20,19 @@ FILES = reference_files()
 PARAMS = ("phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy")
 
 
+# The μ(I), glass-bead and friction-law quantities have their mpmath references in
+# tests/data/mu_i_*.json, checked by the Rust tests (tests/mu_i.rs), not in the
+# one-file-per-quantity layout this module reads.
+REFERENCED_BY_MU_I = ("mui-", "data-", "plane-effective-", "plane-max-inertial-number")
+
+
 def test_every_quantity_has_reference_cases():
     covered = {data["quantity"] for _, data in FILES}
-    missing = [q["name"] for q in granshear.quantities() if q["name"] not in covered]
+    missing = [
+        q["name"]
+        for q in granshear.quantities()
+        if q["name"] not in covered and not q["name"].startswith(REFERENCED_BY_MU_I)
+    ]
     assert missing == []
 
 
