@@ -52,10 +52,11 @@ def test_profile_matches_the_cli(cli):
         cli_args = [f"--{k.replace('_', '-')}={v!r}" for k, v in args.items()]
         code, out, err = cli("profile", flow, "--points", "41", "--format", "json", *cli_args)
         assert code == 0, err
-        expected = json.loads(out)
+        doc = json.loads(out)
+        columns, expected = doc["columns"], doc["meta"]
         for name in ("z", "phi", "gap", "velocity", "tau_xz", "tau_zz"):
             assert profile[name].dtype == np.float64 and profile[name].shape == (41,)
-            assert profile[name].tolist() == expected[name], (flow, name)
+            assert profile[name].tolist() == columns[name], (flow, name)
         assert profile.meta["velocity_error"] == expected["velocity_error"]
         assert profile.meta["evaluations"] == expected["evaluations"]
         assert profile.meta["warnings"] == expected["warnings"]
