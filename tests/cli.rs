@@ -126,7 +126,11 @@ fn an_unknown_quantity_is_one_short_line_with_suggestions() {
 
 #[test]
 fn a_non_finite_value_is_an_error_naming_the_quantity() {
-    assert_one_line_error(&["eval", "heap-flux", "--theta", "25", "--f0", "1e308"], "heap-flux = inf");
+    // The library refuses the overflow itself (a typed Error::Overflow naming its cause);
+    // the CLI's own non-finite guard stays behind it for anything that slips through.
+    let args = ["eval", "heap-flux", "--theta", "25", "--f0", "1e308"];
+    assert_one_line_error(&args, "overflow: heap-flux");
+    assert_one_line_error(&args, "f0");
 }
 
 #[test]
