@@ -308,6 +308,12 @@ impl<T: Closure + ?Sized> Closure for &T {
     fn contact_stress_slope(&self, c: Compaction) -> f64 {
         (**self).contact_stress_slope(c)
     }
+    fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64 {
+        (**self).contact_stress_at_log_gap(log_gap)
+    }
+    fn contact_stress_log_slope(&self, log_gap: f64) -> f64 {
+        (**self).contact_stress_log_slope(log_gap)
+    }
     fn friction(&self, c: Compaction) -> f64 {
         (**self).friction(c)
     }

@@ -172,6 +172,8 @@ delegate! {
     fn phi_max(&self) -> f64;
     fn contact_stress(&self, c: Compaction) -> f64;
     fn contact_stress_slope(&self, c: Compaction) -> f64;
+    fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64;
+    fn contact_stress_log_slope(&self, log_gap: f64) -> f64;
     fn friction(&self, c: Compaction) -> f64;
     fn friction_slope(&self, c: Compaction) -> f64;
     fn shear_coefficient(&self, c: Compaction) -> f64;

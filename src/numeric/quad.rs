@@ -105,7 +105,7 @@ pub struct Integral {
     pub error_estimate: f64,
     /// How many times the integrand was called.
     pub evaluations: u32,
-    /// Whether `error_estimate` met the tolerance $\max(\text{rel\\_tol}\\,|I|, \text{abs\\_tol})$.
+    /// Whether `error_estimate` met the tolerance $\max(\text{rel\\\_tol}\\,|I|, \text{abs\\\_tol})$.
     pub converged: bool,
 }
 
@@ -149,7 +149,7 @@ pub struct LevelRecord {
 /// the mirror image and $(-\infty, \infty)$ is split at 0.
 ///
 /// Levels halve the step until the error estimate is at most
-/// $\max(\text{rel\\_tol}\\,|I|, \text{abs\\_tol})$, with at least levels 0–3 evaluated
+/// $\max(\text{rel\\\_tol}\\,|I|, \text{abs\\\_tol})$, with at least levels 0–3 evaluated
 /// (fewer only if `max_levels` < 3). The estimate is
 /// $$ E_k = \max\\!\big(\hat d_k,\\; 4\varepsilon\\, L^1_k\big) + T_k, $$
 /// where $d_k = |I_k - I_{k-1}|$, $L^1_k = c\\,h\sum|w f|$, $T_k$ is $c\\,|w f|$ at the
@@ -214,7 +214,7 @@ pub struct TanhSinh {
 }
 
 impl Default for TanhSinh {
-    /// $\text{rel\\_tol} = 10^{-14}$, $\text{abs\\_tol} = 0$, `max_levels` = [`MAX_LEVEL`].
+    /// $\text{rel\\\_tol} = 10^{-14}$, $\text{abs\\\_tol} = 0$, `max_levels` = [`MAX_LEVEL`].
     ///
     /// ```
     /// let q = granshear::numeric::quad::TanhSinh::default();

@@ -66,9 +66,9 @@ pub struct Root {
 /// bisection otherwise, so the bracket always contains a sign change and the method
 /// is never slower than about three times bisection. With the current best end $b$ and
 /// the other end $c$ it stops when
-/// $$ |c - b| \le \text{rel\\_tol}\\,|b| + \text{abs\\_tol}, $$
+/// $$ |c - b| \le \text{rel\\\_tol}\\,|b| + \text{abs\\\_tol}, $$
 /// when $f(b) = 0$ exactly, or when no double lies strictly between $b$ and $c$. Steps are
-/// never shorter than $\tfrac12(\text{rel\\_tol}\\,|b| + \text{abs\\_tol})$. The defaults
+/// never shorter than $\tfrac12(\text{rel\\\_tol}\\,|b| + \text{abs\\\_tol})$. The defaults
 /// reproduce netlib's `zeroin` with `tol` = 0 (its $2\varepsilon|b| + \tfrac12$`tol` is half
 /// the bracket above).
 ///
@@ -82,7 +82,7 @@ pub struct Root {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Brent {
     /// Relative bracket width at which to stop; raised to $2\varepsilon$ if smaller (the
-    /// step $\tfrac12\text{rel\\_tol}|b|$ must move $b$ by at least one ulp).
+    /// step $\tfrac12\text{rel\\\_tol}|b|$ must move $b$ by at least one ulp).
     pub rel_tol: f64,
     /// Absolute bracket width at which to stop; 0 is fine, since the search also stops
     /// when the bracket holds no double inside. Needed for a root at exactly $x = 0$
@@ -95,7 +95,7 @@ pub struct Brent {
 }
 
 impl Default for Brent {
-    /// $\text{rel\\_tol} = 4\varepsilon$ (netlib's zeroin), $\text{abs\\_tol} = 0$ (a positive
+    /// $\text{rel\\\_tol} = 4\varepsilon$ (netlib's zeroin), $\text{abs\\\_tol} = 0$ (a positive
     /// default such as $10^{-300}$ would cost all digits of roots below $10^{-284}$), and
     /// 1000 evaluations (bisection through a thousand binades).
     ///
