@@ -153,3 +153,135 @@ fn committed_scenes_parse_and_reproduce_deterministically() {
         assert_eq!(std::fs::read(fa).unwrap(), std::fs::read(fb).unwrap(), "{}", fa.display());
     }
 }
+
+/// A beyond-the-paper scene of the committed set, parsed and computed.
+fn beyond(stem: &str) -> granshear::report::scene::Computed {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("reports").join("scenes").join(format!("{stem}.toml"));
+    load_scene(&path).unwrap().scene.compute().unwrap()
+}
+
+/// The series of a panel whose label starts with `prefix`.
+fn series_starting<'a>(
+    computed: &'a granshear::report::scene::Computed,
+    panel: usize,
+    prefix: &str,
+) -> Vec<&'a granshear::report::figure::Series> {
+    computed.figure.panels[panel].series.iter().filter(|s| s.label.starts_with(prefix)).collect()
+}
+
+#[test]
+fn the_friction_law_scene_stays_between_the_model_limits_and_draws_jop_mu_i() {
+    use granshear::model::mu_i::MuIParams;
+    let c = beyond("beyond-1-friction-law");
+    let mu_i = MuIParams::default();
+    // Calibrated: μ = μs, μ + μT/μN = μ2 (the scene says calibrate_to_mu_i).
+    assert!((c.params.mu - mu_i.mu_s).abs() < 1e-15);
+    assert!((c.params.mu + 1.0 / c.params.dilatancy - mu_i.mu_2).abs() < 1e-14);
+    let models = series_starting(&c, 0, "model");
+    assert_eq!(models.len(), 4);
+    for s in models {
+        assert!(s.points.iter().all(|&(_, m)| m > mu_i.mu_s && m < mu_i.mu_2 + 1e-12), "{}", s.label);
+        assert!(s.points.windows(2).all(|w| w[1].1 > w[0].1), "μ_eff rises with I: {}", s.label);
+    }
+    // Jop's law, recomputed here from its formula.
+    let jop = &series_starting(&c, 0, "μ(I)")[0];
+    for &(i, m) in &jop.points {
+        let expected = mu_i.mu_s + (mu_i.mu_2 - mu_i.mu_s) * i / (mu_i.i0 + i);
+        assert!((m - expected).abs() < 1e-15, "I = {i}");
+    }
+    // The small-I law of the paper's closure has c = μT0 e^{2P/F0} (μT0 = 1; derived in
+    // numeric::flows::friction_law): e = 2.718 at P/F0 = 1/2, e² = 7.389 at 1, to four digits.
+    assert!(
+        series_starting(&c, 0, "μ + 2.718 I").len() == 1 && series_starting(&c, 0, "μ + 7.389 I").len() == 1
+    );
+    assert_eq!(c.notes.len(), 4);
+}
+
+#[test]
+fn the_incline_scene_draws_the_data_law_and_mu_i_at_their_formulas() {
+    use granshear::model::mu_i::MuIParams;
+    let c = beyond("beyond-2-incline");
+    let mu_i = MuIParams::default();
+    let (t1, t2, a, beta) = (20.9f64.to_radians().tan(), 32.76f64.to_radians().tan(), 1.65, 0.136);
+    for (panel, theta) in [22.0f64, 25.0, 28.0].into_iter().enumerate() {
+        let tan = theta.to_radians().tan();
+        let h_stop = a * (t2 - tan) / (tan - t1);
+        let data = &series_starting(&c, panel, "data")[0];
+        assert!((data.points[0].0 - 1.0).abs() < 1e-12 && (data.points[0].1 - beta).abs() < 1e-12);
+        let last = data.points[data.points.len() - 1];
+        assert!((last.0 * h_stop - 50.0).abs() < 1e-9, "h runs to 50 D");
+        // μ(I) Bagnold: Fr = (2/5) I_θ √φ h with I_θ = I0 (tanθ − μs)/(μ2 − tanθ).
+        let i_theta = mu_i.i0 * (tan - mu_i.mu_s) / (mu_i.mu_2 - tan);
+        for &(x, fr) in &series_starting(&c, panel, "μ(I)")[0].points {
+            let expected = 0.4 * i_theta * mu_i.phi.sqrt() * x * h_stop;
+            assert!((fr / expected - 1.0).abs() < 1e-12, "θ = {theta}, h/h_stop = {x}");
+        }
+        // The model has no h_stop: it flows at h_stop with Fr > 0.
+        assert!(series_starting(&c, panel, "model")[0].points[0].1 > 0.0);
+        // Exponents: μ(I)'s d ln Q/d ln h is 5/2; the model's at most 5/2 (eq. qsimp's
+        // h^{5/2} is its thin-layer limit) and falling as the layer deepens past L(θ).
+        let exponent = &series_starting(&c, panel + 3, "μ(I)")[0];
+        assert!(exponent.points.iter().all(|&(_, e)| (e - 2.5).abs() < 1e-10));
+        let model = &series_starting(&c, panel + 3, "model")[0].points;
+        assert!(model.iter().all(|&(_, e)| e <= 2.5 + 1e-6) && model[model.len() - 1].1 < model[0].1);
+    }
+}
+
+#[test]
+fn the_heap_scene_says_mu_i_has_no_profile_and_calibration_refuses_a_set_mu() {
+    let c = beyond("beyond-3-heap");
+    assert_eq!(c.notes.len(), 1);
+    assert!(c.notes[0].contains("no localized stationary state"), "{}", c.notes[0]);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("reports/scenes/beyond-3-heap.toml");
+    let text = std::fs::read_to_string(path).unwrap().replace("[sweep]", "[params]\nmu = 0.4\n[sweep]");
+    let err = Scene::parse(&text, "h.toml").unwrap_err().to_string();
+    assert!(err.contains("mu is set by calibrate_to_mu_i"), "{err}");
+}
+
+#[test]
+fn the_chute_scenes_compare_at_the_same_width_and_widths_grow_with_p() {
+    use granshear::model::mu_i::MuIParams;
+    let c = beyond("beyond-4-chute-profiles");
+    let mu_i = MuIParams::default();
+    for p in [1.0f64, 2.0, 4.0, 8.0] {
+        let model = c.figure.panels[0]
+            .series
+            .iter()
+            .find(|s| s.label == format!("model, P/(ρgDF_{{0}}) = {p}"))
+            .unwrap();
+        let mu = c.figure.panels[0]
+            .series
+            .iter()
+            .find(|s| s.label == format!("μ(I), P/(ρgDF_{{0}}) = {p}"))
+            .unwrap();
+        let wall = model.points[model.points.len() - 1].0;
+        assert_eq!(mu.points[mu.points.len() - 1].0, wall, "the same chute");
+        // Relative velocities: 1 in the plug, 0 at the wall; μ(I)'s plug edge is μs P/φ.
+        assert!((mu.points[0].1 - 1.0).abs() < 1e-12 && mu.points[mu.points.len() - 1].1.abs() < 1e-12);
+        let edge = mu_i.mu_s * p / mu_i.phi;
+        assert!(mu.points.iter().filter(|q| q.0 < edge).all(|q| (q.1 - 1.0).abs() < 1e-12));
+    }
+    let w = beyond("beyond-5-chute-widths");
+    let plug = &series_starting(&w, 0, "μ(I)")[0].points;
+    assert!(plug.iter().all(|&(p, x)| (x - mu_i.mu_s * p / mu_i.phi).abs() < 1e-12));
+    let flat = &series_starting(&w, 1, "model: L")[0].points;
+    assert!(flat.windows(2).all(|q| q[0].1 == q[1].1), "L* does not depend on P");
+}
+
+#[test]
+fn the_report_puts_beyond_scenes_in_their_own_section() {
+    use granshear::report::reproduce::report_markdown;
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("reports").join("scenes");
+    let scenes: Vec<SceneFile> = granshear::report::reproduce::load_scenes(&dir)
+        .unwrap()
+        .into_iter()
+        .filter(|s| s.stem == "beyond-3-heap" || s.stem == "fig3-heap-surface")
+        .collect();
+    let computed: Vec<_> = scenes.iter().map(|s| s.scene.compute().unwrap()).collect();
+    let md = report_markdown(&scenes, &computed, None, Some("preamble"), None);
+    let (figures, beyond) = md.split_once("## Beyond the paper").unwrap();
+    assert!(figures.contains("fig3-heap-surface.svg") && !figures.contains("beyond-3-heap.svg"));
+    assert!(beyond.contains("preamble") && beyond.contains("beyond-3-heap.svg"));
+    assert!(beyond.contains("- μ(I) with the same μs, μ2 has no heap profile"));
+}

@@ -87,6 +87,7 @@ fn every_item_has_a_row() {
         "L ~ Q^(2/5)",
         "Bagnold region z/L ≲ 0.2",
         "exponential tail z/L ≳ 2",
+        "Basilisk bagnold_periodic.c",
     ] {
         let row = find(&checks, label);
         assert!(!row.statement.is_empty() && !row.route.is_empty() && !row.computed.is_empty(), "{label}");
@@ -96,10 +97,24 @@ fn every_item_has_a_row() {
     assert_eq!(table.lines().count(), checks.len() + 2);
 }
 
+/// The external row compares with Basilisk's printed six digits, whatever the paper's
+/// parameters (μ(I) has its own): the same verdict under another parameter set.
+#[test]
+fn the_basilisk_row_holds_to_the_printed_digits_under_any_parameters() {
+    for params in [Params::default(), example()] {
+        let checks = verify::run_with(&params).unwrap();
+        let row = find(&checks, "Basilisk bagnold_periodic.c");
+        assert!(matches!(row.status, Status::Holds { tolerance } if tolerance <= 1e-5), "{:?}", row.status);
+        assert!((number_after(&row.computed, "V(0) = ") - 2.06631).abs() <= 5e-6, "{}", row.computed);
+    }
+}
+
 #[test]
 fn equations_hold_to_their_measured_tolerance() {
     let checks = checks();
-    for c in checks.iter().filter(|c| c.expected_to_hold) {
+    // The Basilisk row compares with a number printed to six digits: it holds to the
+    // printing (its own test above), not to 1e-9.
+    for c in checks.iter().filter(|c| c.expected_to_hold && c.label != "Basilisk bagnold_periodic.c") {
         match c.status {
             Status::Holds { tolerance } => assert!(tolerance <= 1e-9, "{}: {tolerance:e}", c.label),
             _ => panic!("{} does not hold: {}", c.label, c.status.text()),

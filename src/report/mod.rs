@@ -12,6 +12,8 @@ pub mod figure;
 pub use crate::profile;
 #[cfg(feature = "scenes")]
 pub mod reproduce;
+#[cfg(feature = "plots")]
+pub mod rheology_panels;
 #[cfg(feature = "scenes")]
 pub mod scene;
 pub mod verify;

@@ -3,8 +3,21 @@
 //! the paper. Everything is computed before anything is written, and the output is
 //! deterministic, so CI can regenerate it and compare with the committed copy.
 
-use super::scene::{Computed, Scene};
+use super::scene::{Computed, Scene, Section};
 use crate::error::{Error, Result};
+use crate::model::mu_i::MuIParams;
+use crate::model::Params;
+
+/// The opening of the "Beyond the paper" section, before the computed parameter mapping.
+const BEYOND_PREAMBLE: &str = "The paper's model beside Jop, Forterre & Pouliquen's μ(I) \
+rheology (Nature 441, 727 (2006); glass beads: μs = tan 20.9°, μ2 = tan 32.76°, I0 = 0.279, \
+φ = 0.6) and the glass-bead laws of Pouliquen (1999) and Forterre & Pouliquen (J. Fluid Mech. \
+486, 21 (2003)): h_stop(θ) with A = 1.65 and the flow rule Fr = β h/h_stop, β = 0.136. Read in \
+plane shear at pressure P, the model is a friction law: μN(φ) I² = 1 − F(φ)/P fixes φ and \
+μ_eff = S/P = μ + μT(φ) I². It runs from μ at I = 0 to μ + μT/μN as φ → φm, so μ plays μs \
+and μ + μT/μN plays μ2; the scenes below calibrate μ and μN/μT that way (the other \
+parameters the paper's) and say so. Every number in the lists under the figures is computed \
+from the curves drawn.";
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -138,6 +151,7 @@ pub fn report_markdown(
     scenes: &[SceneFile],
     computed: &[Computed],
     verification: Option<&str>,
+    beyond: Option<&str>,
     performance: Option<&str>,
 ) -> String {
     let mut md = String::new();
@@ -153,24 +167,10 @@ pub fn report_markdown(
         let _ = writeln!(md, "## Verification of every equation and printed number\n\n{table}\n");
     }
     let _ = writeln!(md, "## Figures\n");
-    for (file, c) in scenes.iter().zip(computed) {
-        let p = &c.params;
-        let _ = writeln!(
-            md,
-            "### {}\n\n![{}]({}.svg)\n\n{}\n",
-            super::figure::markup::plain(&file.scene.title),
-            super::figure::markup::plain(&file.scene.title),
-            file.stem,
-            file.scene.caption
-        );
-        let _ = writeln!(
-            md,
-            "Parameters: φm = {}, φM = {}, F0 = {}, μT0 = {}, μ = {}, μN/μT = {}. Data: [`{}.csv`]({}.csv).\n",
-            p.phi_m, p.phi_max, p.f0, p.mu_t0, p.mu, p.dilatancy, file.stem, file.stem
-        );
-        if let Some(d) = &file.scene.departures {
-            let _ = writeln!(md, "*Departure from the paper:* {d}\n");
-        }
+    let in_section =
+        |section: Section| scenes.iter().zip(computed).filter(move |(file, _)| file.scene.section == section);
+    for (file, c) in in_section(Section::Figures) {
+        write_figure(&mut md, file, c);
     }
     let departures: Vec<_> =
         scenes.iter().filter_map(|s| s.scene.departures.as_ref().map(|d| (&s.scene.title, d))).collect();
@@ -181,10 +181,41 @@ pub fn report_markdown(
     for (title, d) in departures {
         let _ = writeln!(md, "- {}: {d}", super::figure::markup::plain(title));
     }
+    if in_section(Section::Beyond).next().is_some() || beyond.is_some() {
+        let _ = writeln!(md, "\n## Beyond the paper\n");
+        if let Some(beyond) = beyond {
+            let _ = writeln!(md, "{}\n", beyond.trim_end());
+        }
+        for (file, c) in in_section(Section::Beyond) {
+            write_figure(&mut md, file, c);
+        }
+    }
     if let Some(performance) = performance {
         let _ = writeln!(md, "\n## Performance\n\n{performance}");
     }
     md
+}
+
+/// One figure of the report: title, image, caption, the computed notes as a list, the
+/// parameters, the data file and any departure from the paper.
+fn write_figure(md: &mut String, file: &SceneFile, c: &Computed) {
+    let p = &c.params;
+    let title = super::figure::markup::plain(&file.scene.title);
+    let _ = writeln!(md, "### {title}\n\n![{title}]({}.svg)\n\n{}\n", file.stem, file.scene.caption);
+    if !c.notes.is_empty() {
+        for note in &c.notes {
+            let _ = writeln!(md, "- {note}");
+        }
+        let _ = writeln!(md);
+    }
+    let _ = writeln!(
+        md,
+        "Parameters: φm = {}, φM = {}, F0 = {}, μT0 = {}, μ = {}, μN/μT = {}. Data: [`{}.csv`]({}.csv).\n",
+        p.phi_m, p.phi_max, p.f0, p.mu_t0, p.mu, p.dilatancy, file.stem, file.stem
+    );
+    if let Some(d) = &file.scene.departures {
+        let _ = writeln!(md, "*Departure from the paper:* {d}\n");
+    }
 }
 
 /// The measurements the benches commit next to the scenes, as REPORT.md's performance
@@ -235,7 +266,9 @@ pub fn reproduce(scenes_dir: &Path, out: &Path) -> Result<Written> {
     let table = super::verify::render_table(&super::verify::run()?);
     let performance = performance_section(scenes_dir.parent().unwrap_or(Path::new(".")))?;
     let (computed, mut files) = render_scenes(&scenes, out)?;
-    let md = report_markdown(&scenes, &computed, Some(&table), Some(&performance));
+    let mapping = super::rheology_panels::parameter_mapping(&Params::default(), &MuIParams::default())?;
+    let beyond = format!("{BEYOND_PREAMBLE}\n\n{mapping}");
+    let md = report_markdown(&scenes, &computed, Some(&table), Some(&beyond), Some(&performance));
     let md = with_calibration(md, out, &mut files)?;
     files.push((out.join("REPORT.md"), md));
     std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;

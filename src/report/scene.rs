@@ -37,15 +37,21 @@
 //! reports in CI).
 
 use super::figure::{Figure, Marker, Panel, Series};
+use super::rheology_panels::{
+    chute_profiles, chute_widths, flow_rule, friction_law, heap_statement, Drawn, Models,
+};
 use crate::analytic::chute::{self as closed_chute, VerticalChute};
+use crate::analytic::glass_beads::GlassBeads;
 use crate::analytic::heap::Heap;
 use crate::analytic::plate::Plate;
 use crate::asymptotics::heap_surface;
 use crate::error::{Error, Result};
 use crate::eval::refuse_unused;
 use crate::model::inputs::{Input, Inputs, ParamSpec};
+use crate::model::mu_i::MuIParams;
 use crate::model::{Closure, LinearFrictionClosure, PaperClosure, Params};
 use crate::numeric::chute::ChuteSolver;
+use crate::numeric::flows::friction_law::calibrated_params;
 use crate::numeric::free_surface::FreeSurface;
 use crate::numeric::gravity::GravityShear;
 use crate::numeric::profile::uniform_grid;
@@ -64,6 +70,8 @@ pub enum SceneFlow {
     Gravity,
     /// Vertical chute.
     Chute,
+    /// Plane shear without gravity (the model read as a friction law).
+    Plane,
 }
 
 /// What the figure plots.
@@ -78,6 +86,14 @@ pub enum Layout {
     FitError,
     /// Q_plate/Q_heap against h/L with the small-h law.
     PlateRatio,
+    /// μ_eff(I) = S/P of plane shear at each P, beside μ(I).
+    FrictionLaw,
+    /// Fr = ū/√(g h cosθ) against h/h_stop on a rough incline, beside μ(I) and the data law.
+    FlowRule,
+    /// Chute velocity profiles of the paper's model and of μ(I) at the same P.
+    Rheologies,
+    /// Chute plug and shear-layer widths against P, both models.
+    Widths,
 }
 
 /// One quantity a scene asks for.
@@ -96,6 +112,17 @@ pub enum Output {
     Thickness,
     /// (V(0) − V)/V(0) on log–log axes with the z^{3/2} law of the Bagnold-like layer.
     VelocityLoss,
+    /// The exact velocity V/√(gD) against z/D (heap), in absolute units.
+    AbsoluteVelocity,
+    /// The paper's model, in a comparison of rheologies.
+    PaperModel,
+    /// Jop's μ(I) rheology in a comparison (on the heap: the statement that it has no
+    /// profile).
+    MuI,
+    /// The model's small-I friction law μ + c I².
+    LowInertiaLaw,
+    /// The glass-bead data law (Pouliquen 1999; Forterre & Pouliquen 2003).
+    DataLaw,
 }
 
 impl Output {
@@ -108,6 +135,11 @@ impl Output {
             Output::Flux => "flux",
             Output::Thickness => "thickness",
             Output::VelocityLoss => "velocity_loss",
+            Output::AbsoluteVelocity => "absolute_velocity",
+            Output::PaperModel => "paper_model",
+            Output::MuI => "mu_i",
+            Output::LowInertiaLaw => "low_inertia_law",
+            Output::DataLaw => "data_law",
         }
     }
 }
@@ -149,8 +181,15 @@ pub const LAYOUTS: &[LayoutSpec] = &[
     LayoutSpec {
         flow: SceneFlow::Heap,
         layout: Layout::Profiles,
-        outputs: &[Output::Velocity, Output::VelocityFit, Output::Compaction, Output::VelocityLoss],
-        general: &[Output::Velocity],
+        outputs: &[
+            Output::Velocity,
+            Output::VelocityFit,
+            Output::Compaction,
+            Output::VelocityLoss,
+            Output::AbsoluteVelocity,
+            Output::MuI,
+        ],
+        general: &[Output::Velocity, Output::AbsoluteVelocity, Output::MuI],
         reads: &[Input::Theta],
         sweeps: Some(Input::Theta),
     },
@@ -210,7 +249,74 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         reads: &[Input::Theta],
         sweeps: None,
     },
+    LayoutSpec {
+        flow: SceneFlow::Plane,
+        layout: Layout::FrictionLaw,
+        outputs: &[Output::PaperModel, Output::LowInertiaLaw, Output::MuI],
+        general: &[Output::PaperModel, Output::LowInertiaLaw, Output::MuI],
+        reads: &[Input::P],
+        sweeps: Some(Input::P),
+    },
+    LayoutSpec {
+        flow: SceneFlow::Plate,
+        layout: Layout::FlowRule,
+        outputs: &[Output::PaperModel, Output::MuI, Output::DataLaw],
+        general: &[Output::MuI, Output::DataLaw],
+        reads: &[Input::Theta, Input::H],
+        sweeps: Some(Input::Theta),
+    },
+    LayoutSpec {
+        flow: SceneFlow::Chute,
+        layout: Layout::Rheologies,
+        outputs: &[Output::PaperModel, Output::MuI],
+        general: &[Output::MuI],
+        reads: &[Input::P, Input::PhiW],
+        sweeps: Some(Input::P),
+    },
+    LayoutSpec {
+        flow: SceneFlow::Chute,
+        layout: Layout::Widths,
+        outputs: &[Output::PaperModel, Output::MuI],
+        general: &[Output::MuI],
+        reads: &[Input::P, Input::PhiW],
+        sweeps: Some(Input::P),
+    },
 ];
+
+/// The report section a scene's figure goes to.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Section {
+    /// "Figures": the paper's figures reproduced.
+    #[default]
+    Figures,
+    /// "Beyond the paper": the model beside μ(I) and glass-bead data.
+    Beyond,
+}
+
+/// A scene's `[mu_i]` table: overrides of the glass-bead μ(I) parameters
+/// ([`MuIParams::default`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MuITable {
+    mu_s: Option<f64>,
+    mu_2: Option<f64>,
+    i0: Option<f64>,
+    phi: Option<f64>,
+}
+
+impl MuITable {
+    /// The μ(I) parameters: the defaults with these overrides, validated.
+    fn params(&self) -> Result<MuIParams> {
+        let d = MuIParams::default();
+        MuIParams::new(
+            self.mu_s.unwrap_or(d.mu_s),
+            self.mu_2.unwrap_or(d.mu_2),
+            self.i0.unwrap_or(d.i0),
+            self.phi.unwrap_or(d.phi),
+        )
+    }
+}
 
 /// A swept input: explicit values or `count` equally spaced from `from` to `to`.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -234,6 +340,17 @@ pub struct Scene {
     /// Where this figure departs from the paper's, and why (e.g. an invalid parameter).
     #[serde(default)]
     pub departures: Option<String>,
+    /// The report section of the figure.
+    #[serde(default)]
+    pub section: Section,
+    /// μ(I) parameters, for the outputs that draw μ(I).
+    #[serde(default)]
+    mu_i: MuITable,
+    /// Set μ = μs and μN/μT = 1/(μ2 − μs) of the `[mu_i]` parameters, so that the model's
+    /// θmin, θmax are μ(I)'s angles ([`calibrated_params`]); refused with `mu` or
+    /// `dilatancy` in `[params]`.
+    #[serde(default)]
+    calibrate_to_mu_i: bool,
     flow: SceneFlow,
     layout: Layout,
     outputs: Vec<Output>,
@@ -267,6 +384,8 @@ pub struct Computed {
     pub evaluations: u64,
     /// The parameters used.
     pub params: Params,
+    /// Computed sentences for the caption (misfits, widths, limits), in order.
+    pub notes: Vec<String>,
 }
 
 /// The 1-based line of the first occurrence of `key` at the start of a line, else 1.
@@ -296,6 +415,15 @@ impl Scene {
         if let Some(unknown) = scene.params.keys().find(|k| ParamSpec::from_name(k).is_none()) {
             return Err(fail(unknown, format!("params: unknown parameter `{unknown}`")));
         }
+        if scene.calibrate_to_mu_i {
+            if let Some(set) = ["mu", "dilatancy"].iter().find(|k| scene.params.contains_key(**k)) {
+                return Err(fail(
+                    set,
+                    format!("params: {set} is set by calibrate_to_mu_i; give one or the other"),
+                ));
+            }
+        }
+        scene.mu_i.params().map_err(|e| fail("[mu_i]", format!("mu_i: {e}")))?;
         scene.params().map_err(|e| fail("[params]", format!("params: {e}")))?;
         if let SceneClosure::LinearFriction { mu_loose } = scene.closure {
             LinearFrictionClosure::new(scene.params()?, mu_loose, scene.params()?.mu)
@@ -381,6 +509,9 @@ impl Scene {
             (spec.set)(&mut params, value);
         }
         params.validate()?;
+        if self.calibrate_to_mu_i {
+            params = calibrated_params(&params, &self.mu_i.params()?)?;
+        }
         Ok(params)
     }
 
@@ -419,17 +550,18 @@ impl Scene {
                 self.panels(&mut Run::new(params, &closure, false))?
             }
         };
-        let (panels, evaluations) = panels;
+        let (panels, evaluations, notes) = panels;
         Ok(Computed {
             figure: Figure::new(self.title.clone(), panels).in_columns(self.columns()?),
             evaluations,
             params,
+            notes,
         })
     }
 
     /// The panels of this scene's row of [`LAYOUTS`], one function per row, and the closure
     /// evaluations they cost.
-    fn panels<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<(Vec<Panel>, u64)> {
+    fn panels<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<(Vec<Panel>, u64, Vec<String>)> {
         let panels = match (self.flow, self.layout) {
             (SceneFlow::Heap, Layout::Profiles) => self.heap_profiles(run)?,
             (SceneFlow::Heap, Layout::Sweep) => self.heap_sweep(run)?,
@@ -439,6 +571,50 @@ impl Scene {
             (SceneFlow::Gravity, Layout::Profiles) => self.gravity_profiles(run)?,
             (SceneFlow::Plate, Layout::Profiles) => self.plate_profiles(run)?,
             (SceneFlow::Plate, Layout::PlateRatio) => self.plate_ratio(run)?,
+            (SceneFlow::Plane, Layout::FrictionLaw) => {
+                let drawn = friction_law(
+                    &run.params,
+                    run.closure,
+                    &self.mu_i.params()?,
+                    &self.cases(Input::P)?,
+                    self.points,
+                    self.models(),
+                )?;
+                run.take(drawn)
+            }
+            (SceneFlow::Plate, Layout::FlowRule) => {
+                let drawn = flow_rule(
+                    &run.params,
+                    &self.mu_i.params()?,
+                    &GlassBeads::default(),
+                    &self.cases(Input::Theta)?,
+                    self.need(Input::H)?,
+                    self.points,
+                    self.models(),
+                )?;
+                run.take(drawn)
+            }
+            (SceneFlow::Chute, Layout::Rheologies) => {
+                let drawn = chute_profiles(
+                    &run.params,
+                    &self.mu_i.params()?,
+                    &self.cases(Input::P)?,
+                    self.need(Input::PhiW)?,
+                    self.points,
+                    self.models(),
+                )?;
+                run.take(drawn)
+            }
+            (SceneFlow::Chute, Layout::Widths) => {
+                let drawn = chute_widths(
+                    &run.params,
+                    &self.mu_i.params()?,
+                    &self.cases(Input::P)?,
+                    self.need(Input::PhiW)?,
+                    self.models(),
+                )?;
+                run.take(drawn)
+            }
             (flow, layout) => {
                 return Err(Error::Unavailable {
                     quantity: format!("scene {:?}", self.title),
@@ -446,7 +622,17 @@ impl Scene {
                 })
             }
         };
-        Ok((panels, run.evaluations))
+        Ok((panels, run.evaluations, std::mem::take(&mut run.notes)))
+    }
+
+    /// The models a comparison layout draws, from the outputs asked for.
+    fn models(&self) -> Models {
+        Models {
+            paper: self.wants(Output::PaperModel),
+            low_inertia: self.wants(Output::LowInertiaLaw),
+            mu_i: self.wants(Output::MuI),
+            data: self.wants(Output::DataLaw),
+        }
     }
 
     fn grid(&self, end: f64) -> Vec<f64> {
@@ -456,6 +642,7 @@ impl Scene {
     fn heap_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
         let mut curves = Vec::new();
         let mut loss = Vec::new();
+        let mut absolute = Vec::new();
         for theta in self.cases(Input::Theta)? {
             let heap = run.heap(theta)?;
             let l = match &heap {
@@ -465,7 +652,10 @@ impl Scene {
             let zeta = self.grid(self.extent.unwrap_or(5.0));
             let depths: Vec<f64> = zeta.iter().map(|x| x * l).collect();
             let tag = format!("θ = {theta}°");
-            let profile = if self.wants(Output::Velocity) || self.wants(Output::VelocityLoss) {
+            let profile = if [Output::Velocity, Output::VelocityLoss, Output::AbsoluteVelocity]
+                .iter()
+                .any(|&o| self.wants(o))
+            {
                 let profile = FreeSurface::new(run.closure, theta.to_radians())?.profile(&depths)?;
                 run.evaluations += u64::from(profile.evaluations);
                 Some(profile)
@@ -478,6 +668,10 @@ impl Scene {
                 curves.push(
                     series(format!("V/V(0), exact, {tag}"), points, false).with_parameter(THETA, theta),
                 );
+            }
+            if let (true, Some(profile)) = (self.wants(Output::AbsoluteVelocity), &profile) {
+                let points = depths.iter().copied().zip(profile.velocity.iter().copied()).collect();
+                absolute.push(series(format!("V, {tag}"), points, false).with_parameter(THETA, theta));
             }
             if let (true, Some(profile)) = (self.wants(Output::VelocityLoss), &profile) {
                 // z = 0 has no place on the log axis; the law is the leading term of
@@ -524,12 +718,26 @@ impl Scene {
                 );
             }
         }
+        if self.wants(Output::MuI) {
+            run.notes.push(heap_statement(&self.mu_i.params()?, &self.cases(Input::Theta)?)?);
+        }
         let mut panels = Vec::new();
         if !curves.is_empty() {
-            panels.push(panel("z/L(θ)", "V/V(0), (φ − φ_{m})/(φ_{M} − φ_{m})", curves));
+            let y = match (
+                self.wants(Output::Compaction),
+                self.wants(Output::Velocity) || self.wants(Output::VelocityFit),
+            ) {
+                (true, true) => "V/V(0), (φ − φ_{m})/(φ_{M} − φ_{m})",
+                (true, false) => "(φ − φ_{m})/(φ_{M} − φ_{m})",
+                _ => "V/V(0)",
+            };
+            panels.push(panel("z/L(θ)", y, curves));
         }
         if !loss.is_empty() {
             panels.push(panel("z/L(θ)", "(V(0) − V)/V(0)", loss).log_x().log_y());
+        }
+        if !absolute.is_empty() {
+            panels.push(panel("z/D (free surface at 0)", "V/√(gD)", absolute));
         }
         Ok(panels)
     }
@@ -685,6 +893,7 @@ impl Scene {
     fn columns(&self) -> Result<usize> {
         match (self.flow, self.layout) {
             (SceneFlow::Gravity, Layout::Profiles) => Ok(self.cases(Input::S)?.len()),
+            (SceneFlow::Plate, Layout::FlowRule) => Ok(self.cases(Input::Theta)?.len()),
             _ => Ok(0),
         }
     }
@@ -748,11 +957,19 @@ struct Run<'c, C: Closure> {
     closure: &'c C,
     paper: bool,
     evaluations: u64,
+    notes: Vec<String>,
 }
 
 impl<'c, C: Closure> Run<'c, C> {
     fn new(params: Params, closure: &'c C, paper: bool) -> Self {
-        Run { params, closure, paper, evaluations: 0 }
+        Run { params, closure, paper, evaluations: 0, notes: Vec::new() }
+    }
+
+    /// The panels of a comparison, its notes and evaluations kept.
+    fn take(&mut self, drawn: Drawn) -> Vec<Panel> {
+        self.evaluations += drawn.evaluations;
+        self.notes.extend(drawn.notes);
+        drawn.panels
     }
 
     /// The paper's closed-form heap at θ (degrees) when the closure is the paper's.

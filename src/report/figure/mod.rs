@@ -59,6 +59,9 @@ pub struct Series {
     pub marked: bool,
     /// The swept input this series belongs to: its name with unit, and its value.
     pub parameter: Option<(String, f64)>,
+    /// Takes the next colour even when dashed (a dashed curve otherwise shares the colour
+    /// of the curve before it, as a fit shares its exact curve's).
+    pub own_colour: bool,
 }
 
 impl Series {
@@ -69,7 +72,14 @@ impl Series {
     /// assert!(!s.dashed && s.parameter.is_none());
     /// ```
     pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
-        Series { label: label.into(), points, dashed: false, marked: false, parameter: None }
+        Series {
+            label: label.into(),
+            points,
+            dashed: false,
+            marked: false,
+            parameter: None,
+            own_colour: false,
+        }
     }
 
     /// The same curve, dashed.
@@ -88,6 +98,16 @@ impl Series {
     /// ```
     pub fn marked(self) -> Series {
         Series { marked: true, ..self }
+    }
+
+    /// The same curve in a colour of its own, dashed or not (another model beside the
+    /// first, rather than its fit).
+    ///
+    /// ```
+    /// assert!(granshear::report::figure::Series::new("μ(I)", vec![]).dashed().in_own_colour().own_colour);
+    /// ```
+    pub fn in_own_colour(self) -> Series {
+        Series { own_colour: true, ..self }
     }
 
     /// The same curve, tagged with the swept input `name` (with its unit) at `value`.

@@ -22,7 +22,8 @@ const TICK_SIZE: f64 = 13.0;
 const LABEL_SIZE: f64 = 15.0;
 const LEGEND_SIZE: f64 = 13.0;
 const LEGEND_ROW: f64 = 19.0;
-/// Colours (matplotlib's tab10); a dashed fit takes the colour of the curve before it.
+/// Colours (matplotlib's tab10); a dashed fit takes the colour of the curve before it
+/// (unless it asks for its own, [`super::Series::in_own_colour`]).
 const PALETTE: [&str; 10] = [
     "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#7f7f7f",
     "#bcbd22",
@@ -135,7 +136,7 @@ fn lay_out(panel: &Panel) -> Result<Laid<'_>> {
     let mut color_index = 0usize;
     let mut any_zero = false;
     for (i, series) in panel.series.iter().enumerate() {
-        if i > 0 && !series.dashed {
+        if i > 0 && (!series.dashed || series.own_colour) {
             color_index += 1;
         }
         let color = PALETTE[color_index % PALETTE.len()];

@@ -24,7 +24,8 @@
 //!
 //! The rows live by section: `support` (status, row and verdict helpers, stencils, the
 //! Richardson derivative), then `closure`, `heap`, `printed`, `plate`, `plane`, `gravity`,
-//! `chute` and `scaling` (the angle range and the scalings of the discussion).
+//! `chute`, `scaling` (the angle range and the scalings of the discussion) and `external`
+//! (numbers published outside the paper: Basilisk's μ(I) `bagnold_periodic.c`).
 //!
 //! ```
 //! use granshear::report::verify;
@@ -36,6 +37,7 @@
 
 mod chute;
 mod closure;
+mod external;
 mod gravity;
 mod heap;
 mod plane;
@@ -100,6 +102,7 @@ pub fn run_with(params: &Params) -> Result<Vec<Check>> {
     checks.push(scaling::angle_range(p)?);
     checks.push(scaling::thickness_flux_scaling(p)?);
     checks.extend(at_theta(vec![scaling::bagnold_region(p, theta)?, scaling::exponential_tail(p, theta)?]));
+    checks.push(external::basilisk_bagnold()?);
     Ok(checks)
 }
 
