@@ -6,8 +6,9 @@
 //! title = "Fig. 2: heap velocity and compaction"
 //! caption = "V/V(0) and (φ − φm)/Δ against z/L(θ); the fit of eq. vsimpl dashed."
 //! departures = "…"           # optional: where the figure departs from the paper, and why
-//! flow = "heap"              # heap | plate | gravity | chute
-//! layout = "profiles"        # profiles | sweep | fit-error | plate-ratio
+//! flow = "heap"              # heap | plate | gravity | chute | plane
+//! layout = "profiles"        # profiles | sweep | fit-error | plate-ratio | friction-law
+//!                            # | flow-rule | rheologies | widths
 //! outputs = ["velocity", "velocity_fit", "compaction"]
 //! extent = 5.0               # profiles: z range in the flow's own length (L, L*, h)
 //! points = 201               # 2 to 100000
@@ -22,6 +23,12 @@
 //! input = "theta"
 //! values = [21.0, 25.0]
 //! ```
+//!
+//! The comparisons with μ(I) and glass-bead data (the report's "Beyond the paper") add
+//! `section = "beyond"`, an optional `[mu_i]` table (`mu_s`, `mu_2`, `i0`, `phi` over
+//! [`MuIParams::default`]) and `calibrate_to_mu_i = true` (μ = μs, μN/μT = 1/(μ2 − μs));
+//! their layouts are drawn by [`super::rheology_panels`], whose computed sentences come
+//! back as [`Computed::notes`].
 //!
 //! Which layouts each flow has, the outputs each offers, the inputs each reads and the one
 //! it can sweep are the rows of one table ([`LAYOUTS`]); each row is computed by its own
