@@ -12,7 +12,7 @@
 //!   ([`plane_effective_friction`]) beside μ(I) = μs + (μ2 − μs) I/(I0 + I), and the model's
 //!   small-I law μ_eff ≈ μ + c I² ([`low_inertia_law`]);
 //! - [`flow_rule`]: the Froude number Fr = ū/√(g h cosθ) of a layer on a rough incline
-//!   against h/h_stop(θ): the model's no-slip plate layer ([`plate_mean_velocity`]), μ(I)'s
+//!   against h/h_stop(θ): the model's no-slip plate layer (ū = Q_plate/G(φ(h)), as `report::calibration::plate_mean_velocity`), μ(I)'s
 //!   Bagnold layer ([`Incline`]) and the glass-bead flow rule Fr = β h/h_stop
 //!   ([`GlassBeads`]), with the local exponent d ln Q/d ln h;
 //! - [`chute_profiles`] and [`chute_widths`]: the vertical chute of both models at the same
@@ -202,7 +202,7 @@ fn log_rms(model: &[(f64, f64)], data: &[(f64, f64)]) -> f64 {
 
 /// Fr = ū/√(g h cosθ) against h/h_stop(θ) for h from h_stop to `h_max` (log-spaced), one
 /// panel per angle (degrees), and below each the local exponent d ln Q/d ln h of the flux
-/// Q = φ̄ ū h. The model's ū is [`plate_mean_velocity`] with the paper's closure.
+/// Q = φ̄ ū h. The model's ū is Q_plate(h, Vs = 0)/G(φ(h)) with the paper's closure.
 ///
 /// ```
 /// use granshear::{model::mu_i::MuIParams, analytic::glass_beads::GlassBeads, Params};
