@@ -578,50 +578,9 @@ impl Scene {
             (SceneFlow::Gravity, Layout::Profiles) => self.gravity_profiles(run)?,
             (SceneFlow::Plate, Layout::Profiles) => self.plate_profiles(run)?,
             (SceneFlow::Plate, Layout::PlateRatio) => self.plate_ratio(run)?,
-            (SceneFlow::Plane, Layout::FrictionLaw) => {
-                let drawn = friction_law(
-                    &run.params,
-                    run.closure,
-                    &self.mu_i.params()?,
-                    &self.cases(Input::P)?,
-                    self.points,
-                    self.models(),
-                )?;
-                run.take(drawn)
-            }
-            (SceneFlow::Plate, Layout::FlowRule) => {
-                let drawn = flow_rule(
-                    &run.params,
-                    &self.mu_i.params()?,
-                    &GlassBeads::default(),
-                    &self.cases(Input::Theta)?,
-                    self.need(Input::H)?,
-                    self.points,
-                    self.models(),
-                )?;
-                run.take(drawn)
-            }
-            (SceneFlow::Chute, Layout::Rheologies) => {
-                let drawn = chute_profiles(
-                    &run.params,
-                    &self.mu_i.params()?,
-                    &self.cases(Input::P)?,
-                    self.need(Input::PhiW)?,
-                    self.points,
-                    self.models(),
-                )?;
-                run.take(drawn)
-            }
-            (SceneFlow::Chute, Layout::Widths) => {
-                let drawn = chute_widths(
-                    &run.params,
-                    &self.mu_i.params()?,
-                    &self.cases(Input::P)?,
-                    self.need(Input::PhiW)?,
-                    self.models(),
-                )?;
-                run.take(drawn)
-            }
+            (SceneFlow::Plane, Layout::FrictionLaw)
+            | (SceneFlow::Plate, Layout::FlowRule)
+            | (SceneFlow::Chute, Layout::Rheologies | Layout::Widths) => self.comparison(run)?,
             (flow, layout) => {
                 return Err(Error::Unavailable {
                     quantity: format!("scene {:?}", self.title),
@@ -630,6 +589,30 @@ impl Scene {
             }
         };
         Ok((panels, run.evaluations, std::mem::take(&mut run.notes)))
+    }
+
+    /// A comparison with μ(I) and the data laws, drawn by [`super::rheology_panels`].
+    fn comparison<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+        let (mu_i, models, points) = (self.mu_i.params()?, self.models(), self.points);
+        let drawn = match self.layout {
+            Layout::FrictionLaw => {
+                friction_law(&run.params, run.closure, &mu_i, &self.cases(Input::P)?, points, models)?
+            }
+            Layout::FlowRule => {
+                let (thetas, h) = (self.cases(Input::Theta)?, self.need(Input::H)?);
+                flow_rule(&run.params, &mu_i, &GlassBeads::default(), &thetas, h, points, models)?
+            }
+            Layout::Rheologies => chute_profiles(
+                &run.params,
+                &mu_i,
+                &self.cases(Input::P)?,
+                self.need(Input::PhiW)?,
+                points,
+                models,
+            )?,
+            _ => chute_widths(&run.params, &mu_i, &self.cases(Input::P)?, self.need(Input::PhiW)?, models)?,
+        };
+        Ok(run.take(drawn))
     }
 
     /// The models a comparison layout draws, from the outputs asked for.
