@@ -5,9 +5,12 @@
 //! The CLI prints it as CSV or JSON (the formats belong to the binary, so that the library
 //! carries no CLI type). Tested by the doctests and by `tests/cli.rs`.
 
+use crate::analytic::mu_i::{chute::Chute, incline::Incline};
 use crate::analytic::plane::PlaneShear;
 use crate::error::{check, Error, Range, Result};
+use crate::eval::Rheology;
 use crate::eval::{refuse_unused, Input, Inputs, Options};
+use crate::model::mu_i::MuIParams;
 use crate::model::{Closure, LinearFrictionClosure, PaperClosure, Params};
 use crate::numeric::chute::ChuteSolver;
 use crate::numeric::free_surface::FreeSurface;
@@ -27,11 +30,18 @@ pub enum Flow {
     Gravity,
     /// Vertical chute: z from the mid-plane to the wall; V is (V − Vw)/(Vplug − Vw). Needs P, φw.
     Chute,
+    /// μ(I) on a rough incline (Jop et al. 2006): z = depth below the free surface to h,
+    /// uniform φ, the Bagnold V(z). Needs θ, h.
+    MuIPlate,
+    /// μ(I) in a vertical chute between walls at ±W: z from the mid-plane to the wall; V is
+    /// (V − Vw)/(Vplug − Vw) as for the paper's chute. Needs P, W.
+    MuIChute,
 }
 
 impl Flow {
     /// Every flow with a profile.
-    pub const ALL: [Flow; 5] = [Flow::Heap, Flow::Plate, Flow::Plane, Flow::Gravity, Flow::Chute];
+    pub const ALL: [Flow; 7] =
+        [Flow::Heap, Flow::Plate, Flow::Plane, Flow::Gravity, Flow::Chute, Flow::MuIPlate, Flow::MuIChute];
 
     /// Its name on the CLI and in the JSON output.
     ///
@@ -45,6 +55,36 @@ impl Flow {
             Flow::Plane => "plane",
             Flow::Gravity => "gravity",
             Flow::Chute => "chute",
+            Flow::MuIPlate => "mui-plate",
+            Flow::MuIChute => "mui-chute",
+        }
+    }
+
+    /// The model it belongs to: μ(I) for the `mui-` flows, else the paper's.
+    ///
+    /// ```
+    /// use granshear::{eval::Rheology, report::profile::Flow};
+    /// assert_eq!(Flow::MuIChute.rheology(), Rheology::MuI);
+    /// ```
+    pub fn rheology(self) -> Rheology {
+        match self {
+            Flow::MuIPlate | Flow::MuIChute => Rheology::MuI,
+            _ => Rheology::Paper,
+        }
+    }
+
+    /// The columns its profile fills, in order: μ(I) is incompressible at a uniform φ and
+    /// has no gap u = φM − φ.
+    ///
+    /// ```
+    /// use granshear::report::profile::Flow;
+    /// assert_eq!(Flow::Heap.columns().len(), 6);
+    /// assert!(!Flow::MuIPlate.columns().contains(&"gap"));
+    /// ```
+    pub fn columns(self) -> &'static [&'static str] {
+        match self.rheology() {
+            Rheology::MuI => &["z", "phi", "velocity", "tau_xz", "tau_zz"],
+            _ => &["z", "phi", "gap", "velocity", "tau_xz", "tau_zz"],
         }
     }
 
@@ -76,6 +116,8 @@ impl Flow {
             Flow::Plane => &[Input::Phi0, Input::S, Input::H],
             Flow::Gravity => &[Input::H, Input::Phi0, Input::S],
             Flow::Chute => &[Input::P, Input::PhiW],
+            Flow::MuIPlate => &[Input::Theta, Input::H],
+            Flow::MuIChute => &[Input::P, Input::HalfWidth],
         }
     }
 
@@ -92,6 +134,8 @@ impl Flow {
                 "numeric: mass conservation by Brent, moving and static laws, running integral for V"
             }
             Flow::Chute => "numeric: DOP853 on eq. denschute, running integral on eq. velochute",
+            Flow::MuIPlate => "closed form (mu(I) Bagnold profile, Jop et al. 2006)",
+            Flow::MuIChute => "closed form (mu(I) vertical chute, plane Basilisk bagnoldtube.c)",
         }
     }
 }
@@ -104,8 +148,9 @@ impl std::str::FromStr for Flow {
 }
 
 /// The profile of `flow` at `points` grid points, for the paper's closure or, with
-/// `options.mu_loose`, the linear-friction closure. `depth` is the heap's extent in units
-/// of its depth scale L(θ).
+/// `options.mu_loose`, the linear-friction closure; the `mui-` flows with `options.mu_i`
+/// (they take no closure, and leave `gap` empty: see [`Flow::columns`]). `depth` is the
+/// heap's extent in units of its depth scale L(θ).
 ///
 /// ```
 /// use granshear::{Params, eval::{Inputs, Options}, report::profile::{flow_profile, Flow}};
@@ -125,6 +170,15 @@ pub fn flow_profile(
     params.validate()?;
     refuse_unused(format!("profile {}", flow.name()), inputs, flow.inputs())?;
     check("points", points as f64, Range::closed(2.0, 1e7), "")?;
+    if flow.rheology() == Rheology::MuI {
+        if options.mu_loose.is_some() {
+            return Err(Error::Unavailable {
+                quantity: format!("profile {}", flow.name()),
+                reason: "mu(I) takes no closure of the paper's model".to_string(),
+            });
+        }
+        return mu_i_profile(flow, &options.mu_i, inputs, points);
+    }
     if flow == Flow::Plane && options.mu_loose.is_some() {
         return Err(Error::Unavailable {
             quantity: "profile plane".to_string(),
@@ -138,6 +192,46 @@ pub fn flow_profile(
             profile_for(flow, &closure, params, inputs, points, depth)
         }
     }
+}
+
+/// The μ(I) profiles, from their closed forms.
+fn mu_i_profile(flow: Flow, mu_i: &MuIParams, inputs: &Inputs, points: usize) -> Result<Profile> {
+    let need = |input: Input| {
+        inputs.get(input).ok_or_else(|| Error::MissingInput {
+            quantity: format!("profile {}", flow.name()),
+            name: input.name(),
+        })
+    };
+    let (z, velocity, tau_xz, tau_zz) = if flow == Flow::MuIPlate {
+        let theta = need(Input::Theta)?;
+        let profile = Incline::new(mu_i, theta, need(Input::H)?)?.profile(points)?;
+        // The weight of the layer above: τxz = φ z sinθ, τzz = φ z cosθ.
+        let stress = |f: f64| profile.z.iter().map(|&z| mu_i.phi * z * f).collect();
+        let (tau_xz, tau_zz) = (stress(theta.sin()), stress(theta.cos()));
+        (profile.z, profile.velocity, tau_xz, tau_zz)
+    } else {
+        let pressure = need(Input::P)?;
+        let chute = Chute::new(mu_i, pressure, need(Input::HalfWidth)?)?;
+        let profile = chute.profile(points)?;
+        let plug = chute.plug_velocity();
+        // A chute at rest (μs P/φ ≥ W) has V − Vw = 0 everywhere; its relative velocity is
+        // taken as 0, not 0/0.
+        let velocity = profile.velocity.iter().map(|&v| if plug > 0.0 { v / plug } else { 0.0 }).collect();
+        // The walls carry the weight: τxz = φ x from the mid-plane; the normal stress is P.
+        let tau_xz = profile.z.iter().map(|&x| mu_i.phi * x).collect();
+        (profile.z, velocity, tau_xz, vec![pressure; points])
+    };
+    Ok(Profile {
+        phi: vec![mu_i.phi; z.len()],
+        gap: Vec::new(),
+        z,
+        velocity,
+        tau_xz,
+        tau_zz,
+        velocity_error: 0.0,
+        evaluations: 0,
+        warnings: Vec::new(),
+    })
 }
 
 fn profile_for<C: Closure>(
@@ -170,6 +264,10 @@ fn profile_for<C: Closure>(
             GravityShear::new(closure, need(Input::H)?, need(Input::Phi0)?, need(Input::S)?)?.profile(points)
         }
         Flow::Chute => ChuteSolver::new(closure, need(Input::P)?)?.profile(need(Input::PhiW)?, points),
+        Flow::MuIPlate | Flow::MuIChute => Err(Error::Unavailable {
+            quantity: format!("profile {}", flow.name()),
+            reason: "mu(I) takes no closure of the paper's model".to_string(),
+        }),
         Flow::Plane => {
             let shear = PlaneShear::new(params, need(Input::Phi0)?, need(Input::S)?)?;
             let h = check("h", need(Input::H)?, Range::positive_from(0.0), "")?;

@@ -325,3 +325,58 @@ fn data_h_stop_reproduces_the_printed_table() {
     let v = value_of(&["eval", "data-h-stop", "--theta", "26"]);
     assert!((v - 2.43).abs() < 0.005, "{v}");
 }
+
+/// The μ(I) profiles: the Bagnold V(z) and the chute's relative velocity from their own
+/// formulas (recomputed here), no gap column, μ(I)'s parameters in the metadata and no
+/// closure; the paper's parameters and a closure refused.
+#[test]
+fn mu_i_profiles_follow_their_closed_forms_and_refuse_the_paper_parameters() {
+    let out = granshear(&["profile", "mui-plate", "--theta", "25", "--h", "10", "--points", "11"]);
+    assert!(out.status.success(), "{}", stderr_of(&out));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("z,phi,velocity,tau_xz,tau_zz"));
+    let (mu_s, mu_2, i0, phi) = (20.9f64.to_radians().tan(), 32.76f64.to_radians().tan(), 0.279, 0.6);
+    let theta = 25f64.to_radians();
+    let i_theta = i0 * (theta.tan() - mu_s) / (mu_2 - theta.tan());
+    for line in lines {
+        let row: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let (z, v) = (row[0], row[2]);
+        let bagnold = 2.0 / 3.0 * i_theta * (phi * theta.cos()).sqrt() * (10f64.powf(1.5) - z.powf(1.5));
+        assert!((v - bagnold).abs() <= 1e-14 * (1.0 + bagnold), "z = {z}: {v} vs {bagnold}");
+        assert!((row[3] - phi * z * theta.sin()).abs() <= 1e-15 * (1.0 + z));
+    }
+    let out = granshear(&[
+        "profile",
+        "mui-chute",
+        "--p",
+        "4",
+        "--half-width",
+        "3",
+        "--points",
+        "31",
+        "--format",
+        "json",
+    ]);
+    assert!(out.status.success(), "{}", stderr_of(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(doc["columns"].get("gap").is_none());
+    assert_eq!(doc["meta"]["params"]["i0"], 0.279);
+    assert!(doc["meta"]["closure"].is_null());
+    let (x, v) = (doc["columns"]["z"].as_array().unwrap(), doc["columns"]["velocity"].as_array().unwrap());
+    let plug_edge = mu_s * 4.0 / phi;
+    for (x, v) in x.iter().zip(v) {
+        let (x, v) = (x.as_f64().unwrap(), v.as_f64().unwrap());
+        if x <= plug_edge {
+            assert!((v - 1.0).abs() < 1e-14, "the plug moves as a block: x = {x}, {v}");
+        }
+    }
+    assert_eq!(v.last().unwrap().as_f64(), Some(0.0));
+    assert_one_line_error(&["profile", "mui-chute", "--p", "4", "--half-width", "3", "--mu", "0.3"], "mu");
+    assert_one_line_error(
+        &["profile", "mui-plate", "--theta", "25", "--h", "10", "--mu-loose", "0.3"],
+        "closure",
+    );
+    assert_one_line_error(&["profile", "heap", "--theta", "25", "--mu-s", "0.3"], "mu_s");
+    assert_one_line_error(&["profile", "mui-chute", "--p", "4", "--half-width", "30"], "half_width");
+}

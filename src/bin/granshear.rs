@@ -185,6 +185,8 @@ struct ProfileArgs {
     #[command(flatten)]
     params: ParamFlags,
     #[command(flatten)]
+    mu_i: ParamFlags<MuIParams>,
+    #[command(flatten)]
     closure: ClosureFlags,
     #[command(flatten)]
     inputs: InputFlags<ProfileReads>,
@@ -272,12 +274,17 @@ fn finite(what: impl FnOnce() -> String, value: f64) -> Result<f64, Failure> {
     }
 }
 
-/// A parameter of another model than the quantity's is refused like an unused input: the
-/// paper's parameters for a μ(I) or data quantity, μ(I)'s for any other.
-fn refuse_other_parameters(quantity: Quantity, args: &EvalArgs) -> Result<(), Failure> {
-    let (paper, mu_i) = (args.params.given_names(), args.mu_i.given_names());
+/// A parameter of another model than the quantity's (or profile's) is refused like an
+/// unused input: the paper's parameters for a μ(I) or data quantity, μ(I)'s for any other.
+fn refuse_other_parameters(
+    consumer: &str,
+    rheology: Rheology,
+    params: &ParamFlags,
+    mu_i: &ParamFlags<MuIParams>,
+) -> Result<(), Failure> {
+    let (paper, mu_i) = (params.given_names(), mu_i.given_names());
     let names = |table: Vec<&str>| format!("the parameters {}", table.join(", "));
-    let (unused, reads) = match quantity.rheology() {
+    let (unused, reads) = match rheology {
         Rheology::MuI => (paper, names(MU_I_PARAMETERS.iter().map(|s| s.name).collect())),
         Rheology::Paper => (mu_i, names(PARAMETERS.iter().map(|s| s.name).collect())),
         _ => ([paper, mu_i].concat(), "no parameter (a fit to glass-bead data)".to_string()),
@@ -285,12 +292,12 @@ fn refuse_other_parameters(quantity: Quantity, args: &EvalArgs) -> Result<(), Fa
     if unused.is_empty() {
         return Ok(());
     }
-    Err(Error::UnusedInput { consumer: quantity.name().to_string(), unused, reads }.into())
+    Err(Error::UnusedInput { consumer: consumer.to_string(), unused, reads }.into())
 }
 
 fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
     let quantity = Quantity::from_name(&args.quantity)?;
-    refuse_other_parameters(quantity, args)?;
+    refuse_other_parameters(quantity.name(), quantity.rheology(), &args.params, &args.mu_i)?;
     let params = args.params.params()?;
     let mu_i = args.mu_i.params()?;
     let mu_loose = args.closure.chosen()?;
@@ -333,7 +340,10 @@ fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
             Rheology::MuI => json!(mu_i),
             _ => json!({}),
         },
-        "closure": closure_json(mu_loose, &params),
+        "closure": match quantity.rheology() {
+            Rheology::Paper => closure_json(mu_loose, &params),
+            _ => Value::Null,
+        },
         "method": evaluation.method,
         "error_estimate": estimate,
         "warnings": evaluation.warnings,
@@ -347,9 +357,11 @@ fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
 
 fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
     let flow = Flow::from_name(&args.flow)?;
+    refuse_other_parameters(&format!("profile {}", flow.name()), flow.rheology(), &args.params, &args.mu_i)?;
     let params = args.params.params()?;
+    let mu_i = args.mu_i.params()?;
     let mu_loose = args.closure.chosen()?;
-    let options = Options { mu_loose, ..Options::default() };
+    let options = Options { mu_loose, mu_i, ..Options::default() };
     let depth = match (flow, args.depth) {
         (Flow::Heap, depth) => depth.unwrap_or(DEFAULT_HEAP_DEPTH),
         (_, None) => 0.0,
@@ -363,7 +375,7 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
         }
     };
     let profile = flow_profile(flow, &params, &options, &args.inputs.library(), args.points, depth)?;
-    let columns = columns(&profile);
+    let columns = columns(flow, &profile);
     for (name, values) in &columns {
         for (k, &v) in values.iter().enumerate() {
             finite(|| format!("profile {}: {name} at z = {}", flow.name(), number(profile.z[k])), v)?;
@@ -389,9 +401,15 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
                 "velocity_error": profile.velocity_error,
                 "evaluations": profile.evaluations,
                 "warnings": profile.warnings,
-                "params": params,
+                "params": match flow.rheology() {
+                    Rheology::MuI => json!(mu_i),
+                    _ => json!(params),
+                },
                 "inputs": args.inputs.given,
-                "closure": closure_json(mu_loose, &params),
+                "closure": match flow.rheology() {
+                    Rheology::MuI => Value::Null,
+                    _ => closure_json(mu_loose, &params),
+                },
                 "points": args.points,
             });
             if let (Some(map), Flow::Heap) = (meta.as_object_mut(), flow) {
@@ -402,8 +420,8 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
     })
 }
 
-/// The profile's columns, named as in the CSV header.
-fn columns(profile: &Profile) -> [(&'static str, &[f64]); 6] {
+/// The profile's columns the flow fills ([`Flow::columns`]), named as in the CSV header.
+fn columns(flow: Flow, profile: &Profile) -> Vec<(&'static str, &[f64])> {
     [
         ("z", &profile.z),
         ("phi", &profile.phi),
@@ -412,6 +430,10 @@ fn columns(profile: &Profile) -> [(&'static str, &[f64]); 6] {
         ("tau_xz", &profile.tau_xz),
         ("tau_zz", &profile.tau_zz),
     ]
+    .into_iter()
+    .filter(|(name, _)| flow.columns().contains(name))
+    .map(|(name, values)| (name, values.as_slice()))
+    .collect()
 }
 
 fn run_scene(file: &std::path::Path, out: &std::path::Path) -> Result<String, Failure> {

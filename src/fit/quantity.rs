@@ -458,13 +458,7 @@ impl ProfileColumn {
 
 /// The inputs each flow's profile reads (as `granshear profile FLOW` documents them).
 fn flow_inputs(flow: Flow) -> &'static [Input] {
-    match flow {
-        Flow::Heap => &[Input::Theta],
-        Flow::Plate => &[Input::Theta, Input::H, Input::Vs],
-        Flow::Plane => &[Input::Phi0, Input::S, Input::H],
-        Flow::Gravity => &[Input::H, Input::Phi0, Input::S],
-        Flow::Chute => &[Input::P, Input::PhiW],
-    }
+    flow.inputs()
 }
 
 /// A fit of one column of a flow's profile to data rows (z, value).

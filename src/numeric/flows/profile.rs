@@ -41,11 +41,21 @@ impl Profile {
     /// The profile as CSV with a header row, shortest round-trip digits.
     pub fn to_csv(&self) -> String {
         // The shorter of `{}` and `{:e}` per cell: 4.918500705361256e-19, not 36 digits.
-        let header = ["z", "phi", "gap", "velocity", "tau_xz", "tau_zz"].map(String::from).to_vec();
+        // A column a flow does not fill (μ(I)'s gap) is empty and left out.
+        let columns: Vec<(&str, &Vec<f64>)> = [
+            ("z", &self.z),
+            ("phi", &self.phi),
+            ("gap", &self.gap),
+            ("velocity", &self.velocity),
+            ("tau_xz", &self.tau_xz),
+            ("tau_zz", &self.tau_zz),
+        ]
+        .into_iter()
+        .filter(|(_, values)| values.len() == self.z.len())
+        .collect();
+        let header = columns.iter().map(|(name, _)| name.to_string()).collect();
         let rows = (0..self.z.len()).map(|i| {
-            [self.z[i], self.phi[i], self.gap[i], self.velocity[i], self.tau_xz[i], self.tau_zz[i]]
-                .map(crate::format::shortest)
-                .to_vec()
+            columns.iter().map(|(_, values)| crate::format::shortest(values[i])).collect::<Vec<_>>()
         });
         crate::format::csv_text(&std::iter::once(header).chain(rows).collect::<Vec<_>>())
     }
