@@ -6,31 +6,28 @@
 //! the interpolant's error at mid-step falls as `h⁸`; the order conditions of its
 //! weights are checked in `order_conditions.rs`.
 
-use super::step::{is_finite, stage_state, Rhs, Stages};
-use super::tableau::{A, C, D};
+use super::step::{eval_stage, Rhs, Stages, Trial};
+use super::tableau::{C, D};
 use super::State;
 
 impl<const N: usize> Stages<N> {
     /// Computes the three extra stages and the coefficients of the 7th-order dense
-    /// output of dop853.f. `k13 = f(x + h, y_new)`. `None` if `f` is not finite.
+    /// output of dop853.f for the step `trial` they belong to. `k13 = f(x + h, y_new)`.
+    /// `None` if `f` is not finite.
     pub(super) fn dense<F>(
         mut self,
         rhs: &mut Rhs<'_, F>,
-        x: f64,
-        y: &State<N>,
+        trial: &Trial<'_, N>,
         k13: &State<N>,
-        h: f64,
     ) -> Option<Dense<N>>
     where
         F: FnMut(f64, &State<N>) -> State<N>,
     {
+        let Trial { x, h, y, .. } = *trial;
         self.k[12] = *k13;
-        for i in 13..16 {
-            let yi = stage_state(y, &self.k, &A[i], i, h);
-            self.k[i] = rhs.eval(x + C[i] * h, &yi);
-            if !is_finite(&self.k[i]) {
-                return None;
-            }
+        // Stages 14–16 (slots 13–15), the last three nodes of the tableau.
+        for (i, c) in C.iter().enumerate().skip(13) {
+            eval_stage(rhs, &mut self.k, i, x + c * h, y, h)?;
         }
         let ydiff = self.y_new - y;
         let bspl = self.k[0] * h - ydiff;
@@ -89,7 +86,7 @@ impl<const N: usize> Dense<N> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::step::{stages, Rhs};
+    use super::super::step::{stages, Rhs, Trial};
     use super::State;
 
     #[test]
@@ -104,9 +101,10 @@ mod tests {
         for &h in &[0.4, 0.2, 0.1] {
             let mut rhs = Rhs { f: &mut f, count: 0 };
             let k1 = rhs.eval(x, &y);
-            let st = stages(&mut rhs, x, x + h, &y, &k1, h).unwrap();
+            let trial = Trial { x, x_new: x + h, h, y: &y, k1: &k1 };
+            let st = stages(&mut rhs, &trial).unwrap();
             let k13 = rhs.eval(x + h, &st.y_new);
-            let d = st.dense(&mut rhs, x, &y, &k13, h).unwrap();
+            let d = st.dense(&mut rhs, &trial, &k13).unwrap();
             assert_eq!(rhs.count, 16);
             errs.push((d.at(x + 0.5 * h)[0] - exact(x + 0.5 * h)).abs());
         }

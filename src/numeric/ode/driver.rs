@@ -7,7 +7,7 @@ use super::controller::{error_factor, initial_step, next_step, Interval, Rejecti
 use super::dense::Dense;
 use super::event::{check_event, locate, EventFn};
 use super::solution::{Event, Solution};
-use super::step::{is_finite, stages, Rhs, Tolerance};
+use super::step::{is_finite, stages, Rhs, Tolerance, Trial};
 use super::State;
 use crate::error::{check, Error, Range};
 
@@ -50,6 +50,13 @@ pub(super) struct Run<const N: usize> {
     pub(super) evaluations: u32,
     pub(super) steps: u32,
     pub(super) rejected: u32,
+}
+
+impl<const N: usize> Record<N> {
+    /// The error estimate of a plain run: accumulated local errors plus rounding.
+    pub(super) fn total_error(&self) -> State<N> {
+        self.local + self.rounding
+    }
 }
 
 impl<const N: usize> Run<N> {
@@ -118,15 +125,6 @@ fn check_grid(x0: f64, x_out: &[f64]) -> Result<(f64, f64), Error> {
     Ok((x_end, dir))
 }
 
-/// One step to attempt: from `(x, y)` with `k1 = f(x, y)` to `x_new = x + h`.
-struct Trial<'a, const N: usize> {
-    x: f64,
-    x_new: f64,
-    h: f64,
-    y: &'a State<N>,
-    k1: &'a State<N>,
-}
-
 /// A step that passed the error test and whose evaluations were all finite.
 struct Accepted<const N: usize> {
     y_new: State<N>,
@@ -161,8 +159,8 @@ fn attempt<const N: usize, F>(
 where
     F: FnMut(f64, &State<N>) -> State<N>,
 {
-    let Trial { x, x_new, h, y, k1 } = *trial;
-    let Some(st) = stages(rhs, x, x_new, y, k1, h) else {
+    let Trial { x_new, h, y, .. } = *trial;
+    let Some(st) = stages(rhs, trial) else {
         return Ok(Err(Rejection::NonFiniteRhs));
     };
     let (err, local) = st.error(y, h, tol);
@@ -189,7 +187,7 @@ where
     let update_magnitude = st.update_magnitude;
     let rate = st.growth_rate(&k13);
     let dense = if inside || crossed {
-        let Some(d) = st.dense(rhs, x, y, &k13, h) else {
+        let Some(d) = st.dense(rhs, trial, &k13) else {
             return Ok(Err(Rejection::NonFiniteRhs));
         };
         Some(d)

@@ -2,9 +2,10 @@
 //! the entry points `solve`, `solve_until`, `solve_with_global_estimate` and
 //! `fixed_steps`, each a thin wrapper around the driver.
 
-use super::driver::{check_state, integrate, Problem, Settings, METHOD};
+use super::driver::{check_state, integrate, Problem, Record, Run, Settings, METHOD};
+use super::event::EventFn;
 use super::solution::Solution;
-use super::step::{is_finite, stages, Rhs, Tolerance};
+use super::step::{is_finite, stages, Rhs, Tolerance, Trial};
 use super::State;
 use crate::error::{check, Error, Range};
 
@@ -121,9 +122,8 @@ impl Dop853 {
     where
         F: FnMut(f64, &State<N>) -> State<N>,
     {
-        self.validate()?;
-        let run = integrate(&mut f, None, Problem { x0, y0, x_out }, self.settings())?;
-        Ok(run.into_solution(|r| r.local + r.rounding))
+        let run = self.run(&mut f, None, Problem { x0, y0, x_out }, 1.0)?;
+        Ok(run.into_solution(Record::total_error))
     }
 
     /// As [`Dop853::solve`], but stops at the first sign change of the event function
@@ -167,9 +167,8 @@ impl Dop853 {
         F: FnMut(f64, &State<N>) -> State<N>,
         G: FnMut(f64, &State<N>) -> f64,
     {
-        self.validate()?;
-        let run = integrate(&mut f, Some(&mut g), Problem { x0, y0, x_out }, self.settings())?;
-        Ok(run.into_solution(|r| r.local + r.rounding))
+        let run = self.run(&mut f, Some(&mut g), Problem { x0, y0, x_out }, 1.0)?;
+        Ok(run.into_solution(Record::total_error))
     }
 
     /// As [`Dop853::solve`], with an error estimate that includes error propagation.
@@ -206,16 +205,9 @@ impl Dop853 {
     where
         F: FnMut(f64, &State<N>) -> State<N>,
     {
-        self.validate()?;
         let problem = Problem { x0, y0, x_out };
-        let settings = self.settings();
-        let coarse = integrate(&mut f, None, problem, settings)?;
-        let tol = settings.tol;
-        let fine_tol = Tolerance {
-            rtol: tol.rtol / GLOBAL_ESTIMATE_REFINEMENT,
-            atol: tol.atol / GLOBAL_ESTIMATE_REFINEMENT,
-        };
-        let mut fine = integrate(&mut f, None, problem, Settings { tol: fine_tol, ..settings })?;
+        let coarse = self.run(&mut f, None, problem, 1.0)?;
+        let mut fine = self.run(&mut f, None, problem, GLOBAL_ESTIMATE_REFINEMENT)?;
         // Both runs see the same x_out and no event, so their records line up.
         for (r, c) in fine.records.iter_mut().zip(&coarse.records) {
             r.local = (r.y - c.y).abs();
@@ -223,7 +215,7 @@ impl Dop853 {
         fine.evaluations = fine.evaluations.saturating_add(coarse.evaluations);
         fine.steps = fine.steps.saturating_add(coarse.steps);
         fine.rejected = fine.rejected.saturating_add(coarse.rejected);
-        Ok(fine.into_solution(|r| r.local + r.rounding))
+        Ok(fine.into_solution(Record::total_error))
     }
 
     /// Integrates with `steps` equal steps of the 8th-order formula, without error
@@ -271,7 +263,7 @@ impl Dop853 {
             let x_new = if i + 1 == steps { x_end } else { x0 + f64::from(i + 1) * h };
             // The step actually represented between the two rounded abscissae.
             let hi = x_new - x;
-            let stages = stages(&mut rhs, x, x_new, &y, &k1, hi);
+            let stages = stages(&mut rhs, &Trial { x, x_new, h: hi, y: &y, k1: &k1 });
             let Some(stages) = stages else {
                 return Err(Error::NoConvergence {
                     method: METHOD,
@@ -290,13 +282,26 @@ impl Dop853 {
         Ok(y)
     }
 
-    /// The driver's settings from these (validated) fields.
-    fn settings(&self) -> Settings {
-        Settings {
-            tol: Tolerance { rtol: self.rtol, atol: self.atol },
+    /// The one setup path of the adaptive entry points: validates these fields, then
+    /// runs the driver with both tolerances divided by `refinement` (`1.0` for the
+    /// tolerances as given, which leaves them bit-for-bit unchanged).
+    fn run<const N: usize, F>(
+        &self,
+        f: &mut F,
+        event: Option<EventFn<'_, N>>,
+        problem: Problem<'_, N>,
+        refinement: f64,
+    ) -> Result<Run<N>, Error>
+    where
+        F: FnMut(f64, &State<N>) -> State<N>,
+    {
+        self.validate()?;
+        let settings = Settings {
+            tol: Tolerance { rtol: self.rtol / refinement, atol: self.atol / refinement },
             max_steps: self.max_steps,
             first_step: self.initial_step,
-        }
+        };
+        integrate(f, event, problem, settings)
     }
 
     fn validate(&self) -> Result<(), Error> {

@@ -55,33 +55,36 @@ pub(super) struct Stages<const N: usize> {
     pub(super) y12: State<N>,
 }
 
-/// Computes the stages of the step from `x` to `x_new = x + h`, with `k1 = f(x, y)`.
-/// `None` if `f` returned a non-finite value or the update is not finite.
-pub(super) fn stages<const N: usize, F>(
-    rhs: &mut Rhs<'_, F>,
-    x: f64,
-    x_new: f64,
-    y: &State<N>,
-    k1: &State<N>,
-    h: f64,
-) -> Option<Stages<N>>
+/// One step to attempt: from `(x, y)` with `k1 = f(x, y)` to `x_new`, with `h` the
+/// step as the formulas use it (`x_new − x` up to rounding; exactly the difference of
+/// the two abscissae for [`super::Dop853::fixed_steps`]).
+#[derive(Clone, Copy)]
+pub(super) struct Trial<'a, const N: usize> {
+    pub(super) x: f64,
+    pub(super) x_new: f64,
+    pub(super) h: f64,
+    pub(super) y: &'a State<N>,
+    pub(super) k1: &'a State<N>,
+}
+
+/// Computes the stages of the step `trial`. `None` if `f` returned a non-finite value
+/// or the update is not finite.
+pub(super) fn stages<const N: usize, F>(rhs: &mut Rhs<'_, F>, trial: &Trial<'_, N>) -> Option<Stages<N>>
 where
     F: FnMut(f64, &State<N>) -> State<N>,
 {
+    let Trial { x, x_new, h, y, k1 } = *trial;
     let mut k = [State::<N>::zeros(); 16];
     k[0] = *k1;
     let mut y12 = *y;
-    for i in 1..12 {
-        let yi = stage_state(y, &k, &A[i], i, h);
-        if i == 11 {
-            y12 = yi;
-        }
+    // Stages 2–12 (slots 1–11).
+    for (i, c) in C.iter().enumerate().take(12).skip(1) {
         // c₁₂ = 1: evaluate at the step end itself, which for the last step is x_end
         // exactly, so f is never called beyond it because of rounding in x + h.
-        let xi = if i == 11 { x_new } else { x + C[i] * h };
-        k[i] = rhs.eval(xi, &yi);
-        if !is_finite(&k[i]) {
-            return None;
+        let xi = if i == 11 { x_new } else { x + c * h };
+        let yi = eval_stage(rhs, &mut k, i, xi, y, h)?;
+        if i == 11 {
+            y12 = yi;
         }
     }
     let b = &A[12];
@@ -100,6 +103,25 @@ where
         return None;
     }
     Some(Stages { k, y_new, err5, err3, update_magnitude: mag * h.abs(), y12 })
+}
+
+/// Evaluates stage `i` at abscissa `xi`: `k[i] = f(xi, yᵢ)` with `yᵢ` the
+/// [`stage_state`]; returns `yᵢ`, or `None` if `k[i]` is not finite. The one stage
+/// evaluation of the step and of the dense output's extra stages.
+pub(super) fn eval_stage<const N: usize, F>(
+    rhs: &mut Rhs<'_, F>,
+    k: &mut [State<N>; 16],
+    i: usize,
+    xi: f64,
+    y: &State<N>,
+    h: f64,
+) -> Option<State<N>>
+where
+    F: FnMut(f64, &State<N>) -> State<N>,
+{
+    let yi = stage_state(y, k, &A[i], i, h);
+    k[i] = rhs.eval(xi, &yi);
+    is_finite(&k[i]).then_some(yi)
 }
 
 /// `y + h Σ_{j<i} a_j k_j`.
