@@ -283,65 +283,56 @@ impl Closure for LinearFrictionClosure {
     }
 }
 
-/// A borrowed closure is a closure, so that a problem type that owns its closure (see
-/// `crate::flows`) can also be given `&closure` or `&dyn Closure`. Every method forwards,
-/// overrides included.
-///
-/// ```
-/// use granshear::{Params, model::{Closure, PaperClosure}};
-/// let paper = PaperClosure::new(Params::default())?;
-/// let by_ref: &dyn Closure = &paper;
-/// assert_eq!(by_ref.free_surface_tan_range(), paper.free_surface_tan_range());
-/// assert_eq!(Closure::shear_mobility(&by_ref, paper.at_gap(1e-3)), paper.shear_mobility(paper.at_gap(1e-3)));
-/// # Ok::<(), granshear::Error>(())
-/// ```
-impl<T: Closure + ?Sized> Closure for &T {
-    fn phi_m(&self) -> f64 {
-        (**self).phi_m()
-    }
-    fn phi_max(&self) -> f64 {
-        (**self).phi_max()
-    }
-    fn contact_stress(&self, c: Compaction) -> f64 {
-        (**self).contact_stress(c)
-    }
-    fn contact_stress_slope(&self, c: Compaction) -> f64 {
-        (**self).contact_stress_slope(c)
-    }
-    fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64 {
-        (**self).contact_stress_at_log_gap(log_gap)
-    }
-    fn contact_stress_log_slope(&self, log_gap: f64) -> f64 {
-        (**self).contact_stress_log_slope(log_gap)
-    }
-    fn friction(&self, c: Compaction) -> f64 {
-        (**self).friction(c)
-    }
-    fn friction_slope(&self, c: Compaction) -> f64 {
-        (**self).friction_slope(c)
-    }
-    fn shear_coefficient(&self, c: Compaction) -> f64 {
-        (**self).shear_coefficient(c)
-    }
-    fn shear_mobility(&self, c: Compaction) -> f64 {
-        (**self).shear_mobility(c)
-    }
-    fn dilatancy(&self, c: Compaction) -> f64 {
-        (**self).dilatancy(c)
-    }
-    fn dilatancy_slope(&self, c: Compaction) -> f64 {
-        (**self).dilatancy_slope(c)
-    }
-    fn constant_friction_and_dilatancy(&self) -> Option<(f64, f64)> {
-        (**self).constant_friction_and_dilatancy()
-    }
-    fn normal_coefficient(&self, c: Compaction) -> f64 {
-        (**self).normal_coefficient(c)
-    }
-    fn at_gap(&self, gap: f64) -> Compaction {
-        (**self).at_gap(gap)
-    }
-    fn free_surface_tan_range(&self) -> (f64, f64) {
-        (**self).free_surface_tan_range()
-    }
+/// Implements [`Closure`] for `$ty` by forwarding every method of the trait, overrides
+/// included, to the closure `$inner` (an expression of `self`): the one list of the
+/// trait's methods outside the trait, used by `&T` here and by
+/// [`super::AnyClosure`]. A method left out would silently fall back to the trait's
+/// default and lose the wrapped closure's override (the tests below check each one).
+macro_rules! forward_closure {
+    ($(#[$attr:meta])* [$($generics:tt)*] $ty:ty, |$this:ident| $inner:expr) => {
+        forward_closure!(@impl $(#[$attr])* [$($generics)*] $ty, |$this| $inner,
+            phi_m() -> f64;
+            phi_max() -> f64;
+            contact_stress(c: Compaction) -> f64;
+            contact_stress_slope(c: Compaction) -> f64;
+            contact_stress_at_log_gap(log_gap: f64) -> f64;
+            contact_stress_log_slope(log_gap: f64) -> f64;
+            friction(c: Compaction) -> f64;
+            friction_slope(c: Compaction) -> f64;
+            shear_coefficient(c: Compaction) -> f64;
+            shear_mobility(c: Compaction) -> f64;
+            dilatancy(c: Compaction) -> f64;
+            dilatancy_slope(c: Compaction) -> f64;
+            constant_friction_and_dilatancy() -> Option<(f64, f64)>;
+            normal_coefficient(c: Compaction) -> f64;
+            at_gap(gap: f64) -> Compaction;
+            free_surface_tan_range() -> (f64, f64);
+        );
+    };
+    (@impl $(#[$attr:meta])* [$($generics:tt)*] $ty:ty, |$this:ident| $inner:expr,
+        $( $name:ident($($arg:ident: $arg_ty:ty),*) -> $out:ty; )*) => {
+        $(#[$attr])*
+        impl<$($generics)*> Closure for $ty {
+            $( fn $name(&$this $(, $arg: $arg_ty)*) -> $out {
+                $inner.$name($($arg),*)
+            } )*
+        }
+    };
+}
+pub(super) use forward_closure;
+
+forward_closure! {
+    /// A borrowed closure is a closure, so that a problem type that owns its closure (see
+    /// `crate::flows`) can also be given `&closure` or `&dyn Closure`. Every method forwards,
+    /// overrides included.
+    ///
+    /// ```
+    /// use granshear::{Params, model::{Closure, PaperClosure}};
+    /// let paper = PaperClosure::new(Params::default())?;
+    /// let by_ref: &dyn Closure = &paper;
+    /// assert_eq!(by_ref.free_surface_tan_range(), paper.free_surface_tan_range());
+    /// assert_eq!(Closure::shear_mobility(&by_ref, paper.at_gap(1e-3)), paper.shear_mobility(paper.at_gap(1e-3)));
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    [T: Closure + ?Sized] &T, |self| **self
 }

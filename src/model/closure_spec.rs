@@ -7,6 +7,7 @@
 //! built [`AnyClosure`] (or any `&dyn Closure`). Tested by the doctests here and by
 //! `tests/errors.rs` (the refusal of unknown kinds and fields).
 
+use super::closure::forward_closure;
 use super::{Closure, Compaction, LinearFrictionClosure, PaperClosure, Params};
 use crate::error::Result;
 use serde::{Deserialize, Serialize};
@@ -151,37 +152,172 @@ impl AnyClosure {
     }
 }
 
-/// Forwards each listed method of [`Closure`] to the wrapped closure, so that the
-/// overrides of each (the exact μT^{−1/2}, the constant factors, the exact tan θ range)
-/// are kept and not replaced by the trait's defaults.
-macro_rules! delegate {
-    ($( fn $name:ident(&self $(, $arg:ident: $ty:ty)*) -> $out:ty; )*) => {
-        impl Closure for AnyClosure {
-            $( fn $name(&self $(, $arg: $ty)*) -> $out {
-                match self {
-                    AnyClosure::Paper(c) => c.$name($($arg),*),
-                    AnyClosure::LinearFriction(c) => c.$name($($arg),*),
-                }
-            } )*
-        }
-    };
+forward_closure! {
+    /// Every method forwards to the wrapped closure (through [`AnyClosure::as_dyn`]), so
+    /// the overrides of each (the exact μT^{−1/2}, the constant factors, the exact tan θ
+    /// range, F deep in the layer from ln u) are kept and not replaced by the trait's
+    /// defaults.
+    [] AnyClosure, |self| self.as_dyn()
 }
 
-delegate! {
-    fn phi_m(&self) -> f64;
-    fn phi_max(&self) -> f64;
-    fn contact_stress(&self, c: Compaction) -> f64;
-    fn contact_stress_slope(&self, c: Compaction) -> f64;
-    fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64;
-    fn contact_stress_log_slope(&self, log_gap: f64) -> f64;
-    fn friction(&self, c: Compaction) -> f64;
-    fn friction_slope(&self, c: Compaction) -> f64;
-    fn shear_coefficient(&self, c: Compaction) -> f64;
-    fn shear_mobility(&self, c: Compaction) -> f64;
-    fn dilatancy(&self, c: Compaction) -> f64;
-    fn dilatancy_slope(&self, c: Compaction) -> f64;
-    fn constant_friction_and_dilatancy(&self) -> Option<(f64, f64)>;
-    fn normal_coefficient(&self, c: Compaction) -> f64;
-    fn at_gap(&self, gap: f64) -> Compaction;
-    fn free_surface_tan_range(&self) -> (f64, f64);
+#[cfg(test)]
+mod tests {
+    use super::{forward_closure, AnyClosure, Closure, ClosureSpec, Compaction, Params};
+
+    /// A closure that overrides every default of [`Closure`] with a value the default
+    /// would not give, so that a missing forward shows as a wrong value.
+    struct Marked;
+
+    impl Closure for Marked {
+        fn phi_m(&self) -> f64 {
+            0.5
+        }
+        fn phi_max(&self) -> f64 {
+            0.6
+        }
+        fn contact_stress(&self, c: Compaction) -> f64 {
+            1.0 + c.gap
+        }
+        fn contact_stress_slope(&self, c: Compaction) -> f64 {
+            2.0 + c.gap
+        }
+        fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64 {
+            3.0 + log_gap
+        }
+        fn contact_stress_log_slope(&self, log_gap: f64) -> f64 {
+            4.0 + log_gap
+        }
+        fn friction(&self, c: Compaction) -> f64 {
+            5.0 + c.gap
+        }
+        fn friction_slope(&self, c: Compaction) -> f64 {
+            6.0 + c.gap
+        }
+        fn shear_coefficient(&self, c: Compaction) -> f64 {
+            7.0 + c.gap
+        }
+        fn shear_mobility(&self, c: Compaction) -> f64 {
+            8.0 + c.gap
+        }
+        fn dilatancy(&self, c: Compaction) -> f64 {
+            9.0 + c.gap
+        }
+        fn dilatancy_slope(&self, c: Compaction) -> f64 {
+            10.0 + c.gap
+        }
+        fn constant_friction_and_dilatancy(&self) -> Option<(f64, f64)> {
+            Some((11.0, 12.0))
+        }
+        fn normal_coefficient(&self, c: Compaction) -> f64 {
+            13.0 + c.gap
+        }
+        fn at_gap(&self, gap: f64) -> Compaction {
+            Compaction::from_gap(0.7, gap)
+        }
+        fn free_surface_tan_range(&self) -> (f64, f64) {
+            (14.0, 15.0)
+        }
+    }
+
+    /// [`Marked`] with only the required methods, so every default applies.
+    struct Plain;
+
+    impl Closure for Plain {
+        fn phi_m(&self) -> f64 {
+            Marked.phi_m()
+        }
+        fn phi_max(&self) -> f64 {
+            Marked.phi_max()
+        }
+        fn contact_stress(&self, c: Compaction) -> f64 {
+            Marked.contact_stress(c)
+        }
+        fn contact_stress_slope(&self, c: Compaction) -> f64 {
+            Marked.contact_stress_slope(c)
+        }
+        fn friction(&self, c: Compaction) -> f64 {
+            Marked.friction(c)
+        }
+        fn friction_slope(&self, c: Compaction) -> f64 {
+            Marked.friction_slope(c)
+        }
+        fn shear_coefficient(&self, c: Compaction) -> f64 {
+            Marked.shear_coefficient(c)
+        }
+        fn dilatancy(&self, c: Compaction) -> f64 {
+            Marked.dilatancy(c)
+        }
+        fn dilatancy_slope(&self, c: Compaction) -> f64 {
+            Marked.dilatancy_slope(c)
+        }
+    }
+
+    /// A type forwarded by the macro that also makes [`AnyClosure`]'s impl.
+    struct Wrapped(Marked);
+
+    forward_closure! { [] Wrapped, |self| self.0 }
+
+    /// Every method's value (as bits, so NaN compares), the defaults' values last.
+    fn values<C: Closure + ?Sized>(closure: &C, gap: f64, log_gap: f64) -> Vec<u64> {
+        let c = Compaction::from_gap(closure.phi_max(), gap);
+        let constant = closure.constant_friction_and_dilatancy().unwrap_or((f64::NAN, -1.0));
+        let at_gap = closure.at_gap(gap);
+        let range = closure.free_surface_tan_range();
+        let required = [
+            closure.phi_m(),
+            closure.phi_max(),
+            closure.contact_stress(c),
+            closure.contact_stress_slope(c),
+            closure.friction(c),
+            closure.friction_slope(c),
+            closure.shear_coefficient(c),
+            closure.dilatancy(c),
+            closure.dilatancy_slope(c),
+        ];
+        let defaults = [
+            closure.contact_stress_at_log_gap(log_gap),
+            closure.contact_stress_log_slope(log_gap),
+            closure.shear_mobility(c),
+            constant.0,
+            constant.1,
+            closure.normal_coefficient(c),
+            at_gap.phi,
+            at_gap.gap,
+            range.0,
+            range.1,
+        ];
+        required.iter().chain(&defaults).map(|v| v.to_bits()).collect()
+    }
+
+    #[test]
+    fn every_method_is_forwarded_by_ref_by_dyn_and_by_the_macro() {
+        let marked = values(&Marked, 0.01, -3.0);
+        let plain = values(&Plain, 0.01, -3.0);
+        // Each default gives another value than Marked's override (except at_gap's
+        // gap, which every compaction keeps), so a lost override would show below.
+        for (i, (m, p)) in marked.iter().zip(&plain).enumerate().skip(9) {
+            assert!(i == 16 || m != p, "default {i} does not differ from the override");
+        }
+        assert_eq!(values(&&Marked, 0.01, -3.0), marked);
+        let by_dyn: &dyn Closure = &Marked;
+        assert_eq!(values(&by_dyn, 0.01, -3.0), marked);
+        assert_eq!(values(by_dyn, 0.01, -3.0), marked);
+        assert_eq!(values(&Wrapped(Marked), 0.01, -3.0), marked);
+    }
+
+    #[test]
+    fn any_closure_keeps_the_overrides_of_each_variant() {
+        let params = Params::default();
+        for spec in [ClosureSpec::Paper, ClosureSpec::LinearFriction { mu_loose: 0.45 }] {
+            let any = spec.build(&params).unwrap();
+            // Deep in a layer, where the defaults (F at e^{ln u} = 0, 1/√μT with μT
+            // overflowing) differ from the closures' overrides.
+            let inner = match any {
+                AnyClosure::Paper(c) => values(&c, 1e-200, -2000.0),
+                AnyClosure::LinearFriction(c) => values(&c, 1e-200, -2000.0),
+            };
+            assert_eq!(values(&any, 1e-200, -2000.0), inner, "{}", spec.name());
+            assert!(f64::from_bits(inner[9]).is_finite(), "F at ln u = -2000 is finite");
+        }
+    }
 }
