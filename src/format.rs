@@ -48,3 +48,20 @@ pub fn csv_text(rows: &[Vec<String>]) -> String {
     // The cells are Rust strings, so the bytes are UTF-8.
     String::from_utf8(bytes).unwrap_or_default()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::shortest;
+
+    #[test]
+    fn numbers_round_trip_in_the_shorter_form() {
+        for (x, want) in
+            [(0.5, "0.5"), (1e-300, "1e-300"), (145.0833, "145.0833"), (1e20, "1e20"), (0.0, "0")]
+        {
+            assert_eq!(shortest(x), want);
+        }
+        for x in [std::f64::consts::PI * 1e-200, 1.0 / 3.0, 6.02e23, -2.5e-7, f64::MIN_POSITIVE] {
+            assert_eq!(shortest(x).parse::<f64>().unwrap(), x);
+        }
+    }
+}

@@ -17,13 +17,14 @@ use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser, Subcommand};
 use flags::{EvalReads, InputFlags, ParamFlags, ProfileReads};
 use granshear::eval::{evaluate_with, Input, Method, Options, Quantity, Rheology};
+use granshear::format::shortest;
 use granshear::model::inputs::{MU_I_PARAMETERS, PARAMETERS};
 use granshear::model::mu_i::MuIParams;
 use granshear::numeric::profile::Profile;
 use granshear::report::profile::{flow_profile, Flow};
 use granshear::report::verify;
 use granshear::{Error, Params};
-use output::{number, Failure};
+use output::Failure;
 use serde_json::{json, Value};
 use std::process::ExitCode;
 
@@ -125,6 +126,19 @@ enum MethodArg {
     Numeric,
 }
 
+/// The flags that choose how a quantity is computed, shared by `eval` and `fit`: the
+/// closure, the method and the quantity's inputs.
+#[derive(Args)]
+struct ModelFlags {
+    #[command(flatten)]
+    closure: ClosureFlags,
+    /// analytic (closed forms where they exist) or numeric (the general path).
+    #[arg(long, value_enum, default_value_t = MethodArg::Analytic)]
+    method: MethodArg,
+    #[command(flatten)]
+    inputs: InputFlags<EvalReads>,
+}
+
 #[derive(Args)]
 struct EvalArgs {
     /// The quantity's name, e.g. heap-thickness.
@@ -134,12 +148,7 @@ struct EvalArgs {
     #[command(flatten)]
     mu_i: ParamFlags<MuIParams>,
     #[command(flatten)]
-    closure: ClosureFlags,
-    /// analytic (closed forms where they exist) or numeric (the general path).
-    #[arg(long, value_enum, default_value_t = MethodArg::Analytic)]
-    method: MethodArg,
-    #[command(flatten)]
-    inputs: InputFlags<EvalReads>,
+    model: ModelFlags,
     /// Print one JSON object instead of the bare value.
     #[arg(long)]
     json: bool,
@@ -293,13 +302,13 @@ fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
     refuse_other_parameters(quantity, args)?;
     let params = args.params.params()?;
     let mu_i = args.mu_i.params()?;
-    let mu_loose = args.closure.chosen()?;
-    let method = match args.method {
+    let mu_loose = args.model.closure.chosen()?;
+    let method = match args.model.method {
         MethodArg::Analytic => Method::Analytic,
         MethodArg::Numeric => Method::Numeric,
     };
     let options = Options { method, mu_loose, mu_i, ..Options::default() };
-    let inputs = args.inputs.library();
+    let inputs = args.model.inputs.library();
     let evaluation = evaluate_with(quantity, &params, &inputs, &options)?;
     let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };
     let value = evaluation.value.map(to_cli_units);
@@ -321,13 +330,13 @@ fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
         for warning in &evaluation.warnings {
             output::note(&format!("warning: {warning}"));
         }
-        return Ok(value.map_or_else(|| "none".to_string(), number));
+        return Ok(value.map_or_else(|| "none".to_string(), shortest));
     }
     let mut object = json!({
         "quantity": quantity.name(),
         "value": value,
         "unit": quantity.unit().cli(),
-        "inputs": args.inputs.given,
+        "inputs": args.model.inputs.given,
         "params": match quantity.rheology() {
             Rheology::Paper => json!(params),
             Rheology::MuI => json!(mu_i),
@@ -366,7 +375,7 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
     let columns = columns(&profile);
     for (name, values) in &columns {
         for (k, &v) in values.iter().enumerate() {
-            finite(|| format!("profile {}: {name} at z = {}", flow.name(), number(profile.z[k])), v)?;
+            finite(|| format!("profile {}: {name} at z = {}", flow.name(), shortest(profile.z[k])), v)?;
         }
     }
     finite(|| format!("profile {}: velocity_error", flow.name()), profile.velocity_error)?;
@@ -377,7 +386,7 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
         FormatArg::Csv => {
             let header: Vec<&str> = columns.iter().map(|(name, _)| *name).collect();
             let rows = (0..profile.z.len())
-                .map(|k| columns.iter().map(|(_, values)| number(values[k])).collect::<Vec<_>>().join(","));
+                .map(|k| columns.iter().map(|(_, values)| shortest(values[k])).collect::<Vec<_>>().join(","));
             std::iter::once(header.join(",")).chain(rows).collect::<Vec<_>>().join("\n")
         }
         FormatArg::Json => {
@@ -462,12 +471,7 @@ struct FitCmd {
     #[command(flatten)]
     params: ParamFlags,
     #[command(flatten)]
-    closure: ClosureFlags,
-    /// analytic (closed forms where they exist) or numeric (the general path).
-    #[arg(long, value_enum, default_value_t = MethodArg::Analytic)]
-    method: MethodArg,
-    #[command(flatten)]
-    inputs: InputFlags<EvalReads>,
+    model: ModelFlags,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
@@ -493,10 +497,10 @@ impl FitCmd {
             start: self.start.clone(),
             params: self.params.params()?,
             // θ stays in degrees: the library's fit CLI converts it with the data.
-            inputs: self.inputs.given,
+            inputs: self.model.inputs.given,
             model: granshear::fit::quantity::ModelChoice {
-                numeric: matches!(self.method, MethodArg::Numeric),
-                mu_loose: self.closure.chosen()?,
+                numeric: matches!(self.model.method, MethodArg::Numeric),
+                mu_loose: self.model.closure.chosen()?,
             },
             json: self.json,
             plot: self.plot.clone(),

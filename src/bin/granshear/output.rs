@@ -1,6 +1,7 @@
-//! What the CLI writes, and how it fails: numbers in shortest round-trip form, one-line
-//! errors of at most [`MAX_ERROR_CHARS`] characters, and stdout written through one locked
-//! handle so that a closed pipe ends the run quietly instead of panicking.
+//! What the CLI writes, and how it fails: one-line errors of at most [`MAX_ERROR_CHARS`]
+//! characters, and stdout written through one locked handle so that a closed pipe ends the
+//! run quietly instead of panicking. Its numbers are the library's
+//! [`granshear::format::shortest`].
 
 use granshear::eval::Quantity;
 use granshear::Error;
@@ -87,19 +88,6 @@ pub fn one_line(text: &str, max: usize) -> String {
     format!("{}…", at_word.trim_end_matches([',', ';', ':']))
 }
 
-/// `x` in the shortest form that reads back to the same double: Rust's `{}` (never an
-/// exponent) or `{:e}` (always one), whichever is shorter, plain on a tie; so 0.5 stays
-/// `0.5` and 1e-300 is not 300 zeros.
-pub fn number(x: f64) -> String {
-    let plain = format!("{x}");
-    let exponent = format!("{x:e}");
-    if exponent.len() < plain.len() {
-        exponent
-    } else {
-        plain
-    }
-}
-
 /// Writes `text` and a newline to stdout through one locked, flushed handle.
 pub fn print(text: &str) -> std::io::Result<()> {
     let mut out = std::io::stdout().lock();
@@ -118,18 +106,6 @@ pub fn note(line: &str) {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn numbers_round_trip_in_the_shorter_form() {
-        for (x, want) in
-            [(0.5, "0.5"), (1e-300, "1e-300"), (145.0833, "145.0833"), (1e20, "1e20"), (0.0, "0")]
-        {
-            assert_eq!(number(x), want);
-        }
-        for x in [std::f64::consts::PI * 1e-200, 1.0 / 3.0, 6.02e23, -2.5e-7, f64::MIN_POSITIVE] {
-            assert_eq!(number(x).parse::<f64>().unwrap(), x);
-        }
-    }
 
     #[test]
     fn long_lines_are_cut_at_a_word() {
