@@ -126,116 +126,67 @@ pub enum Input {
     HalfWidth,
 }
 
+/// One row of [`INPUTS`]: `input!(Variant, "name" [/ "flag"], "symbol", Unit; "range";
+/// "description")`. The flag is the name unless given (the name with `-` for `_`).
+macro_rules! input {
+    ($input:ident, $name:literal $(/ $flag:literal)?, $symbol:literal, $unit:ident;
+        $range:literal; $description:literal) => {
+        InputSpec {
+            input: Input::$input,
+            name: $name,
+            flag: input!(@flag $name $(, $flag)?),
+            symbol: $symbol,
+            unit: Unit::$unit,
+            range: $range,
+            description: $description,
+        }
+    };
+    (@flag $name:literal) => {
+        $name
+    };
+    (@flag $name:literal, $flag:literal) => {
+        $flag
+    };
+}
+
 /// Every input, one row each, in the order of [`Input::ALL`].
 pub const INPUTS: &[InputSpec] = &[
-    InputSpec {
-        input: Input::Theta,
-        name: "theta",
-        flag: "theta",
-        symbol: "θ",
-        unit: Unit::Angle,
-        range: "(θmin, θmax): tan θmin = μ, tan θmax = μ + μT/μN",
-        description: "inclination of the free surface (heap, plate)",
-    },
-    InputSpec {
-        input: Input::Z,
-        name: "z",
-        flag: "z",
-        symbol: "z",
-        unit: Unit::Length,
-        range: "[0, ∞); chute: from the mid-plane to the wall",
-        description: "coordinate across the flow (depth, or distance from the mid-plane)",
-    },
-    InputSpec {
-        input: Input::H,
-        name: "h",
-        flag: "h",
-        symbol: "h",
-        unit: Unit::Length,
-        range: "(0, ∞)",
-        description: "layer thickness (plate core) or gap (plane shear)",
-    },
-    InputSpec {
-        input: Input::Vs,
-        name: "vs",
-        flag: "vs",
-        symbol: "Vs",
-        unit: Unit::Velocity,
-        range: "[0, ∞)",
-        description: "slip velocity below the plate's core layer",
-    },
-    InputSpec {
-        input: Input::Phi0,
-        name: "phi0",
-        flag: "phi0",
-        symbol: "φ0",
-        unit: Unit::One,
-        range: "[φm, φM) (with gravity); (φm, φM) (without)",
-        description: "compaction at rest (plane shear; upper plate with gravity)",
-    },
-    InputSpec {
-        input: Input::S,
-        name: "s",
-        flag: "s",
-        symbol: "S",
-        unit: Unit::Stress,
-        range: "[0, ∞); (0, ∞) for φ*",
-        description: "shear stress imposed by the upper plate",
-    },
-    InputSpec {
-        input: Input::P,
-        name: "p",
-        flag: "p",
-        symbol: "P",
-        unit: Unit::Stress,
-        range: "(0, ∞)",
-        description: "pressure load on the chute walls",
-    },
-    InputSpec {
-        input: Input::PhiW,
-        name: "phi_w",
-        flag: "phi-w",
-        symbol: "φw",
-        unit: Unit::One,
-        range: "(φm, φ*), P = F(φ*)",
-        description: "compaction at the chute wall",
-    },
-    InputSpec {
-        input: Input::Q,
-        name: "q",
-        flag: "q",
-        symbol: "Q",
-        unit: Unit::Flux,
-        range: "(Q_heap(θ), ∞)",
-        description: "flux imposed on a plate (immature sliding)",
-    },
-    InputSpec {
-        input: Input::PhiTop,
-        name: "phi_top",
-        flag: "phi-top",
-        symbol: "φ(0)",
-        unit: Unit::One,
-        range: "(0, φM)",
-        description: "top compaction of a moving gravity profile",
-    },
-    InputSpec {
-        input: Input::InertialNumber,
-        name: "inertial_number",
-        flag: "inertial-number",
-        symbol: "I",
-        unit: Unit::One,
-        range: "[0, I_max), I_max = ((1 − F(φm)/P)/μN(φm))^½",
-        description: "inertial number γ̇D/√(P/ρp) of a plane-shear state (grain density ρp)",
-    },
-    InputSpec {
-        input: Input::HalfWidth,
-        name: "half_width",
-        flag: "half-width",
-        symbol: "W",
-        unit: Unit::Length,
-        range: "(0, μ2 P/φ)",
-        description: "half-width of a μ(I) chute (walls at x = ±W)",
-    },
+    input!(Theta, "theta", "θ", Angle;
+        "(θmin, θmax): tan θmin = μ, tan θmax = μ + μT/μN";
+        "inclination of the free surface (heap, plate)"),
+    input!(Z, "z", "z", Length;
+        "[0, ∞); chute: from the mid-plane to the wall";
+        "coordinate across the flow (depth, or distance from the mid-plane)"),
+    input!(H, "h", "h", Length;
+        "(0, ∞)";
+        "layer thickness (plate core) or gap (plane shear)"),
+    input!(Vs, "vs", "Vs", Velocity;
+        "[0, ∞)";
+        "slip velocity below the plate's core layer"),
+    input!(Phi0, "phi0", "φ0", One;
+        "[φm, φM) (with gravity); (φm, φM) (without)";
+        "compaction at rest (plane shear; upper plate with gravity)"),
+    input!(S, "s", "S", Stress;
+        "[0, ∞); (0, ∞) for φ*";
+        "shear stress imposed by the upper plate"),
+    input!(P, "p", "P", Stress;
+        "(0, ∞)";
+        "pressure load on the chute walls"),
+    input!(PhiW, "phi_w" / "phi-w", "φw", One;
+        "(φm, φ*), P = F(φ*)";
+        "compaction at the chute wall"),
+    input!(Q, "q", "Q", Flux;
+        "(Q_heap(θ), ∞)";
+        "flux imposed on a plate (immature sliding)"),
+    input!(PhiTop, "phi_top" / "phi-top", "φ(0)", One;
+        "(0, φM)";
+        "top compaction of a moving gravity profile"),
+    input!(InertialNumber, "inertial_number" / "inertial-number", "I", One;
+        "[0, I_max), I_max = ((1 − F(φm)/P)/μN(φm))^½";
+        "inertial number γ̇D/√(P/ρp) of a plane-shear state (grain density ρp)"),
+    input!(HalfWidth, "half_width" / "half-width", "W", Length;
+        "(0, μ2 P/φ)";
+        "half-width of a μ(I) chute (walls at x = ±W)"),
 ];
 
 impl Input {
@@ -467,105 +418,42 @@ impl ParamSpec {
     }
 }
 
+/// One row of a parameter table, for the field `$field` of the table's struct: its code
+/// name is the field's name and `get`/`set` read and write that field, so the three
+/// cannot drift apart. `param!(field, "flag", "symbol", "range", "description")`.
+macro_rules! param {
+    ($field:ident, $flag:literal, $symbol:literal, $range:literal, $description:literal) => {
+        ParamSpec {
+            name: stringify!($field),
+            flag: $flag,
+            symbol: $symbol,
+            range: $range,
+            description: $description,
+            get: |p| p.$field,
+            set: |p, v| p.$field = v,
+        }
+    };
+}
+
 /// Every parameter of the paper's closure (eq. eq:FmuT), one row each, in the order of the
 /// fields of [`Params`]. All are pure numbers in the model's units (F0 in ρgD).
 pub const PARAMETERS: &[ParamSpec] = &[
-    ParamSpec {
-        name: "phi_m",
-        flag: "phi-m",
-        symbol: "φm",
-        range: "(0, φM)",
-        description: "loosest compaction with a contact network",
-        get: |p| p.phi_m,
-        set: |p, v| p.phi_m = v,
-    },
-    ParamSpec {
-        name: "phi_max",
-        flag: "phi-max",
-        symbol: "φM",
-        range: "(0, 1)",
-        description: "random close packing",
-        get: |p| p.phi_max,
-        set: |p, v| p.phi_max = v,
-    },
-    ParamSpec {
-        name: "f0",
-        flag: "f0",
-        symbol: "F0",
-        range: "(0, ∞)",
-        description: "scale of the contact stress F(φ)",
-        get: |p| p.f0,
-        set: |p, v| p.f0 = v,
-    },
-    ParamSpec {
-        name: "mu_t0",
-        flag: "mu-t0",
-        symbol: "μT0",
-        range: "(0, ∞)",
-        description: "scale of the Bagnold shear coefficient μT(φ)",
-        get: |p| p.mu_t0,
-        set: |p, v| p.mu_t0 = v,
-    },
-    ParamSpec {
-        name: "mu",
-        flag: "mu",
-        symbol: "μ",
-        range: "[0, ∞)",
-        description: "Coulomb friction (μ(φM) of the linear-friction closure)",
-        get: |p| p.mu,
-        set: |p, v| p.mu = v,
-    },
-    ParamSpec {
-        name: "dilatancy",
-        flag: "dilatancy",
-        symbol: "μN/μT",
-        range: "(0, ∞)",
-        description: "Reynolds dilatancy ratio",
-        get: |p| p.dilatancy,
-        set: |p, v| p.dilatancy = v,
-    },
+    param!(phi_m, "phi-m", "φm", "(0, φM)", "loosest compaction with a contact network"),
+    param!(phi_max, "phi-max", "φM", "(0, 1)", "random close packing"),
+    param!(f0, "f0", "F0", "(0, ∞)", "scale of the contact stress F(φ)"),
+    param!(mu_t0, "mu-t0", "μT0", "(0, ∞)", "scale of the Bagnold shear coefficient μT(φ)"),
+    param!(mu, "mu", "μ", "[0, ∞)", "Coulomb friction (μ(φM) of the linear-friction closure)"),
+    param!(dilatancy, "dilatancy", "μN/μT", "(0, ∞)", "Reynolds dilatancy ratio"),
 ];
 
 /// Every parameter of the μ(I) rheology (Jop, Forterre & Pouliquen 2006), one row each, in
 /// the order of the fields of [`MuIParams`]; a separate table because its rows read and
 /// write [`MuIParams`], not [`Params`]. The `mui-` quantities read these and no others.
 pub const MU_I_PARAMETERS: &[ParamSpec<MuIParams>] = &[
-    ParamSpec {
-        name: "mu_s",
-        flag: "mu-s",
-        symbol: "μs",
-        range: "[0, μ2)",
-        description: "μ(I) friction as I → 0 (tan θ1)",
-        get: |p| p.mu_s,
-        set: |p, v| p.mu_s = v,
-    },
-    ParamSpec {
-        name: "mu_2",
-        flag: "mu-2",
-        symbol: "μ2",
-        range: "(0, ∞)",
-        description: "μ(I) friction as I → ∞ (tan θ2)",
-        get: |p| p.mu_2,
-        set: |p, v| p.mu_2 = v,
-    },
-    ParamSpec {
-        name: "i0",
-        flag: "i0",
-        symbol: "I0",
-        range: "(0, ∞)",
-        description: "inertial number at which μ(I) = (μs + μ2)/2",
-        get: |p| p.i0,
-        set: |p, v| p.i0 = v,
-    },
-    ParamSpec {
-        name: "phi",
-        flag: "phi",
-        symbol: "φ",
-        range: "(0, 1]",
-        description: "bulk solid fraction of the incompressible μ(I) medium",
-        get: |p| p.phi,
-        set: |p, v| p.phi = v,
-    },
+    param!(mu_s, "mu-s", "μs", "[0, μ2)", "μ(I) friction as I → 0 (tan θ1)"),
+    param!(mu_2, "mu-2", "μ2", "(0, ∞)", "μ(I) friction as I → ∞ (tan θ2)"),
+    param!(i0, "i0", "I0", "(0, ∞)", "inertial number at which μ(I) = (μs + μ2)/2"),
+    param!(phi, "phi", "φ", "(0, 1]", "bulk solid fraction of the incompressible μ(I) medium"),
 ];
 
 #[cfg(test)]
