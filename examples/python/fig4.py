@@ -5,22 +5,14 @@
 
 Needs `pip install ./python matplotlib`.
 """
-import argparse
-import os
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 
 import granshear
+from _common import parser, plt, save
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=".", help="output folder")
-    args = parser.parse_args()
+    args = parser(__doc__).parse_args()
     params = granshear.Params()  # φm = 0.5, φM = 0.65, F0 = μT0 = 1, μ = 0.36, μN/μT = 4.7
     theta_min = granshear.eval("theta-min", **params.to_dict())
     theta_max = granshear.eval("theta-max", **params.to_dict())
@@ -40,11 +32,7 @@ def main():
     ax.set_title("Heap flow: flux and thickness against inclination (Fig. 4)", pad=18)
     ax.legend(loc="upper left")
     ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    os.makedirs(args.out, exist_ok=True)
-    path = os.path.join(args.out, "fig4.png")
-    fig.savefig(path, dpi=120)
-    print(f"wrote {path}")
+    save(fig, args.out, "fig4.png")
 
 
 if __name__ == "__main__":

@@ -5,21 +5,12 @@
 
 Needs `pip install ./python matplotlib`.
 """
-import argparse
-import os
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-
 import granshear
+from _common import parser, plt, save
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=".", help="output folder")
-    args = parser.parse_args()
+    args = parser(__doc__).parse_args()
     fig, (left, right) = plt.subplots(1, 2, figsize=(9, 4.6), sharey=True)
     for theta, color in ((22.0, "tab:blue"), (25.0, "tab:orange"), (28.0, "tab:red")):
         profile = granshear.profile("heap", theta=theta, points=400, depth=5.0)
@@ -39,11 +30,7 @@ def main():
     for ax in (left, right):
         ax.grid(True, alpha=0.3)
     fig.suptitle("Heap flow profiles at three inclinations (depth 5 L(θ) each)")
-    fig.tight_layout()
-    os.makedirs(args.out, exist_ok=True)
-    path = os.path.join(args.out, "heap-profiles.png")
-    fig.savefig(path, dpi=120)
-    print(f"wrote {path}")
+    save(fig, args.out, "heap-profiles.png")
 
 
 if __name__ == "__main__":

@@ -8,24 +8,18 @@ localization depth (NaN, drawn gray).
 
 Needs `pip install ./python matplotlib`.
 """
-import argparse
-import os
 import warnings
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 
 import granshear
+from _common import parser, plt, save
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default=".", help="output folder")
-    parser.add_argument("--phi0", type=float, default=0.55, help="compaction at rest at the upper plate")
-    args = parser.parse_args()
+    arguments = parser(__doc__)
+    arguments.add_argument("--phi0", type=float, default=0.55, help="compaction at rest at the upper plate")
+    args = arguments.parse_args()
     h = np.geomspace(1.0, 100.0, 120)[:, None]  # rows: gap h in D
     s = np.linspace(0.05, 2.5, 160)[None, :]  # columns: shear stress S in ρgD
     with warnings.catch_warnings(record=True) as caught:
@@ -42,11 +36,7 @@ def main():
     ax.set_xlabel(r"shear stress $S$ in $\rho g D$")
     ax.set_ylabel(r"gap $h$ in $D$")
     ax.set_title(rf"Where the shear stops ($\phi_0(0) = {args.phi0}$; gray: the whole gap moves)")
-    fig.tight_layout()
-    os.makedirs(args.out, exist_ok=True)
-    path = os.path.join(args.out, "localization-map.png")
-    fig.savefig(path, dpi=120)
-    print(f"wrote {path}")
+    save(fig, args.out, "localization-map.png")
 
 
 if __name__ == "__main__":
