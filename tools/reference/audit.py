@@ -291,24 +291,15 @@ def route_b(name, p, x):
     return None
 
 
-CF = {  # quantity -> closed_forms.py function
-    "theta-min": cf.q_theta_min, "theta-max": cf.q_theta_max,
-    "heap-thickness": cf.q_heap_thickness, "heap-phi": cf.q_heap_phi,
-    "heap-velocity-fit": cf.q_heap_velocity_fit,
-    "heap-velocity-coefficient": cf.q_heap_velocity_coefficient,
-    "heap-flux-coefficient": cf.q_heap_flux_coefficient,
-    "heap-surface-velocity": cf.q_heap_surface_velocity, "heap-flux": cf.q_heap_flux,
-    "plate-flux-small-h": cf.q_plate_flux_small_h,
-    "plane-pressure": cf.q_plane_pressure, "plane-shear-rate": cf.q_plane_shear_rate,
-    "plane-friction": cf.q_plane_friction,
-    "gravity-static-length": cf.q_gravity_static_length,
-    "gravity-moving-length": cf.q_gravity_moving_length,
-    "gravity-phi-star": cf.q_gravity_phi_star, "gravity-static-phi": cf.q_gravity_static_phi,
-    "gravity-moving-phi": cf.q_gravity_moving_phi,
-    "chute-phi-star": cf.q_chute_phi_star, "chute-plug-half-width": cf.q_chute_plug_half_width,
-    "chute-layer-length": cf.q_chute_layer_length, "chute-layer-width": cf.q_chute_layer_width,
-    "chute-phi": cf.q_chute_phi, "chute-velocity-fit": cf.q_chute_velocity_fit,
-}
+# quantity -> its closed_forms.py function, q_ and the name with - as _
+CF = {name: getattr(cf, "q_" + name.replace("-", "_")) for name in (
+    "theta-min", "theta-max", "heap-thickness", "heap-phi", "heap-velocity-fit",
+    "heap-velocity-coefficient", "heap-flux-coefficient", "heap-surface-velocity", "heap-flux",
+    "plate-flux-small-h", "plane-pressure", "plane-shear-rate", "plane-friction",
+    "gravity-static-length", "gravity-moving-length", "gravity-phi-star", "gravity-static-phi",
+    "gravity-moving-phi", "chute-phi-star", "chute-plug-half-width", "chute-layer-length",
+    "chute-layer-width", "chute-phi", "chute-velocity-fit",
+)}
 def heap_velocity(p, x, check=True):
     """V_heap(z) (eq. velo, dens, plog; eq. vprof): sqrt(s/K)/K int_0^{u(z)} (F/mu_T)^(1/2)
     F'/phi du. Route A: tanh-sinh after u = u(z) e^-t (smooth at any depth); route B:

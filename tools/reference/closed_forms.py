@@ -80,6 +80,7 @@ from mpmath import mp, mpf
 # The model's helpers shared by every generator (no precision set there).
 from reference_common import OUT_DIR, PARAM_KEYS, SETS as COMMON_SETS  # noqa: E402
 from reference_common import DomainError, K_of, case_line, check_theta, rel_diff, s_of, theta_max, theta_min  # noqa: E402
+from reference_common import central_differences  # noqa: E402
 
 DPS = 50
 mp.dps = DPS
@@ -601,22 +602,17 @@ def cases_grav_s(p):
     return [({"s": to_double(p["mu"] * F_u(p, u))}, n) for u, n in u_targets(p)]
 
 
-def cases_grav_static(p):
-    out = []
-    for red in GRAV_RED:
-        phi0 = to_double(p["phi_m"] + mpf(red) * delta(p))
-        for z in GRAV_Z:
-            out.append(({"phi0": phi0, "z": z}, "reduced phi0=%r, z=%r" % (red, z)))
-    return out
-
-
-def cases_grav_moving(p):
-    out = []
-    for red in GRAV_RED:
-        pt = to_double(p["phi_m"] + mpf(red) * delta(p))
-        for z in GRAV_Z:
-            out.append(({"phi_top": pt, "z": z}, "reduced phi_top=%r, z=%r" % (red, z)))
-    return out
+def cases_grav_profile(key):
+    """The case generator of a gravity-layer profile whose top compaction is the input
+    ``key`` (phi0 at rest, phi_top moving): each reduced compaction of GRAV_RED at each
+    depth of GRAV_Z."""
+    def cases(p):
+        out = []
+        for red in GRAV_RED:
+            top = to_double(p["phi_m"] + mpf(red) * delta(p))
+            out += [({key: top, "z": z}, "reduced %s=%r, z=%r" % (key, red, z)) for z in GRAV_Z]
+        return out
+    return cases
 
 
 def cases_grav_top(p):
@@ -717,9 +713,9 @@ QUANTITIES = [
      ("phi_max", "f0", "mu", "dilatancy"), "L = F0/(phi_M (1 + mu r))"),
     ("gravity-phi-star", q_gravity_phi_star, cases_grav_s, ("phi_m", "phi_max", "f0", "mu"),
      "phi* with S = mu F(phi*)"),
-    ("gravity-static-phi", q_gravity_static_phi, cases_grav_static, ("phi_max", "f0"),
+    ("gravity-static-phi", q_gravity_static_phi, cases_grav_profile("phi0"), ("phi_max", "f0"),
      "phi_M/(1 + (phi_M/phi0 - 1) exp(-z/L0))"),
-    ("gravity-moving-phi", q_gravity_moving_phi, cases_grav_moving,
+    ("gravity-moving-phi", q_gravity_moving_phi, cases_grav_profile("phi_top"),
      ("phi_max", "f0", "mu", "dilatancy"), "phi_M/(1 + (phi_M/phi_top - 1) exp(-z/L))"),
     ("gravity-phi-top-uniform", q_gravity_phi_top_uniform, cases_grav_top,
      ("phi_max", "f0", "mu", "dilatancy"),
@@ -776,17 +772,12 @@ def evaluate(name, fn, p, x):
 
 def cond_number(fn, p, x, value, deps):
     total = mpf(0)
-    for where, key in [("x", k) for k in sorted(x)] + [("p", k) for k in deps]:
-        base = x[key] if where == "x" else p[key]
-        if base == 0:
-            continue
-        h = abs(base) * COND_STEP
-        vals = []
-        for sign in (1, -1):
-            p2, x2 = dict(p), dict(x)
-            (x2 if where == "x" else p2)[key] = base + sign * h
-            vals.append(fn(p2, x2, check=False))
-        total += abs(base * (vals[0] - vals[1]) / (2 * h))
+
+    def unchecked(p2, x2):
+        return fn(p2, x2, check=False)
+
+    for base, h, plus, minus in central_differences(unchecked, p, x, deps, COND_STEP):
+        total += abs(base * (plus - minus) / (2 * h))
     if value == 0:
         # 0 is only returned by the static branch of plane-shear-rate; a nonzero
         # difference means the case sits at the static/moving branch point.

@@ -113,6 +113,7 @@ from mpmath import mp, mpf
 # The model's helpers shared by every generator (no precision set there).
 from reference_common import OUT_DIR, PARAM_KEYS, SETS  # noqa: E402
 from reference_common import DomainError, K_of, case_line, check_theta, rel_diff, s_of, theta_max, theta_min  # noqa: E402
+from reference_common import central_differences  # noqa: E402
 
 assert mpmath.__version__ == "1.3.0", mpmath.__version__
 
@@ -824,20 +825,11 @@ COND_STEP = mpf(10) ** -20
 def cond_multi(fn, p, x, values, deps):
     """fn(p, x) -> dict of values; returns dict of cond (None for None values)."""
     totals = {k: mpf(0) for k in values}
-    for where, key in [("x", k) for k in sorted(x)] + [("p", k) for k in deps]:
-        base = x[key] if where == "x" else p[key]
-        if base == 0:
-            continue
-        hstep = abs(base) * COND_STEP
-        outs = []
-        for sign in (1, -1):
-            p2, x2 = dict(p), dict(x)
-            (x2 if where == "x" else p2)[key] = base + sign * hstep
-            outs.append(fn(p2, x2))
+    for base, hstep, plus, minus in central_differences(fn, p, x, deps, COND_STEP):
         for k in values:
-            if values[k] is None or outs[0][k] is None or outs[1][k] is None:
+            if values[k] is None or plus[k] is None or minus[k] is None:
                 continue
-            totals[k] += abs(base * (outs[0][k] - outs[1][k]) / (2 * hstep))
+            totals[k] += abs(base * (plus[k] - minus[k]) / (2 * hstep))
     res = {}
     for k, v in values.items():
         if v is None:
@@ -899,27 +891,23 @@ def linear_extra(pf):
             "mu_dense": pf["mu"]}
 
 
-def cases_heap_velocity(pf, p):
-    out = []
+def heap_angles(p):
+    """(f, theta, L(theta)) at each fraction f of HEAP_F of (theta_min, theta_max): the
+    angles of the heap and plate cases, with the length their depths are scaled by."""
     for f in HEAP_F:
         th = angle(p, f)
-        L = heap_L(p, mpf(th))
-        for c in HEAP_ZL:
-            out.append((None, {"theta": th, "z": to_double(mpf(c) * L)},
-                        "f=%r, z=%r*L" % (f, c)))
-    return out
+        yield f, th, heap_L(p, mpf(th))
+
+
+def cases_heap_velocity(pf, p):
+    return [(None, {"theta": th, "z": to_double(mpf(c) * L)}, "f=%r, z=%r*L" % (f, c))
+            for f, th, L in heap_angles(p) for c in HEAP_ZL]
 
 
 def cases_plate(pf, p):
-    out = []
-    for f in HEAP_F:
-        th = angle(p, f)
-        L = heap_L(p, mpf(th))
-        for c in PLATE_HL:
-            for vs in PLATE_VS:
-                out.append((None, {"theta": th, "h": to_double(mpf(c) * L), "vs": vs},
-                            "f=%r, h=%r*L, vs=%r" % (f, c, vs)))
-    return out
+    return [(None, {"theta": th, "h": to_double(mpf(c) * L), "vs": vs},
+             "f=%r, h=%r*L, vs=%r" % (f, c, vs))
+            for f, th, L in heap_angles(p) for c in PLATE_HL for vs in PLATE_VS]
 
 
 def cases_slide(pf, p):

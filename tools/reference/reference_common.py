@@ -56,3 +56,22 @@ def rel_diff(a, b):
 
 def case_line(case):
     return json.dumps(case, separators=(", ", ": "))
+
+
+def central_differences(fn, p, x, deps, step):
+    """The samples of a central-difference condition number: for each input of ``x`` (in
+    sorted order), then each parameter named in ``deps``, that is nonzero, yields
+    ``(base, h, fn(+h), fn(-h))`` with ``h = |base| step`` and ``fn(p, x)`` evaluated with
+    that one value moved by +h and -h. ``step`` is passed by the caller (each generator
+    has its own, and audit.py replaces them)."""
+    for where, key in [("x", k) for k in sorted(x)] + [("p", k) for k in deps]:
+        base = x[key] if where == "x" else p[key]
+        if base == 0:
+            continue
+        h = abs(base) * step
+        outs = []
+        for sign in (1, -1):
+            p2, x2 = dict(p), dict(x)
+            (x2 if where == "x" else p2)[key] = base + sign * h
+            outs.append(fn(p2, x2))
+        yield base, h, outs[0], outs[1]
