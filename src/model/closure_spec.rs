@@ -168,88 +168,25 @@ mod tests {
     /// would not give, so that a missing forward shows as a wrong value.
     struct Marked;
 
+    // One line a method: the values are the point, and each differs from its default's.
+    #[rustfmt::skip]
     impl Closure for Marked {
-        fn phi_m(&self) -> f64 {
-            0.5
-        }
-        fn phi_max(&self) -> f64 {
-            0.6
-        }
-        fn contact_stress(&self, c: Compaction) -> f64 {
-            1.0 + c.gap
-        }
-        fn contact_stress_slope(&self, c: Compaction) -> f64 {
-            2.0 + c.gap
-        }
-        fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64 {
-            3.0 + log_gap
-        }
-        fn contact_stress_log_slope(&self, log_gap: f64) -> f64 {
-            4.0 + log_gap
-        }
-        fn friction(&self, c: Compaction) -> f64 {
-            5.0 + c.gap
-        }
-        fn friction_slope(&self, c: Compaction) -> f64 {
-            6.0 + c.gap
-        }
-        fn shear_coefficient(&self, c: Compaction) -> f64 {
-            7.0 + c.gap
-        }
-        fn shear_mobility(&self, c: Compaction) -> f64 {
-            8.0 + c.gap
-        }
-        fn dilatancy(&self, c: Compaction) -> f64 {
-            9.0 + c.gap
-        }
-        fn dilatancy_slope(&self, c: Compaction) -> f64 {
-            10.0 + c.gap
-        }
-        fn constant_friction_and_dilatancy(&self) -> Option<(f64, f64)> {
-            Some((11.0, 12.0))
-        }
-        fn normal_coefficient(&self, c: Compaction) -> f64 {
-            13.0 + c.gap
-        }
-        fn at_gap(&self, gap: f64) -> Compaction {
-            Compaction::from_gap(0.7, gap)
-        }
-        fn free_surface_tan_range(&self) -> (f64, f64) {
-            (14.0, 15.0)
-        }
-    }
-
-    /// [`Marked`] with only the required methods, so every default applies.
-    struct Plain;
-
-    impl Closure for Plain {
-        fn phi_m(&self) -> f64 {
-            Marked.phi_m()
-        }
-        fn phi_max(&self) -> f64 {
-            Marked.phi_max()
-        }
-        fn contact_stress(&self, c: Compaction) -> f64 {
-            Marked.contact_stress(c)
-        }
-        fn contact_stress_slope(&self, c: Compaction) -> f64 {
-            Marked.contact_stress_slope(c)
-        }
-        fn friction(&self, c: Compaction) -> f64 {
-            Marked.friction(c)
-        }
-        fn friction_slope(&self, c: Compaction) -> f64 {
-            Marked.friction_slope(c)
-        }
-        fn shear_coefficient(&self, c: Compaction) -> f64 {
-            Marked.shear_coefficient(c)
-        }
-        fn dilatancy(&self, c: Compaction) -> f64 {
-            Marked.dilatancy(c)
-        }
-        fn dilatancy_slope(&self, c: Compaction) -> f64 {
-            Marked.dilatancy_slope(c)
-        }
+        fn phi_m(&self) -> f64 { 0.5 }
+        fn phi_max(&self) -> f64 { 0.6 }
+        fn contact_stress(&self, c: Compaction) -> f64 { 1.0 + c.gap }
+        fn contact_stress_slope(&self, c: Compaction) -> f64 { 2.0 + c.gap }
+        fn contact_stress_at_log_gap(&self, log_gap: f64) -> f64 { 3.0 + log_gap }
+        fn contact_stress_log_slope(&self, log_gap: f64) -> f64 { 4.0 + log_gap }
+        fn friction(&self, c: Compaction) -> f64 { 5.0 + c.gap }
+        fn friction_slope(&self, c: Compaction) -> f64 { 6.0 + c.gap }
+        fn shear_coefficient(&self, c: Compaction) -> f64 { 7.0 + c.gap }
+        fn shear_mobility(&self, c: Compaction) -> f64 { 8.0 + c.gap }
+        fn dilatancy(&self, c: Compaction) -> f64 { 9.0 + c.gap }
+        fn dilatancy_slope(&self, c: Compaction) -> f64 { 10.0 + c.gap }
+        fn constant_friction_and_dilatancy(&self) -> Option<(f64, f64)> { Some((11.0, 12.0)) }
+        fn normal_coefficient(&self, c: Compaction) -> f64 { 13.0 + c.gap }
+        fn at_gap(&self, gap: f64) -> Compaction { Compaction::from_gap(0.7, gap) }
+        fn free_surface_tan_range(&self) -> (f64, f64) { (14.0, 15.0) }
     }
 
     /// A type forwarded by the macro that also makes [`AnyClosure`]'s impl.
@@ -292,12 +229,14 @@ mod tests {
     #[test]
     fn every_method_is_forwarded_by_ref_by_dyn_and_by_the_macro() {
         let marked = values(&Marked, 0.01, -3.0);
-        let plain = values(&Plain, 0.01, -3.0);
-        // Each default gives another value than Marked's override (except at_gap's
-        // gap, which every compaction keeps), so a lost override would show below.
-        for (i, (m, p)) in marked.iter().zip(&plain).enumerate().skip(9) {
-            assert!(i == 16 || m != p, "default {i} does not differ from the override");
-        }
+        // Each override gives another value than its default would for Marked (F at
+        // ln u = -3 is 0, not 1 + e^-3; the range is (14, 15), not μ's extremes; ...),
+        // so a method the forwarding missed shows as a difference below.
+        let (gap, log_gap) = (0.01, -3.0);
+        let defaults = [3.0 + log_gap, 4.0 + log_gap, 8.0 + gap, 11.0, 12.0, 13.0 + gap];
+        let at_gap_and_range = [Compaction::from_gap(0.7, gap).phi, gap, 14.0, 15.0];
+        let expected: Vec<u64> = defaults.iter().chain(&at_gap_and_range).map(|v| v.to_bits()).collect();
+        assert_eq!(marked[9..], expected);
         assert_eq!(values(&&Marked, 0.01, -3.0), marked);
         let by_dyn: &dyn Closure = &Marked;
         assert_eq!(values(&by_dyn, 0.01, -3.0), marked);

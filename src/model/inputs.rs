@@ -126,67 +126,116 @@ pub enum Input {
     HalfWidth,
 }
 
-/// One row of [`INPUTS`]: `input!(Variant, "name" [/ "flag"], "symbol", Unit; "range";
-/// "description")`. The flag is the name unless given (the name with `-` for `_`).
-macro_rules! input {
-    ($input:ident, $name:literal $(/ $flag:literal)?, $symbol:literal, $unit:ident;
-        $range:literal; $description:literal) => {
-        InputSpec {
-            input: Input::$input,
-            name: $name,
-            flag: input!(@flag $name $(, $flag)?),
-            symbol: $symbol,
-            unit: Unit::$unit,
-            range: $range,
-            description: $description,
-        }
-    };
-    (@flag $name:literal) => {
-        $name
-    };
-    (@flag $name:literal, $flag:literal) => {
-        $flag
-    };
-}
-
 /// Every input, one row each, in the order of [`Input::ALL`].
 pub const INPUTS: &[InputSpec] = &[
-    input!(Theta, "theta", "θ", Angle;
-        "(θmin, θmax): tan θmin = μ, tan θmax = μ + μT/μN";
-        "inclination of the free surface (heap, plate)"),
-    input!(Z, "z", "z", Length;
-        "[0, ∞); chute: from the mid-plane to the wall";
-        "coordinate across the flow (depth, or distance from the mid-plane)"),
-    input!(H, "h", "h", Length;
-        "(0, ∞)";
-        "layer thickness (plate core) or gap (plane shear)"),
-    input!(Vs, "vs", "Vs", Velocity;
-        "[0, ∞)";
-        "slip velocity below the plate's core layer"),
-    input!(Phi0, "phi0", "φ0", One;
-        "[φm, φM) (with gravity); (φm, φM) (without)";
-        "compaction at rest (plane shear; upper plate with gravity)"),
-    input!(S, "s", "S", Stress;
-        "[0, ∞); (0, ∞) for φ*";
-        "shear stress imposed by the upper plate"),
-    input!(P, "p", "P", Stress;
-        "(0, ∞)";
-        "pressure load on the chute walls"),
-    input!(PhiW, "phi_w" / "phi-w", "φw", One;
-        "(φm, φ*), P = F(φ*)";
-        "compaction at the chute wall"),
-    input!(Q, "q", "Q", Flux;
-        "(Q_heap(θ), ∞)";
-        "flux imposed on a plate (immature sliding)"),
-    input!(PhiTop, "phi_top" / "phi-top", "φ(0)", One;
-        "(0, φM)";
-        "top compaction of a moving gravity profile"),
-    input!(InertialNumber, "inertial_number" / "inertial-number", "I", One;
-        "[0, I_max), I_max = ((1 − F(φm)/P)/μN(φm))^½";
-        "inertial number γ̇D/√(P/ρp) of a plane-shear state (grain density ρp)"),
-    input!(HalfWidth, "half_width" / "half-width", "W", Length;
-        "(0, μ2 P/φ)";
-        "half-width of a μ(I) chute (walls at x = ±W)"),
+    InputSpec {
+        input: Input::Theta,
+        name: "theta",
+        flag: "theta",
+        symbol: "θ",
+        unit: Unit::Angle,
+        range: "(θmin, θmax): tan θmin = μ, tan θmax = μ + μT/μN",
+        description: "inclination of the free surface (heap, plate)",
+    },
+    InputSpec {
+        input: Input::Z,
+        name: "z",
+        flag: "z",
+        symbol: "z",
+        unit: Unit::Length,
+        range: "[0, ∞); chute: from the mid-plane to the wall",
+        description: "coordinate across the flow (depth, or distance from the mid-plane)",
+    },
+    InputSpec {
+        input: Input::H,
+        name: "h",
+        flag: "h",
+        symbol: "h",
+        unit: Unit::Length,
+        range: "(0, ∞)",
+        description: "layer thickness (plate core) or gap (plane shear)",
+    },
+    InputSpec {
+        input: Input::Vs,
+        name: "vs",
+        flag: "vs",
+        symbol: "Vs",
+        unit: Unit::Velocity,
+        range: "[0, ∞)",
+        description: "slip velocity below the plate's core layer",
+    },
+    InputSpec {
+        input: Input::Phi0,
+        name: "phi0",
+        flag: "phi0",
+        symbol: "φ0",
+        unit: Unit::One,
+        range: "[φm, φM) (with gravity); (φm, φM) (without)",
+        description: "compaction at rest (plane shear; upper plate with gravity)",
+    },
+    InputSpec {
+        input: Input::S,
+        name: "s",
+        flag: "s",
+        symbol: "S",
+        unit: Unit::Stress,
+        range: "[0, ∞); (0, ∞) for φ*",
+        description: "shear stress imposed by the upper plate",
+    },
+    InputSpec {
+        input: Input::P,
+        name: "p",
+        flag: "p",
+        symbol: "P",
+        unit: Unit::Stress,
+        range: "(0, ∞)",
+        description: "pressure load on the chute walls",
+    },
+    InputSpec {
+        input: Input::PhiW,
+        name: "phi_w",
+        flag: "phi-w",
+        symbol: "φw",
+        unit: Unit::One,
+        range: "(φm, φ*), P = F(φ*)",
+        description: "compaction at the chute wall",
+    },
+    InputSpec {
+        input: Input::Q,
+        name: "q",
+        flag: "q",
+        symbol: "Q",
+        unit: Unit::Flux,
+        range: "(Q_heap(θ), ∞)",
+        description: "flux imposed on a plate (immature sliding)",
+    },
+    InputSpec {
+        input: Input::PhiTop,
+        name: "phi_top",
+        flag: "phi-top",
+        symbol: "φ(0)",
+        unit: Unit::One,
+        range: "(0, φM)",
+        description: "top compaction of a moving gravity profile",
+    },
+    InputSpec {
+        input: Input::InertialNumber,
+        name: "inertial_number",
+        flag: "inertial-number",
+        symbol: "I",
+        unit: Unit::One,
+        range: "[0, I_max), I_max = ((1 − F(φm)/P)/μN(φm))^½",
+        description: "inertial number γ̇D/√(P/ρp) of a plane-shear state (grain density ρp)",
+    },
+    InputSpec {
+        input: Input::HalfWidth,
+        name: "half_width",
+        flag: "half-width",
+        symbol: "W",
+        unit: Unit::Length,
+        range: "(0, μ2 P/φ)",
+        description: "half-width of a μ(I) chute (walls at x = ±W)",
+    },
 ];
 
 impl Input {
