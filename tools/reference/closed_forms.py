@@ -80,7 +80,7 @@ from mpmath import mp, mpf
 # The model's helpers shared by every generator (no precision set there).
 from reference_common import OUT_DIR, PARAM_KEYS, SETS as COMMON_SETS  # noqa: E402
 from reference_common import DomainError, K_of, case_line, check_theta, rel_diff, s_of, theta_max, theta_min  # noqa: E402
-from reference_common import central_differences  # noqa: E402
+from reference_common import central_differences, write_cases  # noqa: E402
 
 DPS = 50
 mp.dps = DPS
@@ -825,19 +825,7 @@ def ode_checks():
 # --------------------------------------------------------------------------
 
 def write_file(name, definition, cases):
-    path = os.path.join(OUT_DIR, name + ".json")
-    lines = ['{"quantity": %s, "generator": %s, "mpmath_dps": %d,'
-             % (json.dumps(name), json.dumps(GENERATOR), DPS),
-             ' "definition": %s,' % json.dumps(definition),
-             ' "cases": [']
-    lines += ["  " + case_line(c) + ("," if i + 1 < len(cases) else "")
-              for i, c in enumerate(cases)]
-    lines.append(" ]}")
-    text = "\n".join(lines) + "\n"
-    json.loads(text)  # well-formed
-    with open(path, "w", encoding="utf-8", newline="\n") as fh:
-        fh.write(text)
-    return path, len(text)
+    return write_cases(os.path.join(OUT_DIR, name + ".json"), name, GENERATOR, DPS, definition, cases)
 
 
 def main():

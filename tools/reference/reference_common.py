@@ -75,3 +75,20 @@ def central_differences(fn, p, x, deps, step):
             (x2 if where == "x" else p2)[key] = base + sign * h
             outs.append(fn(p2, x2))
         yield base, h, outs[0], outs[1]
+
+
+def write_cases(path, name, generator, dps, definition, cases):
+    """Writes the reference file of quantity ``name`` to ``path`` (one case a line, so
+    diffs stay readable) and returns ``(path, size in characters)``."""
+    lines = ['{"quantity": %s, "generator": %s, "mpmath_dps": %d,'
+             % (json.dumps(name), json.dumps(generator), dps),
+             ' "definition": %s,' % json.dumps(definition),
+             ' "cases": [']
+    lines += ["  " + case_line(c) + ("," if i + 1 < len(cases) else "")
+              for i, c in enumerate(cases)]
+    lines.append(" ]}")
+    text = "\n".join(lines) + "\n"
+    json.loads(text)  # well-formed
+    with open(path, "w", encoding="utf-8", newline="\n") as fh:
+        fh.write(text)
+    return path, len(text)
