@@ -532,31 +532,24 @@ mod tests {
         }
     }
 
-    #[test]
-    fn parameter_rows_read_and_write_their_own_field() {
-        let serialized = serde_json::to_value(Params::default()).unwrap();
+    /// Each row of `table` names a serde field of `T`, in order, and reads and writes it.
+    fn check_parameter_rows<T: Default + Serialize>(table: &[ParamSpec<T>]) {
+        let serialized = serde_json::to_value(T::default()).unwrap();
         let keys: Vec<&str> = serialized.as_object().unwrap().keys().map(String::as_str).collect();
-        let names: Vec<&str> = PARAMETERS.iter().map(|s| s.name).collect();
+        let names: Vec<&str> = table.iter().map(|s| s.name).collect();
         assert_eq!(keys, names);
-        for spec in PARAMETERS {
-            let mut p = Params::default();
+        for spec in table {
+            let mut p = T::default();
             (spec.set)(&mut p, 123.0);
             assert_eq!((spec.get)(&p), 123.0);
-            assert_eq!(serde_json::to_value(p).unwrap()[spec.name], 123.0, "{}", spec.name);
+            assert_eq!(serde_json::to_value(&p).unwrap()[spec.name], 123.0, "{}", spec.name);
+            assert_eq!(spec.flag, spec.name.replace('_', "-"));
         }
     }
 
     #[test]
-    fn mu_i_parameter_rows_read_and_write_their_own_field() {
-        let serialized = serde_json::to_value(MuIParams::default()).unwrap();
-        let keys: Vec<&str> = serialized.as_object().unwrap().keys().map(String::as_str).collect();
-        let names: Vec<&str> = MU_I_PARAMETERS.iter().map(|s| s.name).collect();
-        assert_eq!(keys, names);
-        for spec in MU_I_PARAMETERS {
-            let mut p = MuIParams::default();
-            (spec.set)(&mut p, 123.0);
-            assert_eq!(serde_json::to_value(p).unwrap()[spec.name], 123.0, "{}", spec.name);
-            assert_eq!(spec.flag, spec.name.replace('_', "-"));
-        }
+    fn parameter_rows_read_and_write_their_own_field() {
+        check_parameter_rows(PARAMETERS);
+        check_parameter_rows(MU_I_PARAMETERS);
     }
 }
