@@ -342,7 +342,9 @@ impl Inputs {
     /// assert_eq!(Inputs::default().get(Input::Theta), None);
     /// ```
     pub fn get(&self, input: Input) -> Option<f64> {
-        *self.slot(input)
+        // Read through the one match of `slot_mut`, on a copy (twelve `Option<f64>`s).
+        let mut copy = *self;
+        *copy.slot_mut(input)
     }
 
     /// Gives one input a value.
@@ -379,23 +381,6 @@ impl Inputs {
             Input::PhiTop => &mut self.phi_top,
             Input::InertialNumber => &mut self.inertial_number,
             Input::HalfWidth => &mut self.half_width,
-        }
-    }
-
-    fn slot(&self, input: Input) -> &Option<f64> {
-        match input {
-            Input::Theta => &self.theta,
-            Input::Z => &self.z,
-            Input::H => &self.h,
-            Input::Vs => &self.vs,
-            Input::Phi0 => &self.phi0,
-            Input::S => &self.s,
-            Input::P => &self.p,
-            Input::PhiW => &self.phi_w,
-            Input::Q => &self.q,
-            Input::PhiTop => &self.phi_top,
-            Input::InertialNumber => &self.inertial_number,
-            Input::HalfWidth => &self.half_width,
         }
     }
 
