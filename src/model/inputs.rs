@@ -342,7 +342,9 @@ impl Inputs {
     /// assert_eq!(Inputs::default().get(Input::Theta), None);
     /// ```
     pub fn get(&self, input: Input) -> Option<f64> {
-        *self.slot(input)
+        // Read through the one match of `slot_mut`, on a copy (twelve `Option<f64>`s).
+        let mut copy = *self;
+        *copy.slot_mut(input)
     }
 
     /// Gives one input a value.
@@ -379,23 +381,6 @@ impl Inputs {
             Input::PhiTop => &mut self.phi_top,
             Input::InertialNumber => &mut self.inertial_number,
             Input::HalfWidth => &mut self.half_width,
-        }
-    }
-
-    fn slot(&self, input: Input) -> &Option<f64> {
-        match input {
-            Input::Theta => &self.theta,
-            Input::Z => &self.z,
-            Input::H => &self.h,
-            Input::Vs => &self.vs,
-            Input::Phi0 => &self.phi0,
-            Input::S => &self.s,
-            Input::P => &self.p,
-            Input::PhiW => &self.phi_w,
-            Input::Q => &self.q,
-            Input::PhiTop => &self.phi_top,
-            Input::InertialNumber => &self.inertial_number,
-            Input::HalfWidth => &self.half_width,
         }
     }
 
@@ -467,105 +452,42 @@ impl ParamSpec {
     }
 }
 
+/// One row of a parameter table, for the field `$field` of the table's struct: its code
+/// name is the field's name and `get`/`set` read and write that field, so the three
+/// cannot drift apart. `param!(field, "flag", "symbol", "range", "description")`.
+macro_rules! param {
+    ($field:ident, $flag:literal, $symbol:literal, $range:literal, $description:literal) => {
+        ParamSpec {
+            name: stringify!($field),
+            flag: $flag,
+            symbol: $symbol,
+            range: $range,
+            description: $description,
+            get: |p| p.$field,
+            set: |p, v| p.$field = v,
+        }
+    };
+}
+
 /// Every parameter of the paper's closure (eq. eq:FmuT), one row each, in the order of the
 /// fields of [`Params`]. All are pure numbers in the model's units (F0 in ρgD).
 pub const PARAMETERS: &[ParamSpec] = &[
-    ParamSpec {
-        name: "phi_m",
-        flag: "phi-m",
-        symbol: "φm",
-        range: "(0, φM)",
-        description: "loosest compaction with a contact network",
-        get: |p| p.phi_m,
-        set: |p, v| p.phi_m = v,
-    },
-    ParamSpec {
-        name: "phi_max",
-        flag: "phi-max",
-        symbol: "φM",
-        range: "(0, 1)",
-        description: "random close packing",
-        get: |p| p.phi_max,
-        set: |p, v| p.phi_max = v,
-    },
-    ParamSpec {
-        name: "f0",
-        flag: "f0",
-        symbol: "F0",
-        range: "(0, ∞)",
-        description: "scale of the contact stress F(φ)",
-        get: |p| p.f0,
-        set: |p, v| p.f0 = v,
-    },
-    ParamSpec {
-        name: "mu_t0",
-        flag: "mu-t0",
-        symbol: "μT0",
-        range: "(0, ∞)",
-        description: "scale of the Bagnold shear coefficient μT(φ)",
-        get: |p| p.mu_t0,
-        set: |p, v| p.mu_t0 = v,
-    },
-    ParamSpec {
-        name: "mu",
-        flag: "mu",
-        symbol: "μ",
-        range: "[0, ∞)",
-        description: "Coulomb friction (μ(φM) of the linear-friction closure)",
-        get: |p| p.mu,
-        set: |p, v| p.mu = v,
-    },
-    ParamSpec {
-        name: "dilatancy",
-        flag: "dilatancy",
-        symbol: "μN/μT",
-        range: "(0, ∞)",
-        description: "Reynolds dilatancy ratio",
-        get: |p| p.dilatancy,
-        set: |p, v| p.dilatancy = v,
-    },
+    param!(phi_m, "phi-m", "φm", "(0, φM)", "loosest compaction with a contact network"),
+    param!(phi_max, "phi-max", "φM", "(0, 1)", "random close packing"),
+    param!(f0, "f0", "F0", "(0, ∞)", "scale of the contact stress F(φ)"),
+    param!(mu_t0, "mu-t0", "μT0", "(0, ∞)", "scale of the Bagnold shear coefficient μT(φ)"),
+    param!(mu, "mu", "μ", "[0, ∞)", "Coulomb friction (μ(φM) of the linear-friction closure)"),
+    param!(dilatancy, "dilatancy", "μN/μT", "(0, ∞)", "Reynolds dilatancy ratio"),
 ];
 
 /// Every parameter of the μ(I) rheology (Jop, Forterre & Pouliquen 2006), one row each, in
 /// the order of the fields of [`MuIParams`]; a separate table because its rows read and
 /// write [`MuIParams`], not [`Params`]. The `mui-` quantities read these and no others.
 pub const MU_I_PARAMETERS: &[ParamSpec<MuIParams>] = &[
-    ParamSpec {
-        name: "mu_s",
-        flag: "mu-s",
-        symbol: "μs",
-        range: "[0, μ2)",
-        description: "μ(I) friction as I → 0 (tan θ1)",
-        get: |p| p.mu_s,
-        set: |p, v| p.mu_s = v,
-    },
-    ParamSpec {
-        name: "mu_2",
-        flag: "mu-2",
-        symbol: "μ2",
-        range: "(0, ∞)",
-        description: "μ(I) friction as I → ∞ (tan θ2)",
-        get: |p| p.mu_2,
-        set: |p, v| p.mu_2 = v,
-    },
-    ParamSpec {
-        name: "i0",
-        flag: "i0",
-        symbol: "I0",
-        range: "(0, ∞)",
-        description: "inertial number at which μ(I) = (μs + μ2)/2",
-        get: |p| p.i0,
-        set: |p, v| p.i0 = v,
-    },
-    ParamSpec {
-        name: "phi",
-        flag: "phi",
-        symbol: "φ",
-        range: "(0, 1]",
-        description: "bulk solid fraction of the incompressible μ(I) medium",
-        get: |p| p.phi,
-        set: |p, v| p.phi = v,
-    },
+    param!(mu_s, "mu-s", "μs", "[0, μ2)", "μ(I) friction as I → 0 (tan θ1)"),
+    param!(mu_2, "mu-2", "μ2", "(0, ∞)", "μ(I) friction as I → ∞ (tan θ2)"),
+    param!(i0, "i0", "I0", "(0, ∞)", "inertial number at which μ(I) = (μs + μ2)/2"),
+    param!(phi, "phi", "φ", "(0, 1]", "bulk solid fraction of the incompressible μ(I) medium"),
 ];
 
 #[cfg(test)]
@@ -595,31 +517,24 @@ mod tests {
         }
     }
 
-    #[test]
-    fn parameter_rows_read_and_write_their_own_field() {
-        let serialized = serde_json::to_value(Params::default()).unwrap();
+    /// Each row of `table` names a serde field of `T`, in order, and reads and writes it.
+    fn check_parameter_rows<T: Default + Serialize>(table: &[ParamSpec<T>]) {
+        let serialized = serde_json::to_value(T::default()).unwrap();
         let keys: Vec<&str> = serialized.as_object().unwrap().keys().map(String::as_str).collect();
-        let names: Vec<&str> = PARAMETERS.iter().map(|s| s.name).collect();
+        let names: Vec<&str> = table.iter().map(|s| s.name).collect();
         assert_eq!(keys, names);
-        for spec in PARAMETERS {
-            let mut p = Params::default();
+        for spec in table {
+            let mut p = T::default();
             (spec.set)(&mut p, 123.0);
             assert_eq!((spec.get)(&p), 123.0);
-            assert_eq!(serde_json::to_value(p).unwrap()[spec.name], 123.0, "{}", spec.name);
+            assert_eq!(serde_json::to_value(&p).unwrap()[spec.name], 123.0, "{}", spec.name);
+            assert_eq!(spec.flag, spec.name.replace('_', "-"));
         }
     }
 
     #[test]
-    fn mu_i_parameter_rows_read_and_write_their_own_field() {
-        let serialized = serde_json::to_value(MuIParams::default()).unwrap();
-        let keys: Vec<&str> = serialized.as_object().unwrap().keys().map(String::as_str).collect();
-        let names: Vec<&str> = MU_I_PARAMETERS.iter().map(|s| s.name).collect();
-        assert_eq!(keys, names);
-        for spec in MU_I_PARAMETERS {
-            let mut p = MuIParams::default();
-            (spec.set)(&mut p, 123.0);
-            assert_eq!(serde_json::to_value(p).unwrap()[spec.name], 123.0, "{}", spec.name);
-            assert_eq!(spec.flag, spec.name.replace('_', "-"));
-        }
+    fn parameter_rows_read_and_write_their_own_field() {
+        check_parameter_rows(PARAMETERS);
+        check_parameter_rows(MU_I_PARAMETERS);
     }
 }
