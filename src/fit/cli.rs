@@ -217,11 +217,12 @@ fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<Strin
             i as f64
         }
     };
+    // The axis label is the input's symbol and CLI unit from the one input table (z, the
+    // depth of a profile, is an input too).
     let x_label = if single {
-        if data.columns[0] == "theta" {
-            "theta (degrees)".to_string()
-        } else {
-            data.columns[0].clone()
+        match crate::model::inputs::Input::from_name(&data.columns[0]) {
+            Some(input) => format!("{} ({})", input.spec().symbol, input.spec().unit.cli()),
+            None => data.columns[0].clone(),
         }
     } else {
         "data point".to_string()
@@ -259,7 +260,7 @@ fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<Strin
     plot::two_panels(&plot::FitFigure {
         title: format!("fit of {what}: {}", fitted.join(", ")),
         x_label,
-        y_label: if angle { format!("{what} (degrees)") } else { what.clone() },
+        y_label: if angle { format!("{what} (deg)") } else { what.clone() },
         data: points,
         fit: curve,
         residuals,

@@ -57,6 +57,8 @@ pub struct Series {
     pub dashed: bool,
     /// A dot at every point as well as the line.
     pub marked: bool,
+    /// Consecutive points joined by a line (false for data drawn as dots only).
+    pub joined: bool,
     /// The swept input this series belongs to: its name with unit, and its value.
     pub parameter: Option<(String, f64)>,
 }
@@ -69,7 +71,7 @@ impl Series {
     /// assert!(!s.dashed && s.parameter.is_none());
     /// ```
     pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
-        Series { label: label.into(), points, dashed: false, marked: false, parameter: None }
+        Series { label: label.into(), points, dashed: false, marked: false, joined: true, parameter: None }
     }
 
     /// The same curve, dashed.
@@ -88,6 +90,16 @@ impl Series {
     /// ```
     pub fn marked(self) -> Series {
         Series { marked: true, ..self }
+    }
+
+    /// The same points as dots only, not joined (measured data, residuals).
+    ///
+    /// ```
+    /// let s = granshear::report::figure::Series::new("data", vec![]).points_only();
+    /// assert!(s.marked && !s.joined);
+    /// ```
+    pub fn points_only(self) -> Series {
+        Series { marked: true, joined: false, ..self }
     }
 
     /// The same curve, tagged with the swept input `name` (with its unit) at `value`.

@@ -153,7 +153,7 @@ fn lay_out(panel: &Panel) -> Result<Laid<'_>> {
         }
         runs.retain(|r| !r.is_empty());
         any_zero |= !zeros.is_empty();
-        let lines = runs.iter().any(|r| r.len() > 1);
+        let lines = series.joined && runs.iter().any(|r| r.len() > 1);
         laid.entries.push(Entry {
             label: series.label.clone(),
             color,
@@ -206,11 +206,11 @@ fn emptiest_place(laid: &Laid) -> Option<(f64, f64)> {
     corners.into_iter().chain(grid).find(|&(x, y)| {
         // The box grown by the stroke and a margin, so a curve does not graze it.
         let guard = Rect { x: x - 5.0, y: y - 5.0, w: w + 10.0, h: h + 10.0 };
-        let hit_curve = laid.curves.iter().any(|(runs, zeros, _)| {
+        let hit_curve = laid.curves.iter().zip(&laid.panel.series).any(|((runs, zeros, _), series)| {
             zeros.iter().any(|&zx| guard.contains((zx, p.y + p.h - 5.0)))
                 || runs.iter().any(|run| {
                     run.iter().any(|&q| guard.contains(q))
-                        || run.windows(2).any(|s| segment_crosses(s[0], s[1], guard))
+                        || (series.joined && run.windows(2).any(|s| segment_crosses(s[0], s[1], guard)))
                 })
         });
         let hit_marker = laid.panel.markers.iter().any(|m| {
@@ -349,7 +349,7 @@ fn draw_panel(s: &mut String, laid: &Laid) {
     // Curves.
     for ((runs, zeros, color), series) in laid.curves.iter().zip(&laid.panel.series) {
         let dash = if series.dashed { " stroke-dasharray=\"7 4\"" } else { "" };
-        for run in runs.iter().filter(|r| r.len() > 1) {
+        for run in runs.iter().filter(|r| series.joined && r.len() > 1) {
             let points: Vec<String> =
                 run.iter().map(|&(x, y)| format!("{},{}", number(x), number(y))).collect();
             let _ = writeln!(
@@ -358,7 +358,7 @@ fn draw_panel(s: &mut String, laid: &Laid) {
                 points.join(" ")
             );
         }
-        if series.marked || runs.iter().all(|r| r.len() < 2) {
+        if series.marked || !series.joined || runs.iter().all(|r| r.len() < 2) {
             for &(x, y) in runs.iter().flatten() {
                 let _ = writeln!(
                     s,
