@@ -25,7 +25,7 @@ fn inertial_fit_recovers_the_models_own_friction() {
             &inertial_start(),
         )
         .unwrap();
-        let found = with_fitted(&inertial_start(), &fit);
+        let found = with_fitted(&inertial_start(), &fit).unwrap();
         for (got, want) in
             [(found.mu, truth.mu), (found.dilatancy, truth.dilatancy), (found.mu_t0, truth.mu_t0)]
         {
@@ -45,7 +45,7 @@ fn flow_rule_fit_recovers_the_models_own_mean_velocity() {
         .collect();
     let fit =
         fit_flow_rule(&points, theta, &calibration::FLOW_RULE_FREE, &calibration::flow_rule_start()).unwrap();
-    let found = with_fitted(&calibration::flow_rule_start(), &fit);
+    let found = with_fitted(&calibration::flow_rule_start(), &fit).unwrap();
     assert!((found.mu / truth.mu - 1.0).abs() <= 1e-8, "mu = {}", found.mu);
     assert!((found.mu_t0 / truth.mu_t0 - 1.0).abs() <= 1e-8, "mu_t0 = {}", found.mu_t0);
 }
@@ -57,7 +57,7 @@ fn report_numbers_come_from_the_fits() {
     assert!(!inertial.fits.is_empty(), "{}", inertial.text);
     for (pi, fit) in &inertial.fits {
         let pi = *pi;
-        let p = with_fitted(&inertial_start(), fit);
+        let p = with_fitted(&inertial_start(), fit).unwrap();
         let chi2: f64 =
             data.iter().map(|&(i, mu)| (effective_friction(&p, pi, i).unwrap() - mu).powi(2)).sum();
         assert!((chi2 / fit.chi2 - 1.0).abs() < 1e-9, "P/F0 = {pi}: {chi2} against {}", fit.chi2);
@@ -68,7 +68,7 @@ fn report_numbers_come_from_the_fits() {
     let flow = calibration::flow_rule().unwrap();
     let theta = calibration::FLOW_RULE_ANGLE_DEG.to_radians();
     let fit = &flow.fits[0].1;
-    let p = with_fitted(&calibration::flow_rule_start(), fit);
+    let p = with_fitted(&calibration::flow_rule_start(), fit).unwrap();
     let data = calibration::flow_rule_data().unwrap();
     let chi2: f64 = data.iter().map(|&(h, u)| (plate_mean_velocity(&p, theta, h).unwrap() - u).powi(2)).sum();
     assert!((chi2 / fit.chi2 - 1.0).abs() < 1e-9);

@@ -111,49 +111,12 @@ fn degrees_to_radians(name: &str, v: f64) -> f64 {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn run(args: &FitArgs) -> Result<String> {
-    let free: Vec<&str> = args.free.iter().map(String::as_str).collect();
-    let inputs = Inputs { theta: args.inputs.theta.map(f64::to_radians), ..args.inputs };
-    let problem = match (&args.quantity, &args.profile) {
-        (Some(quantity), None) => {
-            let allowed = QuantityFit::columns(quantity)?;
-            let angle = QuantityFit::is_angle(quantity)?;
-            let data = to_radians(Dataset::from_csv_path(&args.data, &allowed)?, angle)?;
-            Problem::Quantity(
-                QuantityFit::new(quantity, data, &free, args.params, inputs, args.model)?,
-                angle,
-            )
-        }
-        (None, Some(flow)) => {
-            let column = ProfileColumn::from_name(&args.column)?;
-            let data = Dataset::from_csv_path(&args.data, &["z"])?;
-            Problem::Profile(ProfileFit::new(flow, column, data, &free, args.params, inputs, args.model)?)
-        }
-        _ => {
-            return Err(Error::Input {
-                file: "granshear fit".to_string(),
-                line: 0,
-                message: "give either a QUANTITY or --profile FLOW".to_string(),
-            })
-        }
-    };
-    let overrides: Vec<(String, f64)> =
-        args.start.iter().map(|(n, v)| (n.clone(), degrees_to_radians(n, *v))).collect();
-    let start = match &problem {
-        Problem::Quantity(q, _) => q.start(&overrides)?,
-        Problem::Profile(p) => p.start(&overrides)?,
-    };
-    let mut result = fit(problem.as_fit(), &start)?;
+    let (problem, mut result) = solve(args, |allowed| Dataset::from_csv_path(&args.data, allowed))?;
     let svg = match &args.plot {
         Some(_) => Some(figure(&problem, &result, args)?),
         None => None,
     };
-    // θ back to degrees for the output (correlations do not change under scaling).
-    for (k, name) in result.names.iter().enumerate() {
-        if name == "theta" {
-            result.values[k] = result.values[k].to_degrees();
-            result.standard_errors[k] = result.standard_errors[k].to_degrees();
-        }
-    }
+    to_degrees(&mut result);
     let text = if args.json {
         let what = match (&args.quantity, &args.profile) {
             (Some(q), _) => serde_json::json!({ "quantity": q }),
@@ -178,6 +141,72 @@ pub fn run(args: &FitArgs) -> Result<String> {
         write_atomically(path, &svg)?;
     }
     Ok(text)
+}
+
+/// `granshear fit` on data in memory instead of [`FitArgs::data`]'s file (the Python
+/// package's `granshear.fit`): named columns in CLI units (θ and angle-valued quantities in
+/// degrees), checked by [`Dataset::from_columns`]; the result in CLI units too (θ in
+/// degrees). Every other argument and every error is the CLI's.
+///
+/// ```
+/// use granshear::fit::cli::{fit_columns, FitArgs};
+/// let args = FitArgs { quantity: Some("theta-min".into()), free: vec!["mu".into()], ..FitArgs::default() };
+/// let result = fit_columns(&args, vec![("value".into(), vec![20.0, 20.2, 19.8])])?;
+/// assert!((result.values[0] - 20f64.to_radians().tan()).abs() < 1e-3);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn fit_columns(args: &FitArgs, columns: Vec<(String, Vec<f64>)>) -> Result<FitResult> {
+    let (_, mut result) = solve(args, |allowed| Dataset::from_columns(columns, "data", allowed))?;
+    to_degrees(&mut result);
+    Ok(result)
+}
+
+/// The problem of `args` on the data `read` returns (given the input columns it may
+/// have), and its fit, in library units (θ in radians).
+fn solve(args: &FitArgs, read: impl FnOnce(&[&str]) -> Result<Dataset>) -> Result<(Problem, FitResult)> {
+    let free: Vec<&str> = args.free.iter().map(String::as_str).collect();
+    let inputs = Inputs { theta: args.inputs.theta.map(f64::to_radians), ..args.inputs };
+    let problem = match (&args.quantity, &args.profile) {
+        (Some(quantity), None) => {
+            let allowed = QuantityFit::columns(quantity)?;
+            let angle = QuantityFit::is_angle(quantity)?;
+            let data = to_radians(read(&allowed)?, angle)?;
+            Problem::Quantity(
+                QuantityFit::new(quantity, data, &free, args.params, inputs, args.model)?,
+                angle,
+            )
+        }
+        (None, Some(flow)) => {
+            let column = ProfileColumn::from_name(&args.column)?;
+            let data = read(&["z"])?;
+            Problem::Profile(ProfileFit::new(flow, column, data, &free, args.params, inputs, args.model)?)
+        }
+        _ => {
+            return Err(Error::Input {
+                file: "granshear fit".to_string(),
+                line: 0,
+                message: "give either a QUANTITY or --profile FLOW".to_string(),
+            })
+        }
+    };
+    let overrides: Vec<(String, f64)> =
+        args.start.iter().map(|(n, v)| (n.clone(), degrees_to_radians(n, *v))).collect();
+    let start = match &problem {
+        Problem::Quantity(q, _) => q.start(&overrides)?,
+        Problem::Profile(p) => p.start(&overrides)?,
+    };
+    let result = fit(problem.as_fit(), &start)?;
+    Ok((problem, result))
+}
+
+/// θ back to degrees for the output (correlations do not change under scaling).
+fn to_degrees(result: &mut FitResult) {
+    for (k, name) in result.names.iter().enumerate() {
+        if name == "theta" {
+            result.values[k] = result.values[k].to_degrees();
+            result.standard_errors[k] = result.standard_errors[k].to_degrees();
+        }
+    }
 }
 
 /// The data with θ (and an angle-valued quantity's values and σ) converted to radians.

@@ -71,6 +71,35 @@ impl Dataset {
         Ok(Dataset { columns, rows, values, sigma })
     }
 
+    /// Data given as named columns (a pandas DataFrame, a dict of arrays): the same column
+    /// rules as a file's header, all columns of one length, then checked like [`Dataset::new`]
+    /// (`source` names it in errors, rows counted from 1).
+    ///
+    /// ```
+    /// use granshear::fit::data::Dataset;
+    /// let data = Dataset::from_columns(
+    ///     vec![("value".into(), vec![1.0, 2.0]), ("theta".into(), vec![24.0, 25.0])], "data", &["theta"])?;
+    /// assert_eq!((data.columns.clone(), data.rows[1][0]), (vec!["theta".to_string()], 25.0));
+    /// let err = Dataset::from_columns(vec![("theta".into(), vec![24.0])], "data", &["theta"]).unwrap_err();
+    /// assert!(err.to_string().contains("missing column `value`"));
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn from_columns(columns: Vec<(String, Vec<f64>)>, source: &str, allowed: &[&str]) -> Result<Dataset> {
+        let error = |message: String| Error::Input { file: source.to_string(), line: 0, message };
+        let header: Vec<String> = columns.iter().map(|c| c.0.clone()).collect();
+        let value_at = check_header(&header, allowed).map_err(error)?;
+        let n = columns[value_at].1.len();
+        if let Some((name, c)) = columns.iter().find(|c| c.1.len() != n) {
+            return Err(error(format!("column `{name}` has {} values, `value` has {n}", c.len())));
+        }
+        let sigma = columns.iter().find(|c| c.0 == "sigma").map(|c| c.1.clone());
+        let inputs: Vec<&(String, Vec<f64>)> =
+            columns.iter().filter(|c| c.0 != "value" && c.0 != "sigma").collect();
+        let rows = (0..n).map(|i| inputs.iter().map(|c| c.1[i]).collect()).collect();
+        let names = inputs.iter().map(|c| c.0.clone()).collect();
+        Dataset::new(names, rows, columns[value_at].1.clone(), sigma, source)
+    }
+
     /// Reads a CSV file (see the module doc); `allowed` lists the input columns it may have.
     ///
     /// ```
@@ -99,23 +128,7 @@ impl Dataset {
         let mut csv = csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_reader(reader);
         let header: Vec<String> =
             csv.headers().map_err(|e| error(1, e.to_string()))?.iter().map(str::to_string).collect();
-        let mut seen: Vec<&str> = Vec::new();
-        for name in &header {
-            if seen.contains(&name.as_str()) {
-                return Err(error(1, format!("column `{name}` appears twice")));
-            }
-            if !(name == "value" || name == "sigma" || allowed.contains(&name.as_str())) {
-                return Err(error(
-                    1,
-                    format!("unknown column `{name}`; allowed: {}, value, sigma", allowed.join(", ")),
-                ));
-            }
-            seen.push(name);
-        }
-        let value_at = header
-            .iter()
-            .position(|c| c == "value")
-            .ok_or_else(|| error(1, "missing column `value` (the measured values)".to_string()))?;
+        let value_at = check_header(&header, allowed).map_err(|message| error(1, message))?;
         let sigma_at = header.iter().position(|c| c == "sigma");
         let input_at: Vec<usize> =
             (0..header.len()).filter(|&k| k != value_at && Some(k) != sigma_at).collect();
@@ -146,4 +159,21 @@ impl Dataset {
         let columns = input_at.iter().map(|&k| header[k].clone()).collect();
         Dataset::new(columns, rows, values, sigma_at.map(|_| sigma), source)
     }
+}
+
+/// The column rules of a header: each name once, each an allowed input, `value` or
+/// `sigma`, and `value` present; its position, or the message of the first broken rule.
+fn check_header(header: &[String], allowed: &[&str]) -> std::result::Result<usize, String> {
+    for (k, name) in header.iter().enumerate() {
+        if header[..k].contains(name) {
+            return Err(format!("column `{name}` appears twice"));
+        }
+        if !(name == "value" || name == "sigma" || allowed.contains(&name.as_str())) {
+            return Err(format!("unknown column `{name}`; allowed: {}, value, sigma", allowed.join(", ")));
+        }
+    }
+    header
+        .iter()
+        .position(|c| c == "value")
+        .ok_or_else(|| "missing column `value` (the measured values)".to_string())
 }

@@ -20,7 +20,7 @@
 //! [`crate::analytic::plane`] (an independent route through P(S) and γ̇(S)) and by
 //! recovering exact data.
 
-use super::problem::FitProblem;
+use super::problem::{params_with, FitProblem};
 use super::result::FitResult;
 use super::solver::fit;
 use crate::error::{check, Error, Range, Result};
@@ -66,26 +66,12 @@ struct InertialFit<'a> {
     free: Vec<&'static str>,
 }
 
-impl InertialFit<'_> {
-    fn with(&self, p: &[f64]) -> Params {
-        let mut params = self.params;
-        for (&name, &v) in self.free.iter().zip(p) {
-            match name {
-                "mu" => params.mu = v,
-                "dilatancy" => params.dilatancy = v,
-                _ => params.mu_t0 = v,
-            }
-        }
-        params
-    }
-}
-
 impl FitProblem for InertialFit<'_> {
     fn parameter_names(&self) -> &[&'static str] {
         &self.free
     }
     fn residuals(&self, p: &[f64]) -> Result<Vec<f64>> {
-        let params = self.with(p);
+        let params = params_with(&self.params, &self.free, p)?;
         self.points
             .iter()
             .enumerate()
@@ -144,7 +130,7 @@ pub fn fit_inertial_friction(
     for &name in free {
         match NAMES.iter().find(|&&n| n == name) {
             Some(&n) => names.push(n),
-            None if super::quantity::PARAMETERS.contains(&name) => {
+            None if crate::model::inputs::ParamSpec::from_name(name).is_some() => {
                 return Err(Error::UnusedParameter { quantity: "mu(I)".to_string(), name: name.to_string() })
             }
             None => return Err(Error::UnknownParameter { name: name.to_string(), known: NAMES.join(", ") }),

@@ -20,7 +20,8 @@
 //! Tested by `tests/fit.rs` (exact data recover the parameters to 1e-8, which needs the
 //! Jacobian right to better than that near the optimum only through the stopping test).
 
-use crate::error::{Range, Result};
+use crate::error::{Error, Range, Result};
+use crate::model::Params;
 use nalgebra::DMatrix;
 
 /// A nonlinear least-squares problem: minimise χ²(p) = Σ rᵢ(p)² over the free parameters p.
@@ -136,4 +137,43 @@ pub fn central_difference_jacobian<P: FitProblem + ?Sized>(problem: &P, p: &[f64
     }
     let m = columns.first().map_or(0, Vec::len);
     Ok(DMatrix::from_fn(m, p.len(), |i, j| columns[j][i]))
+}
+
+/// `base` with the free parameters `names` set to `values`, through the one parameter
+/// table ([`crate::model::inputs::PARAMETERS`]): what every fit of [`Params`] does at each
+/// residual evaluation.
+///
+/// ```
+/// use granshear::fit::problem::params_with;
+/// let p = params_with(&granshear::Params::default(), &["mu", "f0"], &[0.4, 2.0])?;
+/// assert_eq!((p.mu, p.f0, p.dilatancy), (0.4, 2.0, granshear::Params::default().dilatancy));
+/// assert!(params_with(&p, &["speed"], &[1.0]).is_err());
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn params_with(base: &Params, names: &[&str], values: &[f64]) -> Result<Params> {
+    let mut params = *base;
+    for (&name, &v) in names.iter().zip(values) {
+        (param_spec(name)?.set)(&mut params, v);
+    }
+    Ok(params)
+}
+
+/// The value of the parameter `name` in `params`, through the one parameter table.
+///
+/// ```
+/// use granshear::fit::problem::param_value;
+/// assert_eq!(param_value(&granshear::Params::default(), "mu")?, 0.36);
+/// assert!(param_value(&granshear::Params::default(), "speed").is_err());
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn param_value(params: &Params, name: &str) -> Result<f64> {
+    Ok((param_spec(name)?.get)(params))
+}
+
+fn param_spec(name: &str) -> Result<&'static crate::model::inputs::ParamSpec> {
+    use crate::model::inputs::{ParamSpec, PARAMETERS};
+    ParamSpec::from_name(name).ok_or_else(|| Error::UnknownParameter {
+        name: name.to_string(),
+        known: PARAMETERS.iter().map(|p| p.name).collect::<Vec<_>>().join(", "),
+    })
 }

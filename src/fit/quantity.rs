@@ -24,24 +24,11 @@ use super::data::Dataset;
 use super::problem::FitProblem;
 use crate::error::{Error, Range, Result};
 use crate::eval::{evaluate_with, Input, Inputs, Method, Options, Quantity};
+// The parameters that can be freed are the rows of the one parameter table, in `Params`
+// order; the inputs are `Input::ALL`, the flows' inputs `Flow::inputs`.
+use crate::model::inputs::PARAMETERS;
 use crate::model::Params;
 use crate::profile::{flow_profile, Flow};
-
-/// The parameters that can be freed, in [`Params`] order.
-pub const PARAMETERS: [&str; 6] = ["phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy"];
-
-const INPUTS: [Input; 10] = [
-    Input::Theta,
-    Input::Z,
-    Input::H,
-    Input::Vs,
-    Input::Phi0,
-    Input::S,
-    Input::P,
-    Input::PhiW,
-    Input::Q,
-    Input::PhiTop,
-];
 
 /// Which closure and path the model is computed with.
 ///
@@ -74,15 +61,15 @@ enum Knob {
 }
 
 fn knob(name: &str) -> Result<Knob> {
-    if let Some(i) = PARAMETERS.iter().position(|&p| p == name) {
+    if let Some(i) = PARAMETERS.iter().position(|p| p.name == name) {
         return Ok(Knob::Parameter(i));
     }
-    INPUTS.iter().find(|i| i.name() == name).map(|&i| Knob::Input(i)).ok_or_else(|| Error::UnknownParameter {
+    Input::from_name(name).map(Knob::Input).ok_or_else(|| Error::UnknownParameter {
         name: name.to_string(),
         known: PARAMETERS
             .iter()
-            .copied()
-            .chain(INPUTS.iter().map(|i| i.name()))
+            .map(|p| p.name)
+            .chain(Input::ALL.iter().map(|i| i.name()))
             .collect::<Vec<_>>()
             .join(", "),
     })
@@ -90,36 +77,8 @@ fn knob(name: &str) -> Result<Knob> {
 
 fn knob_name(k: Knob) -> &'static str {
     match k {
-        Knob::Parameter(i) => PARAMETERS[i],
+        Knob::Parameter(i) => PARAMETERS[i].name,
         Knob::Input(i) => i.name(),
-    }
-}
-
-fn parameter_mut(p: &mut Params, i: usize) -> &mut f64 {
-    match i {
-        0 => &mut p.phi_m,
-        1 => &mut p.phi_max,
-        2 => &mut p.f0,
-        3 => &mut p.mu_t0,
-        4 => &mut p.mu,
-        _ => &mut p.dilatancy,
-    }
-}
-
-fn input_mut(inputs: &mut Inputs, input: Input) -> &mut Option<f64> {
-    match input {
-        Input::Theta => &mut inputs.theta,
-        Input::Z => &mut inputs.z,
-        Input::H => &mut inputs.h,
-        Input::Vs => &mut inputs.vs,
-        Input::Phi0 => &mut inputs.phi0,
-        Input::S => &mut inputs.s,
-        Input::P => &mut inputs.p,
-        Input::PhiW => &mut inputs.phi_w,
-        Input::Q => &mut inputs.q,
-        Input::PhiTop => &mut inputs.phi_top,
-        Input::InertialNumber => &mut inputs.inertial_number,
-        Input::HalfWidth => &mut inputs.half_width,
     }
 }
 
@@ -171,7 +130,7 @@ impl Setup {
                 }
             }
         }
-        for &i in &INPUTS {
+        for i in Input::ALL {
             let given = inputs.get(i).is_some();
             if given && !uses.contains(&i) {
                 return Err(refuse(i.name()));
@@ -190,8 +149,8 @@ impl Setup {
         let (mut params, mut inputs) = (self.params, self.inputs);
         for (&k, &v) in self.free.iter().zip(p) {
             match k {
-                Knob::Parameter(i) => *parameter_mut(&mut params, i) = v,
-                Knob::Input(i) => *input_mut(&mut inputs, i) = Some(v),
+                Knob::Parameter(i) => (PARAMETERS[i].set)(&mut params, v),
+                Knob::Input(i) => inputs.set(i, v),
             }
         }
         (params, inputs)
@@ -199,7 +158,7 @@ impl Setup {
 
     fn value_of(&self, k: Knob) -> f64 {
         match k {
-            Knob::Parameter(i) => *parameter_mut(&mut self.params.clone(), i),
+            Knob::Parameter(i) => (PARAMETERS[i].get)(&self.params),
             Knob::Input(i) => self.inputs.get(i).unwrap_or(0.0),
         }
     }
@@ -404,7 +363,7 @@ impl QuantityFit {
     pub fn model_at(&self, p: &[f64], row: &[f64]) -> Result<f64> {
         let (params, mut inputs) = self.setup.with(p);
         for (&input, &v) in self.setup.columns.iter().zip(row) {
-            *input_mut(&mut inputs, input) = Some(v);
+            inputs.set(input, v);
         }
         let evaluation = evaluate_with(self.quantity, &params, &inputs, &self.setup.options)?;
         evaluation
@@ -453,17 +412,6 @@ impl ProfileColumn {
                 })
             }
         })
-    }
-}
-
-/// The inputs each flow's profile reads (as `granshear profile FLOW` documents them).
-fn flow_inputs(flow: Flow) -> &'static [Input] {
-    match flow {
-        Flow::Heap => &[Input::Theta],
-        Flow::Plate => &[Input::Theta, Input::H, Input::Vs],
-        Flow::Plane => &[Input::Phi0, Input::S, Input::H],
-        Flow::Gravity => &[Input::H, Input::Phi0, Input::S],
-        Flow::Chute => &[Input::P, Input::PhiW],
     }
 }
 
@@ -524,7 +472,7 @@ impl ProfileFit {
                 ),
             });
         }
-        let mut uses = flow_inputs(flow).to_vec();
+        let mut uses = flow.inputs().to_vec();
         uses.push(Input::Z);
         let setup = Setup::new(&what, &uses, data, free, params, inputs, model)?;
         let z: Vec<f64> = setup.data.rows.iter().map(|r| r[0]).collect();

@@ -28,7 +28,7 @@ use super::figure::{Figure, Panel, Series};
 use crate::analytic::glass_beads::GlassBeads;
 use crate::error::{Range, Result};
 use crate::fit::inertial::{effective_friction, fit_inertial_friction};
-use crate::fit::problem::FitProblem;
+use crate::fit::problem::{param_value, params_with, FitProblem};
 use crate::fit::result::FitResult;
 use crate::fit::solver::fit;
 use crate::model::mu_i::MuIParams;
@@ -75,20 +75,19 @@ pub fn inertial_start() -> Params {
     Params { mu: law.mu_s, dilatancy: 1.0 / (law.mu_2 - law.mu_s), mu_t0: 0.5, ..Params::default() }
 }
 
-/// The parameters a fit returned, applied to `base`.
-pub fn with_fitted(base: &Params, result: &FitResult) -> Params {
-    let mut p = *base;
-    for (name, &v) in result.names.iter().zip(&result.values) {
-        match name.as_str() {
-            "mu" => p.mu = v,
-            "dilatancy" => p.dilatancy = v,
-            "mu_t0" => p.mu_t0 = v,
-            "f0" => p.f0 = v,
-            "phi_m" => p.phi_m = v,
-            _ => p.phi_max = v,
-        }
-    }
-    p
+/// The parameters a fit returned, applied to `base` (by [`params_with`], through the one
+/// parameter table).
+///
+/// ```
+/// use granshear::report::calibration::{fit_flow_rule, flow_rule_start, with_fitted};
+/// # let points: Vec<(f64, f64)> = [1.0, 2.0, 4.0].iter().map(|&h| (h, 0.1 * h)).collect();
+/// # let fit = fit_flow_rule(&points, 0.45, &["mu_t0"], &flow_rule_start())?;
+/// assert_eq!(with_fitted(&flow_rule_start(), &fit)?.mu_t0, fit.values[0]);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn with_fitted(base: &Params, result: &FitResult) -> Result<Params> {
+    let names: Vec<&str> = result.names.iter().map(String::as_str).collect();
+    params_with(base, &names, &result.values)
 }
 
 /// The model's depth-averaged velocity of a plate layer with no slip (see the module doc),
@@ -120,27 +119,12 @@ struct FlowRuleFit<'a> {
     free: Vec<&'static str>,
 }
 
-impl FlowRuleFit<'_> {
-    fn at(&self, p: &[f64]) -> Params {
-        let mut params = self.params;
-        for (&name, &v) in self.free.iter().zip(p) {
-            match name {
-                "mu" => params.mu = v,
-                "dilatancy" => params.dilatancy = v,
-                "f0" => params.f0 = v,
-                _ => params.mu_t0 = v,
-            }
-        }
-        params
-    }
-}
-
 impl FitProblem for FlowRuleFit<'_> {
     fn parameter_names(&self) -> &[&'static str] {
         &self.free
     }
     fn residuals(&self, p: &[f64]) -> Result<Vec<f64>> {
-        let params = self.at(p);
+        let params = params_with(&self.params, &self.free, p)?;
         self.points.iter().map(|&(h, u)| Ok(plate_mean_velocity(&params, self.theta, h)? - u)).collect()
     }
     fn description(&self) -> String {
@@ -154,24 +138,7 @@ impl FitProblem for FlowRuleFit<'_> {
             .collect()
     }
     fn parameter_scales(&self) -> Vec<f64> {
-        self.free.iter().map(|&n| self.at(&[]).value_of(n)).collect()
-    }
-}
-
-trait ValueOf {
-    fn value_of(&self, name: &str) -> f64;
-}
-
-impl ValueOf for Params {
-    fn value_of(&self, name: &str) -> f64 {
-        match name {
-            "mu" => self.mu,
-            "dilatancy" => self.dilatancy,
-            "f0" => self.f0,
-            "phi_m" => self.phi_m,
-            "phi_max" => self.phi_max,
-            _ => self.mu_t0,
-        }
+        self.free.iter().map(|&n| param_value(&self.params, n).unwrap_or(1.0)).collect()
     }
 }
 
@@ -189,20 +156,17 @@ impl ValueOf for Params {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn fit_flow_rule(points: &[(f64, f64)], theta: f64, free: &[&str], start: &Params) -> Result<FitResult> {
+    const FREEABLE: [&str; 4] = ["mu", "dilatancy", "mu_t0", "f0"];
     let names: Vec<&'static str> = free
         .iter()
-        .map(|&n| match n {
-            "mu" => Ok("mu"),
-            "dilatancy" => Ok("dilatancy"),
-            "f0" => Ok("f0"),
-            "mu_t0" => Ok("mu_t0"),
-            other => Err(crate::error::Error::UnknownParameter {
-                name: other.to_string(),
-                known: "mu, dilatancy, mu_t0, f0".to_string(),
-            }),
+        .map(|&n| {
+            FREEABLE.into_iter().find(|&f| f == n).ok_or_else(|| crate::error::Error::UnknownParameter {
+                name: n.to_string(),
+                known: FREEABLE.join(", "),
+            })
         })
         .collect::<Result<_>>()?;
-    let values: Vec<f64> = names.iter().map(|&n| start.value_of(n)).collect();
+    let values: Vec<f64> = names.iter().map(|&n| param_value(start, n)).collect::<Result<_>>()?;
     let problem = FlowRuleFit { params: *start, theta, points, free: names };
     fit(&problem, &values)
 }
@@ -259,6 +223,28 @@ fn sig(v: f64) -> String {
     format!("{v:.4e}").parse::<f64>().map_or_else(|_| v.to_string(), crate::format::shortest)
 }
 
+/// The table cell of a μ(I) fit that failed: pressed against the model's edge, a short
+/// sentence with the edge computed from the data; any other error as its message.
+///
+/// The model has a dense state (φ ≥ φm) at I only for (μN/μT) μT0 ≤ 1/I² (`fit::inertial`),
+/// so data up to I_max confine the fit to (μN/μT) μT0 ≤ 1/I_max²; a fit ending on a
+/// constraint of the model ([`crate::Error::FitOutOfRange`]) ends on that one, the only
+/// constraint of μ_eff(I) beyond the parameters' own ranges.
+fn inertial_failure(error: &crate::Error, data: &[(f64, f64)]) -> String {
+    match error {
+        crate::Error::FitOutOfRange { .. } => {
+            let i_max = data.iter().map(|p| p.0).fold(0.0, f64::max);
+            format!(
+                "no fit: pressed against the model's edge (μN/μT) μT0 ≤ 1/I² = {} at I = {} \
+                 (no dense state φ ≥ φm beyond)",
+                sig(1.0 / (i_max * i_max)),
+                sig(i_max)
+            )
+        }
+        other => format!("no fit: {other}"),
+    }
+}
+
 /// The μ(I) calibration: one fit per P/F0 of [`PRESSURES`].
 pub fn inertial() -> Result<Calibration> {
     let data = inertial_data()?;
@@ -286,11 +272,11 @@ pub fn inertial() -> Result<Calibration> {
         let result = match fit_inertial_friction(&data, None, pi, &INERTIAL_FREE, &start) {
             Ok(result) => result,
             Err(e) => {
-                let _ = writeln!(text, "| {pi} | no fit: {e} | – | – | – |");
+                let _ = writeln!(text, "| {pi} | {} | – | – | – |", inertial_failure(&e, &data));
                 continue;
             }
         };
-        let params = with_fitted(&start, &result);
+        let params = with_fitted(&start, &result)?;
         let model: Vec<(f64, f64)> =
             data.iter().map(|&(i, _)| Ok((i, effective_friction(&params, pi, i)?))).collect::<Result<_>>()?;
         let r: Vec<(f64, f64)> = model.iter().zip(&data).map(|(m, d)| (d.0, m.1 - d.1)).collect();
@@ -315,7 +301,7 @@ pub fn inertial() -> Result<Calibration> {
          (μT0 x² I², x → 1), while μ(I) − μs grows linearly, (μ2 − μs) I/I0; the fit trades \
          the two ends against each other, so μ comes out above μs and the largest residual at \
          I < 0.01 is, as a fraction of μ(I) − μs there: {}. Where no fit is given, the \
-         fit was driven to the model's edge I ≤ ((μN/μT) μT0)^(−1/2) (φ ≥ φm), below I = 0.5. At large I the model saturates at \
+         fit was driven to the model's edge I ≤ ((μN/μT) μT0)^(−1/2) (φ ≥ φm) at the data's largest I. At large I the model saturates at \
          μ + μT/μN like μ(I) at μ2, but through x² I² rather than I/(I0 + I).\n",
         small_notes.join(", ")
     );
@@ -352,7 +338,7 @@ pub fn flow_rule() -> Result<Calibration> {
             return Ok(Calibration { figure, fits: vec![], text });
         }
     };
-    let params = with_fitted(&start, &result);
+    let params = with_fitted(&start, &result)?;
     let model: Vec<(f64, f64)> =
         data.iter().map(|&(h, _)| Ok((h, plate_mean_velocity(&params, theta, h)?))).collect::<Result<_>>()?;
     let r: Vec<(f64, f64)> = model.iter().zip(&data).map(|(m, d)| (d.0, m.1 - d.1)).collect();
