@@ -84,6 +84,23 @@ def profile(
 ) -> Tuple[Dict[str, npt.NDArray[np.float64]], Dict[str, Any]]:
     """(columns, meta) of one flow's profile; use ``granshear.profile``."""
 
+def fit(
+    quantity: Optional[str],
+    columns: List[Tuple[str, npt.NDArray[np.float64]]],
+    *,
+    free: List[str],
+    start: Optional[List[Tuple[str, float]]] = None,
+    closure: Optional[str] = None,
+    mu_loose: Optional[float] = None,
+    method: Optional[str] = None,
+    profile: Optional[str] = None,
+    column: Optional[str] = None,
+    **fixed: float,
+) -> Dict[str, Any]:
+    """The raw result of one fit (names, values, standard_errors, correlation, chi2, dof,
+    reduced_chi2, residual_rms, weighted, iterations, evaluations, termination, warnings);
+    use ``granshear.fit``, which takes a DataFrame or a dict of arrays."""
+
 def quantities() -> List[Dict[str, Any]]: ...
 def verify() -> List[Dict[str, Any]]: ...
 def scene(path: str, out: str) -> List[str]: ...

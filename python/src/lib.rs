@@ -11,6 +11,7 @@
 
 mod batch;
 mod errors;
+mod fit;
 mod heap_kernel;
 mod library;
 
@@ -18,7 +19,7 @@ use batch::parse_options;
 use errors::{to_py_error, ConvergenceError, GranshearWarning};
 use granshear::eval::{Inputs, Quantity};
 use granshear::Params;
-use library::{FLOWS, INPUTS, PARAM_NAMES};
+use library::{INPUTS, PARAM_NAMES};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -110,12 +111,13 @@ fn profile<'py>(
     mu_loose: Option<f64>,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
-    let (_, kind, uses) = FLOWS.iter().find(|(name, _, _)| *name == flow).ok_or_else(|| {
+    let kind = library::flow_named(flow).ok_or_else(|| {
         PyValueError::new_err(format!(
             "unknown flow `{flow}`; known flows: {}",
-            FLOWS.iter().map(|f| f.0).collect::<Vec<_>>().join(", ")
+            library::flow_names().join(", ")
         ))
     })?;
+    let uses = kind.inputs();
     let is_heap = flow == "heap";
     if depth.is_some() && !is_heap {
         return Err(PyValueError::new_err(format!("depth applies to the heap profile only, not to {flow}")));
@@ -152,7 +154,7 @@ fn profile<'py>(
     }
     let params = library::params_from(&values);
     let depth = depth.unwrap_or(5.0);
-    let result = py.detach(|| library::profile(*kind, &params, &options, &inputs, points, depth));
+    let result = py.detach(|| library::profile(kind, &params, &options, &inputs, points, depth));
     let profile = result.map_err(|e| to_py_error(&e, None))?;
     let warnings: Vec<(usize, String)> = profile.warnings.iter().map(|w| (0, w.clone())).collect();
     batch::emit_warnings(py, &warnings, &[], 1)?;
@@ -169,7 +171,7 @@ fn profile<'py>(
     }
     let meta = PyDict::new(py);
     meta.set_item("flow", flow)?;
-    meta.set_item("method", library::profile_method(*kind))?;
+    meta.set_item("method", kind.method())?;
     meta.set_item("velocity_error", profile.velocity_error)?;
     meta.set_item("evaluations", profile.evaluations)?;
     meta.set_item("warnings", profile.warnings)?;
@@ -188,6 +190,7 @@ fn profile<'py>(
 fn _granshear(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(batch::eval, m)?)?;
     m.add_function(wrap_pyfunction!(profile, m)?)?;
+    m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add_function(wrap_pyfunction!(quantities, m)?)?;
     m.add_function(wrap_pyfunction!(verify, m)?)?;
     m.add_function(wrap_pyfunction!(scene, m)?)?;

@@ -6,35 +6,41 @@
 
 use crate::heap_kernel::HeapColumn;
 use granshear::eval::{evaluate_with, Evaluation, Input, Inputs, Method, Options, Quantity};
+use granshear::model::inputs::PARAMETERS;
 use granshear::numeric::profile::Profile;
 use granshear::report::profile::{flow_profile, Flow};
 use granshear::{Error, Params};
 
-/// Every input of [`Inputs`], in the order of its fields (the CLI's `--theta … --phi-top`).
-pub const INPUTS: [Input; 10] = [
-    Input::Theta,
-    Input::Z,
-    Input::H,
-    Input::Vs,
-    Input::Phi0,
-    Input::S,
-    Input::P,
-    Input::PhiW,
-    Input::Q,
-    Input::PhiTop,
-];
+/// Every input, from the one input table (`granshear::model::inputs`).
+pub const INPUTS: [Input; 12] = Input::ALL;
 
-/// The code names of the [`Params`] fields, in the order of [`params_from`] and [`params_values`].
-pub const PARAM_NAMES: [&str; 6] = ["phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy"];
+/// The code names of the [`Params`] fields, from the one parameter table
+/// ([`PARAMETERS`]), in the order of [`params_from`] and [`params_values`].
+pub const PARAM_NAMES: [&str; 6] = {
+    let mut names = [""; 6];
+    let mut k = 0;
+    while k < names.len() {
+        names[k] = PARAMETERS[k].name;
+        k += 1;
+    }
+    names
+};
+
+// The arrays above and below hold one slot per row of the parameter table.
+const _: () = assert!(PARAMETERS.len() == 6);
 
 /// The parameter values, in the order of [`PARAM_NAMES`].
 pub fn params_values(p: &Params) -> [f64; 6] {
-    [p.phi_m, p.phi_max, p.f0, p.mu_t0, p.mu, p.dilatancy]
+    std::array::from_fn(|k| (PARAMETERS[k].get)(p))
 }
 
 /// A parameter set from values in the order of [`PARAM_NAMES`] (not yet validated).
 pub fn params_from(v: &[f64; 6]) -> Params {
-    Params { phi_m: v[0], phi_max: v[1], f0: v[2], mu_t0: v[3], mu: v[4], dilatancy: v[5] }
+    let mut p = Params::default();
+    for (spec, &value) in PARAMETERS.iter().zip(v) {
+        (spec.set)(&mut p, value);
+    }
+    p
 }
 
 /// Sets one input. θ arrives in degrees, as on the CLI, and is converted exactly as the
@@ -90,14 +96,16 @@ pub fn heap_column(q: Quantity) -> Option<HeapColumn> {
     }
 }
 
-/// The flows of `granshear profile`, by their CLI names, with the inputs each reads.
-pub const FLOWS: [(&str, Flow, &[Input]); 5] = [
-    ("heap", Flow::Heap, &[Input::Theta]),
-    ("plate", Flow::Plate, &[Input::Theta, Input::H, Input::Vs]),
-    ("plane", Flow::Plane, &[Input::Phi0, Input::S, Input::H]),
-    ("gravity", Flow::Gravity, &[Input::H, Input::Phi0, Input::S]),
-    ("chute", Flow::Chute, &[Input::P, Input::PhiW]),
-];
+/// The flow of `granshear profile` by its CLI name, if there is one (names, inputs and
+/// methods come from the library's [`Flow`]).
+pub fn flow_named(name: &str) -> Option<Flow> {
+    Flow::ALL.into_iter().find(|f| f.name() == name)
+}
+
+/// The CLI names of every flow.
+pub fn flow_names() -> Vec<&'static str> {
+    Flow::ALL.map(Flow::name).to_vec()
+}
 
 /// The profile of a flow, as `granshear profile` computes it.
 pub fn profile(
@@ -109,16 +117,6 @@ pub fn profile(
     depth: f64,
 ) -> Result<Profile, Error> {
     flow_profile(flow, p, options, inputs, points, depth)
-}
-
-/// How each flow's profile is computed, for the profile's metadata.
-pub fn profile_method(flow: Flow) -> &'static str {
-    match flow {
-        Flow::Plane => "closed form (section Without gravity)",
-        Flow::Heap | Flow::Plate => "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo (general closure)",
-        Flow::Gravity => "numeric: Brent on mass conservation, DOP853 on the moving and static laws",
-        Flow::Chute => "numeric: DOP853 on eq. denschute, tanh-sinh on eq. velochute (general closure)",
-    }
 }
 
 /// One row of `granshear verify`, as plain strings.
@@ -166,4 +164,49 @@ pub fn scene(file: &std::path::Path, out: &std::path::Path) -> Result<Vec<std::p
 /// `granshear reproduce --scenes DIR --out DIR`: the files written.
 pub fn reproduce(scenes: &std::path::Path, out: &std::path::Path) -> Result<Vec<std::path::PathBuf>, Error> {
     Ok(granshear::report::reproduce::reproduce(scenes, out)?.files)
+}
+
+/// What `granshear.fit` asks: the CLI's `granshear fit` arguments without the data file
+/// (θ in degrees, as on the CLI).
+pub struct FitRequest {
+    /// The quantity's name, or None with `profile`.
+    pub quantity: Option<String>,
+    /// The flow of a profile fit.
+    pub profile: Option<String>,
+    /// The profile column (`velocity` when None).
+    pub column: Option<String>,
+    /// The free parameters and inputs.
+    pub free: Vec<String>,
+    /// Start values by name (θ in degrees).
+    pub start: Vec<(String, f64)>,
+    /// The fixed parameters (and the defaults of the free ones).
+    pub params: Params,
+    /// The fixed inputs, θ in degrees.
+    pub inputs: Inputs,
+    /// The method and the closure.
+    pub options: Options,
+}
+
+/// `granshear fit` on named columns, as the CLI fits a CSV file.
+pub fn fit_columns(
+    request: &FitRequest,
+    columns: Vec<(String, Vec<f64>)>,
+) -> Result<granshear::fit::result::FitResult, Error> {
+    use granshear::fit::cli::FitArgs;
+    use granshear::fit::quantity::ModelChoice;
+    let args = FitArgs {
+        quantity: request.quantity.clone(),
+        profile: request.profile.clone(),
+        column: request.column.clone().unwrap_or_else(|| "velocity".to_string()),
+        free: request.free.clone(),
+        start: request.start.clone(),
+        params: request.params,
+        inputs: request.inputs,
+        model: ModelChoice {
+            numeric: request.options.method == Method::Numeric,
+            mu_loose: request.options.mu_loose,
+        },
+        ..FitArgs::default()
+    };
+    granshear::fit::cli::fit_columns(&args, columns)
 }
