@@ -10,9 +10,10 @@
 //! no Levenberg–Marquardt: its Gauss–Newton takes undamped steps (a fixed step factor or
 //! a line search), which overshoot from the far starts a calibration has, and it needs
 //! argmin's own operator traits on top of nalgebra. The choice is argued, not measured
-//! against argmin; `benches/fit.rs` measures this solver: a 3-parameter, 200-point fit in
-//! 8 ms (closed form, 13 iterations) and 17 ms (heap profile, 8 iterations), about as
-//! many model evaluations as iterations × (1 + 2n) central-difference columns.
+//! against argmin; `benches/fit.rs` measures this solver (`-- --quick`, load average 7.5
+//! on 2 cores): a 3-parameter, 200-point fit in 8.7 ms (closed form, 13 iterations) and
+//! 9.7 ms (heap profile, 8 iterations), about as many model evaluations as iterations ×
+//! (1 + 2n) central-difference columns.
 //!
 //! ## What the solver adds around it
 //!
