@@ -284,8 +284,23 @@ fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<Strin
         .quantity
         .clone()
         .unwrap_or_else(|| format!("profile {} {}", args.profile.clone().unwrap_or_default(), args.column));
-    let fitted: Vec<String> =
-        result.names.iter().zip(&result.values).map(|(n, v)| format!("{n} = {v:.5}")).collect();
+    // The paper's symbols (μT0, not the code name mu_t0, which the label markup would
+    // subscript), from the one parameter and input tables.
+    fn symbol(n: &str) -> &str {
+        crate::model::inputs::ParamSpec::from_name(n)
+            .map(|s| s.symbol)
+            .or_else(|| crate::model::inputs::Input::from_name(n).map(|i| i.spec().symbol))
+            .unwrap_or(n)
+    }
+    let fitted: Vec<String> = result
+        .names
+        .iter()
+        .zip(&result.values)
+        .map(|(n, &v)| match n.as_str() {
+            "theta" => format!("{} = {:.5}°", symbol(n), v.to_degrees()),
+            _ => format!("{} = {v:.5}", symbol(n)),
+        })
+        .collect();
     plot::two_panels(&plot::FitFigure {
         title: format!("fit of {what}: {}", fitted.join(", ")),
         x_label,
