@@ -11,14 +11,16 @@
 
 mod batch;
 mod errors;
+mod fit;
 mod heap_kernel;
 mod library;
 
 use batch::parse_options;
 use errors::{to_py_error, ConvergenceError, GranshearWarning};
-use granshear::eval::{Inputs, Quantity};
+use granshear::eval::{Inputs, Quantity, Rheology};
+use granshear::model::inputs::MU_I_PARAMETERS;
 use granshear::Params;
-use library::{FLOWS, INPUTS, PARAM_NAMES};
+use library::{INPUTS, PARAM_NAMES};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -110,17 +112,24 @@ fn profile<'py>(
     mu_loose: Option<f64>,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
-    let (_, kind, uses) = FLOWS.iter().find(|(name, _, _)| *name == flow).ok_or_else(|| {
+    let kind = library::flow_named(flow).ok_or_else(|| {
         PyValueError::new_err(format!(
             "unknown flow `{flow}`; known flows: {}",
-            FLOWS.iter().map(|f| f.0).collect::<Vec<_>>().join(", ")
+            library::flow_names().join(", ")
         ))
     })?;
+    let uses = kind.inputs();
     let is_heap = flow == "heap";
     if depth.is_some() && !is_heap {
         return Err(PyValueError::new_err(format!("depth applies to the heap profile only, not to {flow}")));
     }
-    let (options, _) = parse_options(None, closure, mu_loose)?;
+    let mu_i_flow = kind.rheology() == Rheology::MuI;
+    if mu_i_flow && (closure.is_some() || mu_loose.is_some()) {
+        return Err(PyValueError::new_err(format!(
+            "the {flow} profile is mu(I)'s: it takes no closure of the paper's model"
+        )));
+    }
+    let (mut options, _) = parse_options(None, closure, mu_loose)?;
     let mut values = library::params_values(&Params::default());
     let mut inputs = Inputs::default();
     let given = PyDict::new(py);
@@ -132,8 +141,17 @@ fn profile<'py>(
                     PyTypeError::new_err(format!("{name} must be a number (profiles take scalar inputs)"))
                 })
             };
+            let mu_i_spec = MU_I_PARAMETERS.iter().find(|p| p.name == name);
             if let Some(k) = PARAM_NAMES.iter().position(|p| *p == name) {
+                if mu_i_flow {
+                    return Err(PyValueError::new_err(format!(
+                        "the {flow} profile does not use the parameter {name}; it reads the mu(I) parameters {}",
+                        MU_I_PARAMETERS.iter().map(|p| p.name).collect::<Vec<_>>().join(", ")
+                    )));
+                }
                 values[k] = number()?;
+            } else if let (Some(spec), true) = (mu_i_spec, mu_i_flow) {
+                (spec.set)(&mut options.mu_i, number()?);
             } else if let Some(input) = INPUTS.iter().find(|i| i.name() == name) {
                 if !uses.contains(input) {
                     return Err(PyValueError::new_err(format!(
@@ -151,8 +169,9 @@ fn profile<'py>(
         }
     }
     let params = library::params_from(&values);
+    options.mu_i.validate().map_err(|e| to_py_error(&e, None))?;
     let depth = depth.unwrap_or(5.0);
-    let result = py.detach(|| library::profile(*kind, &params, &options, &inputs, points, depth));
+    let result = py.detach(|| library::profile(kind, &params, &options, &inputs, points, depth));
     let profile = result.map_err(|e| to_py_error(&e, None))?;
     let warnings: Vec<(usize, String)> = profile.warnings.iter().map(|w| (0, w.clone())).collect();
     batch::emit_warnings(py, &warnings, &[], 1)?;
@@ -165,20 +184,35 @@ fn profile<'py>(
         ("tau_xz", profile.tau_xz),
         ("tau_zz", profile.tau_zz),
     ] {
-        columns.set_item(name, numpy::PyArray1::from_vec(py, column))?;
+        // A column the flow does not fill (mu(I)'s gap) is left out, as on the CLI.
+        if kind.columns().contains(&name) {
+            columns.set_item(name, numpy::PyArray1::from_vec(py, column))?;
+        }
     }
     let meta = PyDict::new(py);
     meta.set_item("flow", flow)?;
-    meta.set_item("method", library::profile_method(*kind))?;
+    meta.set_item("method", kind.method())?;
     meta.set_item("velocity_error", profile.velocity_error)?;
     meta.set_item("evaluations", profile.evaluations)?;
     meta.set_item("warnings", profile.warnings)?;
-    meta.set_item("params", params_dict(py, &params)?)?;
+    if mu_i_flow {
+        let dict = PyDict::new(py);
+        for spec in MU_I_PARAMETERS {
+            dict.set_item(spec.name, (spec.get)(&options.mu_i))?;
+        }
+        meta.set_item("params", dict)?;
+    } else {
+        meta.set_item("params", params_dict(py, &params)?)?;
+    }
     meta.set_item("inputs", given)?;
     if is_heap {
         meta.set_item("depth", depth)?;
     }
-    meta.set_item("closure", options.mu_loose.map_or("paper", |_| "linear-friction"))?;
+    if mu_i_flow {
+        meta.set_item("closure", py.None())?;
+    } else {
+        meta.set_item("closure", options.mu_loose.map_or("paper", |_| "linear-friction"))?;
+    }
     meta.set_item("mu_loose", options.mu_loose)?;
     Ok((columns, meta))
 }
@@ -188,6 +222,7 @@ fn profile<'py>(
 fn _granshear(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(batch::eval, m)?)?;
     m.add_function(wrap_pyfunction!(profile, m)?)?;
+    m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add_function(wrap_pyfunction!(quantities, m)?)?;
     m.add_function(wrap_pyfunction!(verify, m)?)?;
     m.add_function(wrap_pyfunction!(scene, m)?)?;

@@ -64,6 +64,27 @@ def test_profile_matches_the_cli(cli):
         assert profile.meta["inputs"] == args
 
 
+def test_mu_i_profiles_match_the_cli_without_a_gap_column(cli):
+    for flow, args in [
+        ("mui-plate", {"theta": 25.0, "h": 10.0}),
+        ("mui-chute", {"p": 4.0, "half_width": 3.0, "mu_s": 0.4}),
+    ]:
+        profile = granshear.profile(flow, points=41, **args)
+        cli_args = [f"--{k.replace('_', '-')}={v!r}" for k, v in args.items()]
+        code, out, err = cli("profile", flow, "--points", "41", "--format", "json", *cli_args)
+        assert code == 0, err
+        doc = json.loads(out)
+        assert list(profile) == list(doc["columns"]) == ["z", "phi", "velocity", "tau_xz", "tau_zz"]
+        for name in profile:
+            assert profile[name].tolist() == doc["columns"][name], (flow, name)
+        assert profile.meta["params"] == doc["meta"]["params"]
+        assert profile.meta["closure"] is None and doc["meta"]["closure"] is None
+    with pytest.raises(ValueError, match="mu_t0"):
+        granshear.profile("mui-plate", theta=25.0, h=10.0, mu_t0=2.0)
+    with pytest.raises(ValueError, match="closure"):
+        granshear.profile("mui-plate", theta=25.0, h=10.0, mu_loose=0.3)
+
+
 def test_profile_mapping_and_pandas_round_trip():
     pandas = pytest.importorskip("pandas")
     profile = granshear.profile("heap", theta=25.0, points=50, depth=3.0)

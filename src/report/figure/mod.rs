@@ -57,6 +57,8 @@ pub struct Series {
     pub dashed: bool,
     /// A dot at every point as well as the line.
     pub marked: bool,
+    /// Consecutive points joined by a line (false for data drawn as dots only).
+    pub joined: bool,
     /// The swept input this series belongs to: its name with unit, and its value.
     pub parameter: Option<(String, f64)>,
     /// Takes the next colour even when dashed (a dashed curve otherwise shares the colour
@@ -77,6 +79,7 @@ impl Series {
             points,
             dashed: false,
             marked: false,
+            joined: true,
             parameter: None,
             own_colour: false,
         }
@@ -108,6 +111,16 @@ impl Series {
     /// ```
     pub fn in_own_colour(self) -> Series {
         Series { own_colour: true, ..self }
+    }
+
+    /// The same points as dots only, not joined (measured data, residuals).
+    ///
+    /// ```
+    /// let s = granshear::report::figure::Series::new("data", vec![]).points_only();
+    /// assert!(s.marked && !s.joined);
+    /// ```
+    pub fn points_only(self) -> Series {
+        Series { marked: true, joined: false, ..self }
     }
 
     /// The same curve, tagged with the swept input `name` (with its unit) at `value`.
