@@ -61,7 +61,7 @@ impl Range {
         } else if self.angle {
             write!(f, "{:.6}°", x.to_degrees())
         } else {
-            write!(f, "{x}")
+            write!(f, "{}", crate::format::shortest(x))
         }
     }
 }
@@ -79,8 +79,8 @@ impl fmt::Display for Range {
                 f,
                 "{}{}, {}{} rad",
                 if self.low_open { "(" } else { "[" },
-                self.low,
-                self.high,
+                crate::format::shortest(self.low),
+                crate::format::shortest(self.high),
                 if self.high_open { ")" } else { "]" }
             )?;
         }
@@ -289,11 +289,13 @@ pub enum Error {
     },
 }
 
+/// The value in shortest round-trip form (an exponent where it is shorter: 1e308, not 309
+/// digits), so that a one-line error stays short.
 fn fmt_value(value: f64, angle: bool) -> String {
     if angle {
-        format!("{:.6}° ({} rad)", value.to_degrees(), value)
+        format!("{:.6}° ({} rad)", value.to_degrees(), crate::format::shortest(value))
     } else {
-        format!("{value}")
+        crate::format::shortest(value)
     }
 }
 

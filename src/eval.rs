@@ -704,13 +704,10 @@ fn beyond_the_paper(
         Quantity::MuIChutePlugVelocity => {
             closed(chute()?.plug_velocity(), "closed form: V_plug - V_w = I0 sqrt(P) L J(0, s_w)")
         }
-        Quantity::MuIHeapSurfaceVelocity => match mu_i_heap::surface_velocity(mu_i, need(Input::Theta)?) {
-            Ok(at_rest) => closed(at_rest, "closed form: at rest for tan(theta) <= mu_s"),
-            Err(Error::NoSolution(reason)) => {
-                return Err(Error::NoStationaryState { rheology: "mu(I)", flow: "heap", reason })
-            }
-            Err(other) => return Err(other),
-        },
+        Quantity::MuIHeapSurfaceVelocity => closed(
+            mu_i_heap::surface_velocity(mu_i, need(Input::Theta)?)?,
+            "closed form: at rest for tan(theta) <= mu_s",
+        ),
         Quantity::DataHStop => closed(
             beads.h_stop(need(Input::Theta)?)?,
             "fit to glass-bead data (Pouliquen 1999; Forterre & Pouliquen 2003)",

@@ -158,7 +158,14 @@ fn profile_for<C: Closure>(
     match flow {
         Flow::Heap => {
             let surface = FreeSurface::new(closure, need(Input::Theta)?)?;
-            check("depth", depth, Range::positive_from(0.0), "(in units of L(theta))")?;
+            // The grid's extent depth·L(θ) must be a finite double (beyond, z = NaN).
+            let reachable = Range::open(0.0, f64::MAX / surface.depth_scale());
+            check(
+                "depth",
+                depth,
+                reachable,
+                "(in units of L(theta): depth L(theta) must stay below 1.8e308)",
+            )?;
             surface.profile(&grid(depth * surface.depth_scale()))
         }
         Flow::Plate => {

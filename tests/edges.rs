@@ -260,3 +260,68 @@ fn numeric_chute_estimates_cover_the_error_and_are_not_absurd_at_high_pressure()
     let e = evaluate_with(q, &Params::default(), &inputs, &numeric).unwrap_err();
     assert!(matches!(e, granshear::Error::OutOfRange { name: "p", .. }), "{e}");
 }
+
+#[test]
+fn a_loose_top_under_linear_friction_is_bounded_where_h_prime_vanishes() {
+    use granshear::Error;
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let case = all.iter().find(|c| c["kind"] == "loosest-moving-top").expect("a loosest-moving-top case");
+    let (s, mu_loose, phi_c) =
+        (case["s"].as_f64().unwrap(), case["mu_loose"].as_f64().unwrap(), case["value"].as_f64().unwrap());
+    let inputs = Inputs { h: Some(10.0), phi0: Some(0.6), s: Some(s), ..Inputs::default() };
+    let linear = Options { mu_loose: Some(mu_loose), ..Options::default() };
+    for q in ["gravity-phi-top", "gravity-phi-bottom", "gravity-localization-depth", "gravity-velocity-drop"]
+    {
+        let quantity = Quantity::from_name(q).unwrap();
+        let e = evaluate_with(quantity, &Params::default(), &inputs, &linear).unwrap_err();
+        let text = e.to_string();
+        assert!(matches!(e, Error::NoSolution(_)), "{q}: {e:?}");
+        assert!(text.len() <= 200 && text.contains("mu_loose") && !text.contains("NaN"), "{q}: {text}");
+        assert_eq!(text.matches("no solution").count(), 1, "{text}");
+        // The bound it names is φ_c with H'(φ_c) = 0, to Brent's tolerance.
+        let named: f64 =
+            text.split("phi = ").nth(1).and_then(|t| t.split(',').next()).unwrap().parse().unwrap();
+        assert!((named - phi_c).abs() < 1e-12, "{q}: {named} vs {phi_c}");
+    }
+    // A layer whose conserving top lies between φ_c and φm: a value, warned as below φm.
+    let closer = Options { mu_loose: Some(0.33), ..Options::default() };
+    let e =
+        evaluate_with(Quantity::from_name("gravity-phi-top").unwrap(), &Params::default(), &inputs, &closer)
+            .unwrap();
+    let top = e.value.unwrap();
+    assert!(top > 0.45 && top < Params::default().phi_m, "{top}");
+    assert!(e.warnings.iter().any(|w| w.contains("below phi_m")), "{:?}", e.warnings);
+    let profile = granshear::report::profile::flow_profile(
+        granshear::report::profile::Flow::Gravity,
+        &Params::default(),
+        &linear,
+        &inputs,
+        3,
+        0.0,
+    );
+    assert!(matches!(profile, Err(Error::NoSolution(_))), "{profile:?}");
+}
+
+#[test]
+fn profile_extents_beyond_the_largest_double_are_refused_naming_the_flag() {
+    use granshear::report::profile::{flow_profile, Flow};
+    use granshear::Error;
+    let p = Params::default();
+    let heap = Inputs { theta: Some(25f64.to_radians()), ..Inputs::default() };
+    // L(25°) = F0/(φM K) with K = 1 − (μN/μT)(tanθ − μ) > 0 for these parameters.
+    let k = 1.0 - p.dilatancy * (25f64.to_radians().tan() - p.mu);
+    let largest = f64::MAX / (p.f0 / (p.phi_max * k));
+    let e = flow_profile(Flow::Heap, &p, &Options::default(), &heap, 3, 1e308).unwrap_err();
+    match &e {
+        Error::OutOfRange { name: "depth", range, .. } => {
+            assert!((range.high - largest).abs() <= 1e-12 * largest, "{} vs {largest:e}", range.high)
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(e.to_string().len() <= 200 && !e.to_string().contains("NaN"), "{e}");
+    // Just inside, the deep rows are finite (V = 0 with an underflow warning).
+    let deep = flow_profile(Flow::Heap, &p, &Options::default(), &heap, 3, 0.5 * largest).unwrap();
+    assert!(deep.velocity.iter().chain(&deep.tau_zz).all(|v| v.is_finite()), "{deep:?}");
+    assert!(deep.warnings.iter().any(|w| w.contains("underflow") && w.len() < 200), "{:?}", deep.warnings);
+}

@@ -192,3 +192,17 @@ fn profiles_refuse_inputs_their_flow_does_not_read() {
     let e = flow_profile(Flow::Heap, &Params::default(), &Options::default(), &inputs, 5, 3.0).unwrap_err();
     assert!(matches!(e, Error::UnusedInput { ref unused, .. } if unused == &["z"]), "{e}");
 }
+
+#[test]
+fn no_stationary_state_says_why_once_in_one_short_line() {
+    for theta in [25f64, 40.0] {
+        let inputs = Inputs { theta: Some(theta.to_radians()), ..Inputs::default() };
+        let e = evaluate(Quantity::MuIHeapSurfaceVelocity, &Params::default(), &inputs).unwrap_err();
+        assert!(matches!(e, Error::NoStationaryState { .. }), "{e:?}");
+        let text = e.to_string();
+        assert!(text.starts_with("mu(I) has no stationary state on a heap: tan(theta) = "), "{text}");
+        assert_eq!(text.matches("stationary").count(), 1, "{text}");
+        assert_eq!(text.matches("heap").count(), 1, "{text}");
+        assert!(text.len() <= 200, "{} chars: {text}", text.len());
+    }
+}

@@ -54,8 +54,8 @@ fn parameters_and_inputs_outside_their_ranges_are_refused() {
     assert!(matches!(e, Error::OutOfRange { name: "s", .. }), "{e}");
     let e = Chute::new(&p, 1.0, p.mu_2 / p.phi).unwrap_err();
     assert!(matches!(e, Error::OutOfRange { name: "half_width", .. }), "{e}");
-    assert!(matches!(heap::surface_velocity(&p, 25f64.to_radians()), Err(Error::NoSolution(_))));
-    assert!(matches!(heap::surface_velocity(&p, 40f64.to_radians()), Err(Error::NoSolution(_))));
+    assert!(matches!(heap::surface_velocity(&p, 25f64.to_radians()), Err(Error::NoStationaryState { .. })));
+    assert!(matches!(heap::surface_velocity(&p, 40f64.to_radians()), Err(Error::NoStationaryState { .. })));
 }
 
 /// Issue 14's table of h_stop (Pouliquen 1999's law with Forterre & Pouliquen 2003's fit),

@@ -130,6 +130,22 @@ def chute(pressure, phi_w):
     return width, jump
 
 
+def loosest_moving_top(mu_loose, s, route):
+    """phi_c where H'(phi) = 0 for the linear-friction closure mu(u) = mu + (mu_loose - mu) u/Delta,
+    H = (r S + F)/(1 + mu(u) r), F = F0 ln(Delta/u), r = muN/muT: (A) the root of the
+    analytic dH/du numerator F0 (1 + mu r)/u + (r S + F) r (mu_loose - mu)/Delta, (B) the root
+    of mpmath's numerical derivative of H(u)."""
+    d, r = P["phi_max"] - P["phi_m"], P["dilatancy"]
+    mu_of = lambda u: P["mu"] + (mu_loose - P["mu"]) * u / d
+    f_of = lambda u: P["f0"] * mp.log(d / u)
+    if route == "analytic":
+        g = lambda u: P["f0"] * (1 + mu_of(u) * r) / u + (r * s + f_of(u)) * r * (mu_loose - P["mu"]) / d
+    else:
+        g = lambda u: mp.diff(lambda v: (r * s + f_of(v)) / (1 + mu_of(v) * r), u)
+    u = mp.findroot(g, (d / 2, 2 * d), solver="anderson")
+    return P["phi_max"] - u
+
+
 def main():
     theta = mpf(float(mp.radians(25)))  # the double the tests pass
     cases = []
@@ -161,6 +177,12 @@ def main():
         width, jump = chute(mpf(float(pressure)), mpf(0.6))
         cases.append(dict(kind="chute-layer-width", params=PF, theta=0.0, p=float(pressure), phi_w=0.6, value=float(width)))
         cases.append(dict(kind="chute-velocity-jump", params=PF, theta=0.0, p=float(pressure), phi_w=0.6, value=float(jump)))
+    # The linear-friction closure's loosest moving top (H' = 0) under S = 2.
+    for mu_loose in ["0.3"]:
+        ml, sh = mpf(float(mu_loose)), mpf(2)
+        pa, pb = loosest_moving_top(ml, sh, "analytic"), loosest_moving_top(ml, sh, "diff")
+        assert abs(pa - pb) < mpf(10) ** -25, (pa, pb)
+        cases.append(dict(kind="loosest-moving-top", params=PF, theta=0.0, s=2.0, mu_loose=float(mu_loose), value=float(pa)))
     # theta_max = atan(mu + muT/muN) where the sum exceeds the largest double.
     mu, dil = mpf(float("1e308")), mpf(float("1e-308"))
     extreme = dict(PF, mu=1e308, dilatancy=1e-308)

@@ -13,15 +13,18 @@ use crate::error::{check, Error, Range, Result};
 use crate::model::mu_i::MuIParams;
 
 /// The surface velocity of a steady heap flow relative to the deep pile: 0 for a heap at
-/// rest (tanθ ≤ μs); for tanθ > μs an [`Error::NoSolution`] that says why μ(I) has no
-/// localized stationary state. θ must lie in [0, π/2).
+/// rest (tanθ ≤ μs); for tanθ > μs an [`Error::NoStationaryState`] whose reason says why
+/// μ(I) has none (said once: the variant's message already says "no stationary state").
+/// θ must lie in [0, π/2).
 ///
 /// ```
 /// use granshear::{analytic::mu_i::heap, model::mu_i::MuIParams};
 /// let p = MuIParams::default();
 /// assert_eq!(heap::surface_velocity(&p, 15f64.to_radians())?, 0.0);
 /// let e = heap::surface_velocity(&p, 25f64.to_radians()).unwrap_err().to_string();
-/// assert!(e.contains("no localized stationary state"), "{e}");
+/// assert!(e.starts_with("mu(I) has no stationary state on a heap: "), "{e}");
+/// assert_eq!(e.matches("stationary").count(), 1, "{e}");
+/// assert!(e.len() <= 200, "{e}");
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn surface_velocity(params: &MuIParams, theta: f64) -> Result<f64> {
@@ -32,16 +35,13 @@ pub fn surface_velocity(params: &MuIParams, theta: f64) -> Result<f64> {
     if tan <= params.mu_s {
         return Ok(0.0);
     }
-    Err(Error::NoSolution(if tan < params.mu_2 {
+    let reason = if tan < params.mu_2 {
         format!(
-            "local mu(I) has no localized stationary state on a heap: tau_xz/tau_zz = tan(theta) = {tan} at \
-             every depth fixes I = I0 (tan(theta) - mu_s)/(mu_2 - tan(theta)), so the shear rate grows as \
-             sqrt(z) and the velocity diverges with depth"
+            "tan(theta) = {tan} fixes the same I at every depth, so the shear rate grows as sqrt(z) and V \
+             diverges with depth"
         )
     } else {
-        format!(
-            "tan(theta) = {tan} >= mu_2 = {}: the whole heap accelerates, no stationary state",
-            params.mu_2
-        )
-    }))
+        format!("tan(theta) = {tan} >= mu_2 = {}: the whole pile accelerates", params.mu_2)
+    };
+    Err(Error::NoStationaryState { rheology: "mu(I)", flow: "heap", reason })
 }

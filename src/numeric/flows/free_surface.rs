@@ -427,7 +427,7 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
             error += bound;
             warnings.push(format!(
                 "underflow: below z = {} (u = phiM - phi < e^-700) V - V(bottom) < {bound:e}, given as 0",
-                depths[deep]
+                crate::format::shortest(depths[deep])
             ));
         }
         let deepest = compactions[..deep].last().map_or(0.0, |c| c.gap);

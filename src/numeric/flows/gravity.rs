@@ -93,6 +93,21 @@ fn log_gap_of_odds(phi_max: f64, y: f64) -> f64 {
     }
 }
 
+/// A sign change of `excess` (negative at `start`) between `start` and `limit` > `start`,
+/// found in growing steps that never pass `limit`; None when `excess` is still negative (or
+/// NaN) at `limit`.
+fn bounded_bracket(mut excess: impl FnMut(f64) -> f64, start: f64, limit: f64) -> Option<(f64, f64)> {
+    let (mut low, mut step) = (start, 0.25);
+    while low < limit {
+        let high = (low + step).min(limit);
+        if excess(high) >= 0.0 {
+            return Some((low, high));
+        }
+        (low, step) = (high, step * 1.5);
+    }
+    None
+}
+
 /// Below this ln u (u ≈ 1e-304), F′ = F0/u is near overflow and u near underflow: the
 /// density ODEs and τzz take F and u F′ from ln u ([`Closure::contact_stress_at_log_gap`],
 /// [`Closure::contact_stress_log_slope`]), so a thick layer keeps compacting and its
@@ -380,8 +395,22 @@ impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
             }
         };
         let root_cause = |e: Error| failure.take().unwrap_or(e);
-        let start = log_odds(self.rest_top);
         let lowest = star.map(log_odds);
+        // A moving layer needs H′ > 0 from its top down (dφ/dz = φ/H′): where a closure
+        // makes H′ vanish at a looser φ_c (μ falling as the packing loosens, as with the
+        // linear-friction closure), no top looser than φ_c exists, and the search stops
+        // just short of it (at φ_c itself dφ/dz is infinite).
+        let bound = self.loosest_moving_top(lowest.unwrap_or(log_odds(self.rest_top)))?;
+        let loosest = bound.map(|(limit, _)| limit);
+        let start = loosest.map_or(log_odds(self.rest_top), |c| c.min(log_odds(self.rest_top)));
+        let too_loose = || {
+            let phi_c = bound.map_or(f64::NAN, |(_, c)| from_log_odds(phi_max, c).phi);
+            Error::NoSolution(format!(
+                "no moving layer conserves mass: it needs a top looser than phi = {}, where H' = 0 \
+                 (tau_zz = H(phi) stops growing); raise mu_loose or lower s",
+                crate::format::shortest(phi_c)
+            ))
+        };
         // The moving profile through φ0(0) compacts faster than the resting one, so its
         // deficit is smaller and the root lies at looser tops. Where the two laws nearly
         // coincide (μ μN/μT → 0) rounding can give the start either sign: then search
@@ -392,11 +421,18 @@ impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
                 Some(_) => Ok((start, start)),
                 None => expand_bracket(excess, start, -0.25, 1.5, 60),
             }
+        } else if let Some(limit) = loosest {
+            bounded_bracket(excess, start, limit).ok_or_else(too_loose)
         } else {
             expand_bracket(excess, start, 0.25, 1.5, 60)
         };
-        let (a, b) = bracket
-            .map_err(|e| root_cause(Error::NoSolution(format!("no top compaction conserves mass: {e}"))))?;
+        let (a, b) = match bracket {
+            // The bound's own error, said once.
+            Err(e @ Error::NoSolution(_)) => return Err(e),
+            other => other.map_err(|e| {
+                root_cause(Error::NoSolution(format!("no top compaction conserves mass: {e}")))
+            })?,
+        };
         let (a, b) = match lowest {
             Some(low) => (a.max(low), b.max(low)),
             None => (a, b),
@@ -417,6 +453,29 @@ impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
         evaluations += spent.get();
         // The root is in ln(u/φ): δφ = (φu/φM) δy.
         Ok((top, top.phi * top.gap / phi_max * (root.error_estimate.abs() + floor), evaluations))
+    }
+
+    /// The log-odds just short of the loosest compaction φ_c where u H′(φ) = 0, and φ_c's
+    /// own log-odds, for a closure whose H′ changes sign above the log-odds `tightest` (φ*
+    /// or φ0(0)); None when H′ > 0 at every looser packing (the paper's closure: H′ =
+    /// F′/λ). A scan looser in growing steps up to φ ≈ 1e-300, then Brent on the sign change.
+    fn loosest_moving_top(&self, tightest: f64) -> Result<Option<(f64, f64)>> {
+        let phi_max = self.closure.phi_max();
+        let slope = |y: f64| self.moving_gap_slope(from_log_odds(phi_max, y), y);
+        if slope(tightest) <= 0.0 {
+            return Ok(Some((tightest, tightest)));
+        }
+        let (mut low, mut step) = (tightest, 0.25);
+        while low < 700.0 {
+            let high = low + step;
+            if slope(high) <= 0.0 {
+                let root = Brent::default().find(slope, low, high)?;
+                // Short of φ_c by a margin that keeps dy/dz = −φM/(u H′) integrable there.
+                return Ok(Some((root.value - 1e-6 * (1.0 + root.value.abs()), root.value)));
+            }
+            (low, step) = (high, step * 1.5);
+        }
+        Ok(None)
     }
 
     /// Solves for φ(0) by mass conservation, with localization, and the velocity drop.
