@@ -518,7 +518,12 @@ fn analytic(quantity: Quantity, params: &Params, inputs: &Inputs) -> Result<Eval
         Quantity::GravityPhiTop | Quantity::GravityPhiBottom | Quantity::GravityLocalizationDepth => {
             let (h, phi0, s) = (need(Input::H)?, need(Input::Phi0)?, need(Input::S)?);
             let solution = paper(GravityFlow::new(params, paper_closure, h, phi0, s)?.closed_form())??;
-            let method = "closed-form masses of the logistic profiles, Brent on ln u(0)";
+            // Only a localized layer needs the root search; at rest or moving all the way
+            // down the layer is the closed forms alone.
+            let method = match solution.state {
+                ShearState::Localized => "closed-form masses of the logistic profiles, Brent on ln(u(0)/u*)",
+                _ => "closed form: logistic profiles (at rest, or moving through the whole layer)",
+            };
             Evaluation::gravity(quantity, solution, method)
         }
         Quantity::ChutePhiStar => {
@@ -563,9 +568,19 @@ fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs
     };
     let bounds = |value: f64, method: &'static str| Evaluation::closed_form(value, method);
     Ok(match quantity {
-        Quantity::ThetaMin => bounds(closure.free_surface_tan_range().0.atan(), "closure bounds: sup mu"),
-        Quantity::ThetaMax => {
-            bounds(closure.free_surface_tan_range().1.atan(), "closure bounds: inf(mu + muT/muN)")
+        // atan of the closure's bounds on tanθ (no root): the rounding of the bound carried
+        // through atan (d atanx = dx/(1 + x²)) and of atan itself.
+        Quantity::ThetaMin | Quantity::ThetaMax => {
+            let (low, high) = closure.free_surface_tan_range();
+            let (tan, method) = if quantity == Quantity::ThetaMin {
+                (low, "closed form in the closure: theta_min = atan(sup mu)")
+            } else {
+                (high, "closed form in the closure: theta_max = atan(inf(mu + muT/muN))")
+            };
+            let theta = tan.atan();
+            // x/(1 + x²) as 1/(1/x + x): finite for x = 0 and x = ∞ (μ + μT/μN overflowing).
+            let rounding = 2.0 * f64::EPSILON * (theta + 1.0 / (tan.recip() + tan));
+            solved(Some(theta), Some(rounding), method, vec![])
         }
         Quantity::HeapPhi => {
             let found = surface()?.compactions(&[need(Input::Z)?])?;
@@ -601,8 +616,13 @@ fn numeric<C: Closure + ?Sized>(quantity: Quantity, closure: &C, inputs: &Inputs
             let method = "numeric: Brent on S = mu F(phi*)";
             match general_gravity::phi_star_estimated(closure, need(Input::S)?)? {
                 Some((star, error)) => solved(Some(star.phi), Some(error), method, vec![]),
-                // Without friction at φM the layer always moves: φ* = φM exactly.
-                None => bounds(closure.phi_max(), method),
+                // Without friction at φM the layer always moves: φ* = φM exactly, no root.
+                None => solved(
+                    Some(closure.phi_max()),
+                    Some(0.0),
+                    "exact: phi* = phi_M without friction at phi_M",
+                    vec![],
+                ),
             }
         }
         Quantity::GravityPhiTop

@@ -56,11 +56,8 @@ enum Path {
 /// removes an entry when the fix lands; an entry with no violation left is reported as
 /// stale so that it is removed.
 const KNOWN_OPEN: &[(&str, Path, &str)] = &[
-    // Issue 11, "Deep layers", bullet `eval plate-flux` with h/L ≳ 710: a plate of h = 3666
-    // (θ 1e-11 above θmin) returns a NaN error estimate. plate-flux has no closed form, so
-    // the default path is the numeric one.
-    ("plate-flux", Path::Default, "issue 11 deep layers: plate-flux for h/L beyond ~700 (NaN estimate)"),
-    ("plate-flux", Path::Numeric, "issue 11 deep layers: plate-flux for h/L beyond ~700 (NaN estimate)"),
+    // Empty: the last entry (plate-flux at h/L ≈ 760 near θmin, a NaN estimate) is held
+    // to the audit like every other case since the plate flux works in ln u.
 ];
 
 /// Quantities this audit does not draw, each with the test that holds it to independent
@@ -159,7 +156,10 @@ fn check(case: &Case, path: Path, tally: &mut Tally) -> Option<Vec<String>> {
             }
         }
         None => {
-            if path == Path::Numeric && !result.method.starts_with("closed form") {
+            // A result is numeric when its method names a numeric method (on either path).
+            let numeric =
+                ["numeric", "Brent", "DOP853", "tanh-sinh"].iter().any(|m| result.method.contains(m));
+            if numeric {
                 tally.without_estimate += 1;
             }
             if err > floor {
@@ -242,6 +242,14 @@ fn every_quantity_against_the_random_audit() {
             tally.violations.len(),
             open.len()
         );
+        // Every result not a closed form carries an estimate (a root without one hides its
+        // bracket and its conditioning).
+        if tally.without_estimate > 0 {
+            failures.push(format!(
+                "{name} [{path:?}]: {} numeric results without an error estimate",
+                tally.without_estimate
+            ));
+        }
         failures.append(&mut tally.violations);
         open_all.append(open);
     }

@@ -202,7 +202,41 @@ fn closed_form_localized_layers_near_phi_max_and_with_underflowing_u_star() {
         assert!(err < 2e-12, "h = {}, s = {}: z_loc {z} vs {} ({err:e})", case.h, case.s, case.value);
         let top = eval("gravity-phi-top", &case.params, inputs).unwrap().value.unwrap();
         assert!((top - case.phi_top).abs() <= 4.0 * f64::EPSILON, "phi(0) {top} vs {}", case.phi_top);
+        // The root search carries estimates that cover the error and are not absurd.
+        for (q, want) in [("gravity-localization-depth", case.value), ("gravity-phi-top", case.phi_top)] {
+            let e = eval(q, &case.params, inputs).unwrap();
+            assert!(e.method.contains("Brent"), "{q}: {}", e.method);
+            let (got, estimate) =
+                (e.value.unwrap(), e.error_estimate.expect("a Brent root carries an estimate"));
+            let input_rounding = if q == "gravity-localization-depth" { 6.5e-12 * want } else { 0.0 };
+            assert!(
+                (got - want).abs() <= estimate + input_rounding,
+                "{q}: error {:e} > {estimate:e}",
+                got - want
+            );
+            assert!(estimate < 1e-10 * want.abs(), "{q} h = {}: absurd estimate {estimate:e}", case.h);
+        }
     }
+}
+
+#[test]
+fn every_numeric_result_carries_an_estimate_and_names_its_method() {
+    let numeric = Options { method: granshear::eval::Method::Numeric, ..Options::default() };
+    let p = Params::default();
+    for (q, exact) in [("theta-min", p.mu.atan()), ("theta-max", (p.mu + 1.0 / p.dilatancy).atan())] {
+        let e = evaluate_with(Quantity::from_name(q).unwrap(), &p, &Inputs::default(), &numeric).unwrap();
+        let (got, estimate) = (e.value.unwrap(), e.error_estimate.expect("an estimate"));
+        assert!(e.method.starts_with("closed form in the closure"), "{q}: {}", e.method);
+        assert!((got - exact).abs() <= estimate && estimate < 1e-15, "{q}: {got} {exact} {estimate:e}");
+    }
+    // Without friction at φM, φ* = φM exactly: no Brent root, and the method says so.
+    let frictionless = Params { mu: 0.0, ..p };
+    let linear = Options { mu_loose: Some(0.3), ..numeric };
+    let inputs = Inputs { s: Some(2.0), ..Inputs::default() };
+    let e = evaluate_with(Quantity::from_name("gravity-phi-star").unwrap(), &frictionless, &inputs, &linear)
+        .unwrap();
+    assert_eq!((e.value, e.error_estimate), (Some(p.phi_max), Some(0.0)));
+    assert!(!e.method.contains("Brent"), "{}", e.method);
 }
 
 #[test]

@@ -153,6 +153,23 @@ pub struct GravityLayer {
     pub localization_depth: Option<f64>,
     /// Evaluations of the mass balance spent by the root search (0 for closed forms).
     pub evaluations: u32,
+    /// Estimates of the absolute errors of φ(0), φ(h) and the localization depth where
+    /// they come from the root search (localized layers); None for the closed forms.
+    pub errors: Option<LayerErrors>,
+}
+
+/// The absolute error estimates of a localized [`GravityLayer`]: Brent's bracket on
+/// d = ln(u(0)/u*) widened by the rounding of the mass balance over its slope (the
+/// conditioning of the root), carried to φ(0) by δφ(0) = u(0) δd, to the localization
+/// depth by dz_loc/dd = L φM/φ(0), and to φ(h) along the static law dφ/dz = φu/(φM L0).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct LayerErrors {
+    /// Of φ(0).
+    pub phi_top: f64,
+    /// Of φ(h).
+    pub phi_bottom: f64,
+    /// Of the localization depth.
+    pub localization_depth: f64,
 }
 
 /// φ(0), φ(h) and the localization depth of a layer of height h at rest with φ0(0) =
@@ -201,6 +218,7 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
             phi_bottom: bottom,
             localization_depth: Some(0.0),
             evaluations: 0,
+            errors: None,
         });
     }
     let uniform = phi_top_uniform(p, h, phi0)?;
@@ -218,6 +236,7 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
             phi_bottom: uniform_bottom,
             localization_depth: None,
             evaluations: 0,
+            errors: None,
         });
     }
     let star = phi_star(p, s)?;
@@ -257,12 +276,33 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
     let log_top_gap = log_star_gap + root.value;
     let top = Compaction::from_gap(p.phi_max, log_top_gap.exp());
     let depth = depth_of(root.value).clamp(0.0, h);
+    let bottom = logistic::profile(p.phi_max, star, (h - depth) / l0);
+    // The balance is a sum of terms each rounded to a few ε of its size: that noise over
+    // the balance's slope (a secant) bounds how far rounding moves the root, beyond Brent's
+    // bracket. 16ε covers the ln1p/expm1 chains of each term.
+    let d = root.value;
+    let static_term = excess(d) - l * log_phi_ratio(d) + l0 * rest_deficit;
+    let noise =
+        16.0 * f64::EPSILON * (l * log_phi_ratio(d).abs() + l0 * rest_deficit.abs() + static_term.abs());
+    let step = 1e-7 * d.abs().max(1e-3);
+    let slope = ((excess(d + step) - excess(d - step)) / (2.0 * step)).abs();
+    let conditioned = if slope > 0.0 && (noise / slope).is_finite() { noise / slope } else { 0.0 };
+    let d_error = root.error_estimate.abs() + conditioned;
+    let depth_error = l * p.phi_max / top.phi * d_error + 8.0 * f64::EPSILON * (l * (d.abs() + 1.0) + depth);
+    let phi_top_error = top.gap * d_error + 4.0 * f64::EPSILON * top.phi;
+    let phi_bottom_error =
+        bottom.phi * bottom.gap / (p.phi_max * l0) * depth_error + 8.0 * f64::EPSILON * bottom.phi;
     Ok(GravityLayer {
         state: ShearState::Localized,
         phi_top: top,
-        phi_bottom: logistic::profile(p.phi_max, star, (h - depth) / l0),
+        phi_bottom: bottom,
         localization_depth: Some(depth),
         evaluations: root.evaluations,
+        errors: Some(LayerErrors {
+            phi_top: phi_top_error,
+            phi_bottom: phi_bottom_error,
+            localization_depth: depth_error,
+        }),
     })
 }
 

@@ -54,11 +54,19 @@ pub struct GravitySolution {
 impl GravitySolution {
     /// The closed-form layer, with the loose-top warning for φm.
     pub fn from_layer(layer: &GravityLayer, phi_m: f64) -> Self {
+        // A localized layer's root search carries estimates; the other states are closed forms.
+        let with = |value: f64, error: Option<f64>| match error {
+            Some(e) => Estimate::estimated(value, e, layer.evaluations),
+            None => Estimate::exact(value),
+        };
+        let errors = layer.errors;
         GravitySolution {
             state: layer.state,
-            phi_top: Estimate::exact(layer.phi_top.phi),
-            phi_bottom: Estimate::exact(layer.phi_bottom.phi),
-            localization_depth: layer.localization_depth.map(Estimate::exact),
+            phi_top: with(layer.phi_top.phi, errors.map(|e| e.phi_top)),
+            phi_bottom: with(layer.phi_bottom.phi, errors.map(|e| e.phi_bottom)),
+            localization_depth: layer
+                .localization_depth
+                .map(|z| with(z, errors.map(|e| e.localization_depth))),
             phi_star: None,
             velocity_drop: None,
             evaluations: layer.evaluations,
