@@ -359,3 +359,19 @@ fn profile_extents_beyond_the_largest_double_are_refused_naming_the_flag() {
     assert!(deep.velocity.iter().chain(&deep.tau_zz).all(|v| v.is_finite()), "{deep:?}");
     assert!(deep.warnings.iter().any(|w| w.contains("underflow") && w.len() < 200), "{:?}", deep.warnings);
 }
+
+#[test]
+fn linear_friction_heap_flux_near_theta_min_is_covered_by_its_estimate() {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let case = all.iter().find(|c| c["kind"] == "heap-flux-linear-friction").expect("the case");
+    let params: Params = serde_json::from_value(case["params"].clone()).unwrap();
+    let (theta, want) = (case["theta"].as_f64().unwrap(), case["value"].as_f64().unwrap());
+    let options = Options { mu_loose: case["mu_loose"].as_f64(), ..Options::default() };
+    let inputs = Inputs { theta: Some(theta), ..Inputs::default() };
+    let e = evaluate_with(Quantity::from_name("heap-flux").unwrap(), &params, &inputs, &options).unwrap();
+    let (got, estimate) = (e.value.unwrap(), e.error_estimate.unwrap());
+    // The quadrature alone claimed 1.7e-17 here, against an error of 5.5e-16 (μ(φ) rounded).
+    assert!((got - want).abs() <= estimate, "error {:e} > estimate {estimate:e}", got - want);
+    assert!(estimate < 1e-11 * want, "absurd estimate {estimate:e} for {want}");
+}

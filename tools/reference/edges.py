@@ -183,6 +183,19 @@ def main():
         pa, pb = loosest_moving_top(ml, sh, "analytic"), loosest_moving_top(ml, sh, "diff")
         assert abs(pa - pb) < mpf(10) ** -25, (pa, pb)
         cases.append(dict(kind="loosest-moving-top", params=PF, theta=0.0, s=2.0, mu_loose=float(mu_loose), value=float(pa)))
+    # Q_heap of the linear-friction closure 7e-11 (of the range) above theta_min = atan(mu_dense):
+    # the rounding of mu(phi) at each node, not the quadrature, is the error there.
+    # numeric_flows.general_heap: tanh-sinh in u vs Gauss-Legendre in y, checked to 1e-30.
+    import numeric_flows as nf  # sets mp.dps = 40 on import: restored below
+
+    mp.dps = 50
+    lf = dict(phi_m=0.615474, phi_max=0.651024, f0=0.522954, mu_t0=8.625944, mu=0.887981, dilatancy=1.548174)
+    lp = {k: mpf(v) for k, v in lf.items()}
+    lp.update(closure="linear-friction", mu_loose=mpf(0.872663), mu_dense=lp["mu"])
+    th = 0.7261349464867969
+    with mp.workdps(40):
+        q = nf.q_heap_flux(lp, {"theta": mpf(th)}, True)
+    cases.append(dict(kind="heap-flux-linear-friction", params=lf, theta=th, mu_loose=0.872663, value=float(q)))
     # theta_max = atan(mu + muT/muN) where the sum exceeds the largest double.
     mu, dil = mpf(float("1e308")), mpf(float("1e-308"))
     extreme = dict(PF, mu=1e308, dilatancy=1e-308)

@@ -236,12 +236,52 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
 
     /// V_heap(0) = ∫_{φm}^{φM} |V′| G′ dφ/φ (eq. vheap for any closure).
     pub fn surface_velocity(&self) -> Integral {
-        self.integrate_gap(|c| self.velocity_density(c), 0.0, self.delta())
+        let integral = self.integrate_gap(|c| self.velocity_density(c), 0.0, self.delta());
+        self.with_friction_rounding(integral, 1.5, |node| node.velocity_density(self.cos_theta))
     }
 
     /// Q_heap = ∫_{φm}^{φM} G |V′| G′ dφ/φ (eq. qheap for any closure).
     pub fn flux(&self) -> Integral {
-        self.integrate_gap(|c| self.node(c).flux_density(self.cos_theta), 0.0, self.delta())
+        let integral = self.integrate_gap(|c| self.node(c).flux_density(self.cos_theta), 0.0, self.delta());
+        self.with_friction_rounding(integral, 2.5, |node| node.flux_density(self.cos_theta))
+    }
+
+    /// Where μ(φ) is computed at each node (a closure whose μ varies), its rounding (a few
+    /// ε μ) enters tanθ − μ and K = 1 − (μN/μT)(tanθ − μ), to which the integrand is
+    /// ∝ (tanθ − μ)^{1/2} K^{−k}: near θmin (tanθ − μ → 0 at one end) that, not the
+    /// quadrature, is the error (seen 33 times the quadrature's estimate). Added as the
+    /// integral of |density| · 4ε μ (1/(2|tanθ − μ|) + k (μN/μT)/|K|) (one more
+    /// quadrature, only for such closures). The paper's μ is an input, exact.
+    fn with_friction_rounding(
+        &self,
+        integral: Integral,
+        k_power: f64,
+        density: impl Fn(&Node) -> f64,
+    ) -> Integral {
+        if self.constant_factors.is_some() {
+            return integral;
+        }
+        let cl = self.closure;
+        let sensitivity = self.integrate_gap(
+            |c| {
+                let node = self.node(c);
+                let relative = cl.friction(c).abs()
+                    * (0.5 / node.excess.abs() + k_power * cl.dilatancy(c).abs() * node.inv_k.abs());
+                let term = density(&node).abs() * 4.0 * f64::EPSILON * relative;
+                if term.is_finite() {
+                    term
+                } else {
+                    0.0
+                }
+            },
+            0.0,
+            self.delta(),
+        );
+        Integral {
+            error_estimate: integral.error_estimate + sensitivity.value.abs() + sensitivity.error_estimate,
+            evaluations: integral.evaluations + sensitivity.evaluations,
+            ..integral
+        }
     }
 
     /// V_heap where the gap is u: ∫₀ᵘ |V′| G′ du/φ, the velocity left to lose below.
