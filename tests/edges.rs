@@ -375,3 +375,28 @@ fn linear_friction_heap_flux_near_theta_min_is_covered_by_its_estimate() {
     assert!((got - want).abs() <= estimate, "error {:e} > estimate {estimate:e}", got - want);
     assert!(estimate < 1e-11 * want, "absurd estimate {estimate:e} for {want}");
 }
+
+#[test]
+fn chute_jump_estimates_cover_walls_near_phi_m_and_phi_star() {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let mut seen = 0;
+    for case in all.iter().filter(|c| c["kind"] == "edge-chute-jump") {
+        let params: Params = serde_json::from_value(case["params"].clone()).unwrap();
+        let options = Options {
+            method: granshear::eval::Method::Numeric,
+            mu_loose: case["mu_loose"].as_f64(),
+            ..Options::default()
+        };
+        let inputs = Inputs { p: case["p"].as_f64(), phi_w: case["phi_w"].as_f64(), ..Inputs::default() };
+        let want = case["value"].as_f64().unwrap();
+        let e =
+            evaluate_with(Quantity::from_name("chute-velocity-jump").unwrap(), &params, &inputs, &options)
+                .unwrap();
+        let (got, estimate) = (e.value.unwrap(), e.error_estimate.unwrap());
+        assert!((got - want).abs() <= estimate, "{case}: error {:e} > estimate {estimate:e}", got - want);
+        assert!(estimate < 1e-6 * want, "{case}: absurd estimate {estimate:e} for {want:e}");
+        seen += 1;
+    }
+    assert_eq!(seen, 3);
+}

@@ -196,6 +196,25 @@ def main():
     with mp.workdps(40):
         q = nf.q_heap_flux(lp, {"theta": mpf(th)}, True)
     cases.append(dict(kind="heap-flux-linear-friction", params=lf, theta=th, mu_loose=0.872663, value=float(q)))
+    # Chute jumps with phi_w 5e-8 above phi_m (paper) and 1 - 1e-7 of the way to phi* (linear
+    # friction), where the rounding near the wall / of P - F was missing from the estimate.
+    # numeric_flows.q_chute_velocity_jump: phi-integral in u vs y (and vs z for the paper).
+    jumps = [
+        (dict(phi_m=0.522071, phi_max=0.590906, f0=0.683176, mu_t0=8.387398, mu=0.398177, dilatancy=0.517635),
+         None, 0.004812467618096558, 0.522071000024355),
+        (dict(phi_m=0.607899, phi_max=0.799916, f0=0.242672, mu_t0=1.797555, mu=0.519625, dilatancy=6.1266),
+         0.417319, 0.8313251440309953, 0.7936704477600444),
+        (dict(phi_m=0.560036, phi_max=0.786057, f0=1.360546, mu_t0=1.313778, mu=0.658114, dilatancy=16.065775),
+         0.556324, 0.19483680398876158, 0.5901925075244839),
+    ]
+    for jf, ml, pressure, phi_w in jumps:
+        jp = {k: mpf(v) for k, v in jf.items()}
+        if ml is not None:
+            jp.update(closure="linear-friction", mu_loose=mpf(ml), mu_dense=jp["mu"])
+        with mp.workdps(40):
+            v = nf.q_chute_velocity_jump(jp, {"p": mpf(pressure), "phi_w": mpf(phi_w)}, True)
+        cases.append(dict(kind="edge-chute-jump", params=jf, theta=0.0, mu_loose=ml, p=pressure, phi_w=phi_w, value=float(v)))
+    mp.dps = 50
     # theta_max = atan(mu + muT/muN) where the sum exceeds the largest double.
     mu, dil = mpf(float("1e308")), mpf(float("1e-308"))
     extreme = dict(PF, mu=1e308, dilatancy=1e-308)

@@ -171,15 +171,29 @@ impl<'c, C: Closure + ?Sized> ChuteSolver<'c, C> {
     }
 
     /// Vplug − Vw = ∫_{φw}^{φ*} ((P − F)/μN)^{1/2} (−J′) dφ/φ. φm < φw < φ*.
+    ///
+    /// The estimate adds the rounding of P − F, which cancels towards the plug: relative
+    /// 4εP/(P − F(φw)) of the jump (P − F is smallest, and (P − F)^{1/2} least weighted,
+    /// at the plug; for φw within 1e-7 of φ* this was the error, 6–16 times the rule's).
     pub fn velocity_jump(&self, phi_w: f64) -> Result<Integral> {
-        self.layer_integral(phi_w, |c| self.shear_rate(c) * self.layer_slope(c) / c.phi)
+        let jump = self.layer_integral(phi_w, |c| self.shear_rate(c) * self.layer_slope(c) / c.phi)?;
+        let wall = self.check_wall(phi_w)?;
+        let margin = self.pressure - self.closure.contact_stress(wall);
+        let cancellation = 4.0 * f64::EPSILON * self.pressure / margin * jump.value.abs();
+        let cancellation = if cancellation.is_finite() { cancellation } else { 0.0 };
+        Ok(Integral { error_estimate: jump.error_estimate + cancellation, ..jump })
     }
 
     /// ∫ from the plug edge u* to the wall u_w. The estimate adds the integrand at u*
-    /// times u*'s own error: for φw close to φ* that sensitivity, not the rule, dominates.
+    /// times u*'s own error: for φw close to φ* that sensitivity, not the rule, dominates;
+    /// and the integrand at u_w times an ulp of φM (2ε φM), the rounding of the compaction
+    /// φ = φM − u through which the integrand is computed near φm (for φw within 1e-8 of
+    /// φm the error was 2–8 times the rule's estimate).
     fn layer_integral(&self, phi_w: f64, f: impl Fn(Compaction) -> f64) -> Result<Integral> {
         let wall = self.check_wall(phi_w)?;
-        let edge = f(self.plug).abs() * self.plug_gap_error;
+        let wall_rounding = f(wall).abs() * 2.0 * f64::EPSILON * self.closure.phi_max();
+        let edge = f(self.plug).abs() * self.plug_gap_error
+            + if wall_rounding.is_finite() { wall_rounding } else { 0.0 };
         // The integrands grow like 1/u towards the plug edge; over more than e^{40} in u the
         // rule in u loses digits (P/F0 = 300: 1.5e-9; 700: 3.5 %), so integrate in ln u,
         // where u f(u) is smooth.
