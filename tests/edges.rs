@@ -400,3 +400,40 @@ fn chute_jump_estimates_cover_walls_near_phi_m_and_phi_star() {
     }
     assert_eq!(seen, 3);
 }
+
+#[test]
+fn thick_gravity_layers_closed_form_at_any_h_general_path_refused_beyond_1e10_l0() {
+    use granshear::Error;
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let numeric = Options { method: granshear::eval::Method::Numeric, ..Options::default() };
+    let mut seen = 0;
+    for case in all.iter().filter(|c| c["kind"] == "gravity-localized-thick") {
+        let h = case["h"].as_f64().unwrap();
+        let inputs =
+            Inputs { h: Some(h), phi0: case["phi0"].as_f64(), s: case["s"].as_f64(), ..Inputs::default() };
+        let (z_want, top_want) = (case["value"].as_f64().unwrap(), case["phi_top"].as_f64().unwrap());
+        let p = Params::default();
+        let z = eval("gravity-localization-depth", &p, inputs).unwrap();
+        let top = eval("gravity-phi-top", &p, inputs).unwrap();
+        assert!(
+            common::relative_error(z.value.unwrap(), z_want) < 2e-12,
+            "h = {h}: {:?} vs {z_want}",
+            z.value
+        );
+        assert!((top.value.unwrap() - top_want).abs() <= 4.0 * f64::EPSILON, "h = {h}: {:?}", top.value);
+        let general = evaluate_with(Quantity::from_name("gravity-phi-top").unwrap(), &p, &inputs, &numeric);
+        // L0 = F0/φM = 1/0.65 at the defaults.
+        if h < 1e10 / 0.65 {
+            let e = general.unwrap();
+            let err = (e.value.unwrap() - top_want).abs();
+            assert!(err <= e.error_estimate.unwrap(), "h = {h}: error {err:e} > {:?}", e.error_estimate);
+        } else {
+            let e = general.unwrap_err();
+            assert!(matches!(e, Error::OutOfRange { name: "h", .. }), "{e}");
+            assert!(e.to_string().len() <= 200, "{e}");
+        }
+        seen += 1;
+    }
+    assert_eq!(seen, 3);
+}

@@ -269,7 +269,15 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
     // rounding must not carry u(0) = e^{ln u* + d} past φM (ln u* + d rounds by ~|ln u*| ε).
     let margin = 4.0 * f64::EPSILON * (2.0 + log_star_gap.abs());
     let loosest = (p.phi_max * (1.0 - margin)).ln() - log_star_gap;
-    let deepest = (h / l + log_tight - log_one_plus_exp(log_a_deep)).min(loosest);
+    // h/L − ln(1 + a* e^{h/L}) with the h/L cancelled by hand where a* e^{h/L} > 1: summed,
+    // the two cancel to nothing once h/L exceeds 2^53 times the rest (h ≳ 1e17 L: the
+    // bracket was [0, 0]).
+    let deep_odds = if log_a_deep > 0.0 {
+        -log_a_star - (-log_a_deep).exp().ln_1p()
+    } else {
+        h / l - log_a_deep.exp().ln_1p()
+    };
+    let deepest = (deep_odds + log_tight).min(loosest);
     let root = Brent::default()
         .find(excess, 0.0, deepest)
         .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;

@@ -202,9 +202,13 @@ fn thicknesses_from_1e_minus_8_to_1e6() {
                     assert!(solution.phi_top.phi > 0.0 && solution.phi_bottom.gap >= 0.0);
                 }
                 // φM − φ underflows in the static descent: a typed error; or u* underflows
-                // and the layer would localize there: S refused with its range.
+                // and the layer would localize there: S refused with its range; or the layer
+                // is thicker than the general path resolves (1e10 L0): h refused.
                 Err(
-                    Error::NoConvergence { .. } | Error::NoSolution(_) | Error::OutOfRange { name: "s", .. },
+                    Error::NoConvergence { .. }
+                    | Error::NoSolution(_)
+                    | Error::OutOfRange { name: "s", .. }
+                    | Error::OutOfRange { name: "h", .. },
                 ) if h > 700.0 * l0 => {}
                 Err(e) => panic!("{p:?} h = {h}: {e}"),
             }

@@ -196,6 +196,14 @@ def main():
     with mp.workdps(40):
         q = nf.q_heap_flux(lp, {"theta": mpf(th)}, True)
     cases.append(dict(kind="heap-flux-linear-friction", params=lf, theta=th, mu_loose=0.872663, value=float(q)))
+    # Thick localized layers (h/L0 = 1.5e9, 1.5e11, 1.5e18): the closed form cancels h/L by hand
+    # beyond 1e17; the general path is refused beyond 1e10 L0. Route "closed" only (the quad
+    # route over 1e18 L0 is out of reach); 100 digits carry the mass balance's cancellation.
+    for h in ["1e9", "1e11", "1e18"]:
+        with mp.workdps(100):
+            ta, za = gravity_layer(mpf(float(h)), mpf(0.6), mpf(2), "closed")
+        cases.append(dict(kind="gravity-localized-thick", params=PF, theta=0.0, h=float(h), phi0=0.6, s=2.0,
+                          phi_top=float(ta), value=float(za)))
     # Chute jumps with phi_w 5e-8 above phi_m (paper) and 1 - 1e-7 of the way to phi* (linear
     # friction), where the rounding near the wall / of P - F was missing from the estimate.
     # numeric_flows.q_chute_velocity_jump: phi-integral in u vs y (and vs z for the paper).

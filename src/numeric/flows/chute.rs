@@ -75,7 +75,7 @@ impl<'c, C: Closure + ?Sized> ChuteSolver<'c, C> {
                 "p",
                 pressure,
                 Range::open(0.0, top),
-                "(the general path needs u* = phi_M - phi* above e^-680; the paper closure's closed form goes further)",
+                "(the general path needs u* = phi_M - phi* above e^-680)",
             ));
         }
         let plug = closure.at_gap(root.value.exp());

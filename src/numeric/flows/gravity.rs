@@ -478,8 +478,24 @@ impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
         Ok(None)
     }
 
+    /// DOP853 crosses the layer in steps of the profile's length L0 = u F′/φM at the top
+    /// and refuses steps below 10ε h: beyond ~1e13 L0 the first step underflowed, and
+    /// measured against the closed form (paper closure, φ0 = 0.6, S = 2) the error of φ(0)
+    /// grows as ~1e-19 h/L0 and escaped its estimate at 1e11 L0 (1.5e-7 against 6e-8),
+    /// while within it up to 1e10 L0. Refused beyond 1e10 L0, naming the reachable range.
+    fn check_thickness(&self) -> Result<()> {
+        let cl = self.closure;
+        let length = self.rest_top.gap * cl.contact_stress_slope(self.rest_top) / cl.phi_max();
+        if length.is_finite() && length > 0.0 {
+            let note = "(the general path: h/L0 below 1e10, L0 = u F'/phi_M at phi0)";
+            check("h", self.h, Range::open(0.0, 1e10 * length), note)?;
+        }
+        Ok(())
+    }
+
     /// Solves for φ(0) by mass conservation, with localization, and the velocity drop.
     pub fn solve(&self) -> Result<GravityShearSolution> {
+        self.check_thickness()?;
         let cl = self.closure;
         if self.s <= cl.friction(self.rest_top) * cl.contact_stress(self.rest_top) {
             let (rest_bottom, _, _, evaluations) =
