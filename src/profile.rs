@@ -179,7 +179,14 @@ fn profile_for<C: Closure>(
         Flow::Chute => ChuteSolver::new(closure, need(Input::P)?)?.profile(need(Input::PhiW)?, points),
         Flow::Plane => {
             let shear = PlaneShear::new(params, need(Input::Phi0)?, need(Input::S)?)?;
-            let h = check("h", need(Input::H)?, Range::positive_from(0.0), "")?;
+            // V(0) = (dV/dz) h must be a finite double.
+            let thickest = if shear.shear_rate() > 0.0 { f64::MAX / shear.shear_rate() } else { f64::MAX };
+            let h = check(
+                "h",
+                need(Input::H)?,
+                Range::open(0.0, thickest),
+                "(V(0) = h dV/dz must stay below 1.8e308)",
+            )?;
             let z = grid(h);
             let phi0 = need(Input::Phi0)?;
             Ok(Profile {

@@ -358,6 +358,17 @@ fn profile_extents_beyond_the_largest_double_are_refused_naming_the_flag() {
     let deep = flow_profile(Flow::Heap, &p, &Options::default(), &heap, 3, 0.5 * largest).unwrap();
     assert!(deep.velocity.iter().chain(&deep.tau_zz).all(|v| v.is_finite()), "{deep:?}");
     assert!(deep.warnings.iter().any(|w| w.contains("underflow") && w.len() < 200), "{:?}", deep.warnings);
+    // Plane shear: V(0) = h dV/dz, with dV/dz = ((P − F(φ0))/μN(φ0))^{1/2} (P from S = μP + (P − F)/r).
+    let plane = Inputs { h: Some(1e308), phi0: Some(0.6), s: Some(100.0), ..Inputs::default() };
+    let e = flow_profile(Flow::Plane, &p, &Options::default(), &plane, 3, 0.0).unwrap_err();
+    assert!(matches!(e, Error::OutOfRange { name: "h", .. }), "{e}");
+    let inside = Inputs { h: Some(1e300), ..plane };
+    let profile = flow_profile(Flow::Plane, &p, &Options::default(), &inside, 3, 0.0).unwrap();
+    assert!(profile.velocity.iter().all(|v| v.is_finite()), "{:?}", profile.velocity);
+    // Gravity: the general path (which profiles use) refuses h beyond 1e10 L0, by name.
+    let thick = Inputs { h: Some(1e300), phi0: Some(0.6), s: Some(2.0), ..Inputs::default() };
+    let e = flow_profile(Flow::Gravity, &p, &Options::default(), &thick, 3, 0.0).unwrap_err();
+    assert!(matches!(e, Error::OutOfRange { name: "h", .. }), "{e}");
 }
 
 #[test]
