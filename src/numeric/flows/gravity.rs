@@ -532,7 +532,7 @@ impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
                 "s",
                 self.s,
                 Range::open(0.0, top),
-                "(the general path needs u* = phi_M - phi* above 2.2e-308; the paper closure's closed form goes further)",
+                "(the general path needs u* = phi_M - phi* above 2.2e-308; the closed-form phi(0), phi(h) and z_loc go further)",
             ));
         }
         // The bottom and the depth carry the ODE's error (the coarse solve differs by more)
