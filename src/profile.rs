@@ -252,7 +252,14 @@ fn profile_for<C: Closure>(
     match flow {
         Flow::Heap => {
             let surface = FreeSurface::new(closure, need(Input::Theta)?)?;
-            check("depth", depth, Range::positive_from(0.0), "(in units of L(theta))")?;
+            // The grid's extent depth·L(θ) must be a finite double (beyond, z = NaN).
+            let reachable = Range::open(0.0, f64::MAX / surface.depth_scale());
+            check(
+                "depth",
+                depth,
+                reachable,
+                "(in units of L(theta): depth L(theta) must stay below 1.8e308)",
+            )?;
             surface.profile(&grid(depth * surface.depth_scale()))
         }
         Flow::Plate => {
@@ -270,7 +277,14 @@ fn profile_for<C: Closure>(
         }),
         Flow::Plane => {
             let shear = PlaneShear::new(params, need(Input::Phi0)?, need(Input::S)?)?;
-            let h = check("h", need(Input::H)?, Range::positive_from(0.0), "")?;
+            // V(0) = (dV/dz) h must be a finite double.
+            let thickest = if shear.shear_rate() > 0.0 { f64::MAX / shear.shear_rate() } else { f64::MAX };
+            let h = check(
+                "h",
+                need(Input::H)?,
+                Range::open(0.0, thickest),
+                "(V(0) = h dV/dz must stay below 1.8e308)",
+            )?;
             let z = grid(h);
             let phi0 = need(Input::Phi0)?;
             Ok(Profile {

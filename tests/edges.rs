@@ -202,7 +202,41 @@ fn closed_form_localized_layers_near_phi_max_and_with_underflowing_u_star() {
         assert!(err < 2e-12, "h = {}, s = {}: z_loc {z} vs {} ({err:e})", case.h, case.s, case.value);
         let top = eval("gravity-phi-top", &case.params, inputs).unwrap().value.unwrap();
         assert!((top - case.phi_top).abs() <= 4.0 * f64::EPSILON, "phi(0) {top} vs {}", case.phi_top);
+        // The root search carries estimates that cover the error and are not absurd.
+        for (q, want) in [("gravity-localization-depth", case.value), ("gravity-phi-top", case.phi_top)] {
+            let e = eval(q, &case.params, inputs).unwrap();
+            assert!(e.method.contains("Brent"), "{q}: {}", e.method);
+            let (got, estimate) =
+                (e.value.unwrap(), e.error_estimate.expect("a Brent root carries an estimate"));
+            let input_rounding = if q == "gravity-localization-depth" { 6.5e-12 * want } else { 0.0 };
+            assert!(
+                (got - want).abs() <= estimate + input_rounding,
+                "{q}: error {:e} > {estimate:e}",
+                got - want
+            );
+            assert!(estimate < 1e-10 * want.abs(), "{q} h = {}: absurd estimate {estimate:e}", case.h);
+        }
     }
+}
+
+#[test]
+fn every_numeric_result_carries_an_estimate_and_names_its_method() {
+    let numeric = Options { method: granshear::eval::Method::Numeric, ..Options::default() };
+    let p = Params::default();
+    for (q, exact) in [("theta-min", p.mu.atan()), ("theta-max", (p.mu + 1.0 / p.dilatancy).atan())] {
+        let e = evaluate_with(Quantity::from_name(q).unwrap(), &p, &Inputs::default(), &numeric).unwrap();
+        let (got, estimate) = (e.value.unwrap(), e.error_estimate.expect("an estimate"));
+        assert!(e.method.starts_with("closed form in the closure"), "{q}: {}", e.method);
+        assert!((got - exact).abs() <= estimate && estimate < 1e-15, "{q}: {got} {exact} {estimate:e}");
+    }
+    // Without friction at φM, φ* = φM exactly: no Brent root, and the method says so.
+    let frictionless = Params { mu: 0.0, ..p };
+    let linear = Options { mu_loose: Some(0.3), ..numeric };
+    let inputs = Inputs { s: Some(2.0), ..Inputs::default() };
+    let e = evaluate_with(Quantity::from_name("gravity-phi-star").unwrap(), &frictionless, &inputs, &linear)
+        .unwrap();
+    assert_eq!((e.value, e.error_estimate), (Some(p.phi_max), Some(0.0)));
+    assert!(!e.method.contains("Brent"), "{}", e.method);
 }
 
 #[test]
@@ -259,4 +293,158 @@ fn numeric_chute_estimates_cover_the_error_and_are_not_absurd_at_high_pressure()
     let q = Quantity::from_name("chute-velocity-jump").unwrap();
     let e = evaluate_with(q, &Params::default(), &inputs, &numeric).unwrap_err();
     assert!(matches!(e, granshear::Error::OutOfRange { name: "p", .. }), "{e}");
+}
+
+#[test]
+fn a_loose_top_under_linear_friction_is_bounded_where_h_prime_vanishes() {
+    use granshear::Error;
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let case = all.iter().find(|c| c["kind"] == "loosest-moving-top").expect("a loosest-moving-top case");
+    let (s, mu_loose, phi_c) =
+        (case["s"].as_f64().unwrap(), case["mu_loose"].as_f64().unwrap(), case["value"].as_f64().unwrap());
+    let inputs = Inputs { h: Some(10.0), phi0: Some(0.6), s: Some(s), ..Inputs::default() };
+    let linear = Options { mu_loose: Some(mu_loose), ..Options::default() };
+    for q in ["gravity-phi-top", "gravity-phi-bottom", "gravity-localization-depth", "gravity-velocity-drop"]
+    {
+        let quantity = Quantity::from_name(q).unwrap();
+        let e = evaluate_with(quantity, &Params::default(), &inputs, &linear).unwrap_err();
+        let text = e.to_string();
+        assert!(matches!(e, Error::NoSolution(_)), "{q}: {e:?}");
+        assert!(text.len() <= 200 && text.contains("mu_loose") && !text.contains("NaN"), "{q}: {text}");
+        assert_eq!(text.matches("no solution").count(), 1, "{text}");
+        // The bound it names is φ_c with H'(φ_c) = 0, to Brent's tolerance.
+        let named: f64 =
+            text.split("phi = ").nth(1).and_then(|t| t.split(',').next()).unwrap().parse().unwrap();
+        assert!((named - phi_c).abs() < 1e-12, "{q}: {named} vs {phi_c}");
+    }
+    // A layer whose conserving top lies between φ_c and φm: a value, warned as below φm.
+    let closer = Options { mu_loose: Some(0.33), ..Options::default() };
+    let e =
+        evaluate_with(Quantity::from_name("gravity-phi-top").unwrap(), &Params::default(), &inputs, &closer)
+            .unwrap();
+    let top = e.value.unwrap();
+    assert!(top > 0.45 && top < Params::default().phi_m, "{top}");
+    assert!(e.warnings.iter().any(|w| w.contains("below phi_m")), "{:?}", e.warnings);
+    let profile = granshear::report::profile::flow_profile(
+        granshear::report::profile::Flow::Gravity,
+        &Params::default(),
+        &linear,
+        &inputs,
+        3,
+        0.0,
+    );
+    assert!(matches!(profile, Err(Error::NoSolution(_))), "{profile:?}");
+}
+
+#[test]
+fn profile_extents_beyond_the_largest_double_are_refused_naming_the_flag() {
+    use granshear::report::profile::{flow_profile, Flow};
+    use granshear::Error;
+    let p = Params::default();
+    let heap = Inputs { theta: Some(25f64.to_radians()), ..Inputs::default() };
+    // L(25°) = F0/(φM K) with K = 1 − (μN/μT)(tanθ − μ) > 0 for these parameters.
+    let k = 1.0 - p.dilatancy * (25f64.to_radians().tan() - p.mu);
+    let largest = f64::MAX / (p.f0 / (p.phi_max * k));
+    let e = flow_profile(Flow::Heap, &p, &Options::default(), &heap, 3, 1e308).unwrap_err();
+    match &e {
+        Error::OutOfRange { name: "depth", range, .. } => {
+            assert!((range.high - largest).abs() <= 1e-12 * largest, "{} vs {largest:e}", range.high)
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(e.to_string().len() <= 200 && !e.to_string().contains("NaN"), "{e}");
+    // Just inside, the deep rows are finite (V = 0 with an underflow warning).
+    let deep = flow_profile(Flow::Heap, &p, &Options::default(), &heap, 3, 0.5 * largest).unwrap();
+    assert!(deep.velocity.iter().chain(&deep.tau_zz).all(|v| v.is_finite()), "{deep:?}");
+    assert!(deep.warnings.iter().any(|w| w.contains("underflow") && w.len() < 200), "{:?}", deep.warnings);
+    // Plane shear: V(0) = h dV/dz, with dV/dz = ((P − F(φ0))/μN(φ0))^{1/2} (P from S = μP + (P − F)/r).
+    let plane = Inputs { h: Some(1e308), phi0: Some(0.6), s: Some(100.0), ..Inputs::default() };
+    let e = flow_profile(Flow::Plane, &p, &Options::default(), &plane, 3, 0.0).unwrap_err();
+    assert!(matches!(e, Error::OutOfRange { name: "h", .. }), "{e}");
+    let inside = Inputs { h: Some(1e300), ..plane };
+    let profile = flow_profile(Flow::Plane, &p, &Options::default(), &inside, 3, 0.0).unwrap();
+    assert!(profile.velocity.iter().all(|v| v.is_finite()), "{:?}", profile.velocity);
+    // Gravity: the general path (which profiles use) refuses h beyond 1e10 L0, by name.
+    let thick = Inputs { h: Some(1e300), phi0: Some(0.6), s: Some(2.0), ..Inputs::default() };
+    let e = flow_profile(Flow::Gravity, &p, &Options::default(), &thick, 3, 0.0).unwrap_err();
+    assert!(matches!(e, Error::OutOfRange { name: "h", .. }), "{e}");
+}
+
+#[test]
+fn linear_friction_heap_flux_near_theta_min_is_covered_by_its_estimate() {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let case = all.iter().find(|c| c["kind"] == "heap-flux-linear-friction").expect("the case");
+    let params: Params = serde_json::from_value(case["params"].clone()).unwrap();
+    let (theta, want) = (case["theta"].as_f64().unwrap(), case["value"].as_f64().unwrap());
+    let options = Options { mu_loose: case["mu_loose"].as_f64(), ..Options::default() };
+    let inputs = Inputs { theta: Some(theta), ..Inputs::default() };
+    let e = evaluate_with(Quantity::from_name("heap-flux").unwrap(), &params, &inputs, &options).unwrap();
+    let (got, estimate) = (e.value.unwrap(), e.error_estimate.unwrap());
+    // The quadrature alone claimed 1.7e-17 here, against an error of 5.5e-16 (μ(φ) rounded).
+    assert!((got - want).abs() <= estimate, "error {:e} > estimate {estimate:e}", got - want);
+    assert!(estimate < 1e-11 * want, "absurd estimate {estimate:e} for {want}");
+}
+
+#[test]
+fn chute_jump_estimates_cover_walls_near_phi_m_and_phi_star() {
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let mut seen = 0;
+    for case in all.iter().filter(|c| c["kind"] == "edge-chute-jump") {
+        let params: Params = serde_json::from_value(case["params"].clone()).unwrap();
+        let options = Options {
+            method: granshear::eval::Method::Numeric,
+            mu_loose: case["mu_loose"].as_f64(),
+            ..Options::default()
+        };
+        let inputs = Inputs { p: case["p"].as_f64(), phi_w: case["phi_w"].as_f64(), ..Inputs::default() };
+        let want = case["value"].as_f64().unwrap();
+        let e =
+            evaluate_with(Quantity::from_name("chute-velocity-jump").unwrap(), &params, &inputs, &options)
+                .unwrap();
+        let (got, estimate) = (e.value.unwrap(), e.error_estimate.unwrap());
+        assert!((got - want).abs() <= estimate, "{case}: error {:e} > estimate {estimate:e}", got - want);
+        assert!(estimate < 1e-6 * want, "{case}: absurd estimate {estimate:e} for {want:e}");
+        seen += 1;
+    }
+    assert_eq!(seen, 3);
+}
+
+#[test]
+fn thick_gravity_layers_closed_form_at_any_h_general_path_refused_beyond_1e10_l0() {
+    use granshear::Error;
+    let text = std::fs::read_to_string(common::data_dir().join("edges.json")).unwrap();
+    let all: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    let numeric = Options { method: granshear::eval::Method::Numeric, ..Options::default() };
+    let mut seen = 0;
+    for case in all.iter().filter(|c| c["kind"] == "gravity-localized-thick") {
+        let h = case["h"].as_f64().unwrap();
+        let inputs =
+            Inputs { h: Some(h), phi0: case["phi0"].as_f64(), s: case["s"].as_f64(), ..Inputs::default() };
+        let (z_want, top_want) = (case["value"].as_f64().unwrap(), case["phi_top"].as_f64().unwrap());
+        let p = Params::default();
+        let z = eval("gravity-localization-depth", &p, inputs).unwrap();
+        let top = eval("gravity-phi-top", &p, inputs).unwrap();
+        assert!(
+            common::relative_error(z.value.unwrap(), z_want) < 2e-12,
+            "h = {h}: {:?} vs {z_want}",
+            z.value
+        );
+        assert!((top.value.unwrap() - top_want).abs() <= 4.0 * f64::EPSILON, "h = {h}: {:?}", top.value);
+        let general = evaluate_with(Quantity::from_name("gravity-phi-top").unwrap(), &p, &inputs, &numeric);
+        // L0 = F0/φM = 1/0.65 at the defaults.
+        if h < 1e10 / 0.65 {
+            let e = general.unwrap();
+            let err = (e.value.unwrap() - top_want).abs();
+            assert!(err <= e.error_estimate.unwrap(), "h = {h}: error {err:e} > {:?}", e.error_estimate);
+        } else {
+            let e = general.unwrap_err();
+            assert!(matches!(e, Error::OutOfRange { name: "h", .. }), "{e}");
+            assert!(e.to_string().len() <= 200, "{e}");
+        }
+        seen += 1;
+    }
+    assert_eq!(seen, 3);
 }

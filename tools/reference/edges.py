@@ -130,6 +130,22 @@ def chute(pressure, phi_w):
     return width, jump
 
 
+def loosest_moving_top(mu_loose, s, route):
+    """phi_c where H'(phi) = 0 for the linear-friction closure mu(u) = mu + (mu_loose - mu) u/Delta,
+    H = (r S + F)/(1 + mu(u) r), F = F0 ln(Delta/u), r = muN/muT: (A) the root of the
+    analytic dH/du numerator F0 (1 + mu r)/u + (r S + F) r (mu_loose - mu)/Delta, (B) the root
+    of mpmath's numerical derivative of H(u)."""
+    d, r = P["phi_max"] - P["phi_m"], P["dilatancy"]
+    mu_of = lambda u: P["mu"] + (mu_loose - P["mu"]) * u / d
+    f_of = lambda u: P["f0"] * mp.log(d / u)
+    if route == "analytic":
+        g = lambda u: P["f0"] * (1 + mu_of(u) * r) / u + (r * s + f_of(u)) * r * (mu_loose - P["mu"]) / d
+    else:
+        g = lambda u: mp.diff(lambda v: (r * s + f_of(v)) / (1 + mu_of(v) * r), u)
+    u = mp.findroot(g, (d / 2, 2 * d), solver="anderson")
+    return P["phi_max"] - u
+
+
 def main():
     theta = mpf(float(mp.radians(25)))  # the double the tests pass
     cases = []
@@ -161,6 +177,52 @@ def main():
         width, jump = chute(mpf(float(pressure)), mpf(0.6))
         cases.append(dict(kind="chute-layer-width", params=PF, theta=0.0, p=float(pressure), phi_w=0.6, value=float(width)))
         cases.append(dict(kind="chute-velocity-jump", params=PF, theta=0.0, p=float(pressure), phi_w=0.6, value=float(jump)))
+    # The linear-friction closure's loosest moving top (H' = 0) under S = 2.
+    for mu_loose in ["0.3"]:
+        ml, sh = mpf(float(mu_loose)), mpf(2)
+        pa, pb = loosest_moving_top(ml, sh, "analytic"), loosest_moving_top(ml, sh, "diff")
+        assert abs(pa - pb) < mpf(10) ** -25, (pa, pb)
+        cases.append(dict(kind="loosest-moving-top", params=PF, theta=0.0, s=2.0, mu_loose=float(mu_loose), value=float(pa)))
+    # Q_heap of the linear-friction closure 7e-11 (of the range) above theta_min = atan(mu_dense):
+    # the rounding of mu(phi) at each node, not the quadrature, is the error there.
+    # numeric_flows.general_heap: tanh-sinh in u vs Gauss-Legendre in y, checked to 1e-30.
+    import numeric_flows as nf  # sets mp.dps = 40 on import: restored below
+
+    mp.dps = 50
+    lf = dict(phi_m=0.615474, phi_max=0.651024, f0=0.522954, mu_t0=8.625944, mu=0.887981, dilatancy=1.548174)
+    lp = {k: mpf(v) for k, v in lf.items()}
+    lp.update(closure="linear-friction", mu_loose=mpf(0.872663), mu_dense=lp["mu"])
+    th = 0.7261349464867969
+    with mp.workdps(40):
+        q = nf.q_heap_flux(lp, {"theta": mpf(th)}, True)
+    cases.append(dict(kind="heap-flux-linear-friction", params=lf, theta=th, mu_loose=0.872663, value=float(q)))
+    # Thick localized layers (h/L0 = 1.5e9, 1.5e11, 1.5e18): the closed form cancels h/L by hand
+    # beyond 1e17; the general path is refused beyond 1e10 L0. Route "closed" only (the quad
+    # route over 1e18 L0 is out of reach); 100 digits carry the mass balance's cancellation.
+    for h in ["1e9", "1e11", "1e18"]:
+        with mp.workdps(100):
+            ta, za = gravity_layer(mpf(float(h)), mpf(0.6), mpf(2), "closed")
+        cases.append(dict(kind="gravity-localized-thick", params=PF, theta=0.0, h=float(h), phi0=0.6, s=2.0,
+                          phi_top=float(ta), value=float(za)))
+    # Chute jumps with phi_w 5e-8 above phi_m (paper) and 1 - 1e-7 of the way to phi* (linear
+    # friction), where the rounding near the wall / of P - F was missing from the estimate.
+    # numeric_flows.q_chute_velocity_jump: phi-integral in u vs y (and vs z for the paper).
+    jumps = [
+        (dict(phi_m=0.522071, phi_max=0.590906, f0=0.683176, mu_t0=8.387398, mu=0.398177, dilatancy=0.517635),
+         None, 0.004812467618096558, 0.522071000024355),
+        (dict(phi_m=0.607899, phi_max=0.799916, f0=0.242672, mu_t0=1.797555, mu=0.519625, dilatancy=6.1266),
+         0.417319, 0.8313251440309953, 0.7936704477600444),
+        (dict(phi_m=0.560036, phi_max=0.786057, f0=1.360546, mu_t0=1.313778, mu=0.658114, dilatancy=16.065775),
+         0.556324, 0.19483680398876158, 0.5901925075244839),
+    ]
+    for jf, ml, pressure, phi_w in jumps:
+        jp = {k: mpf(v) for k, v in jf.items()}
+        if ml is not None:
+            jp.update(closure="linear-friction", mu_loose=mpf(ml), mu_dense=jp["mu"])
+        with mp.workdps(40):
+            v = nf.q_chute_velocity_jump(jp, {"p": mpf(pressure), "phi_w": mpf(phi_w)}, True)
+        cases.append(dict(kind="edge-chute-jump", params=jf, theta=0.0, mu_loose=ml, p=pressure, phi_w=phi_w, value=float(v)))
+    mp.dps = 50
     # theta_max = atan(mu + muT/muN) where the sum exceeds the largest double.
     mu, dil = mpf(float("1e308")), mpf(float("1e-308"))
     extreme = dict(PF, mu=1e308, dilatancy=1e-308)
