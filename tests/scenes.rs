@@ -232,7 +232,7 @@ fn the_incline_scene_draws_the_data_law_and_mu_i_at_their_formulas() {
 fn the_heap_scene_says_mu_i_has_no_profile_and_calibration_refuses_a_set_mu() {
     let c = beyond("beyond-3-heap");
     assert_eq!(c.notes.len(), 1);
-    assert!(c.notes[0].contains("no localized stationary state"), "{}", c.notes[0]);
+    assert!(c.notes[0].contains("no stationary state on a heap"), "{}", c.notes[0]);
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("reports/scenes/beyond-3-heap.toml");
     let text = std::fs::read_to_string(path).unwrap().replace("[sweep]", "[params]\nmu = 0.4\n[sweep]");
     let err = Scene::parse(&text, "h.toml").unwrap_err().to_string();

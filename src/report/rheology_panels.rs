@@ -493,7 +493,7 @@ fn mu_i_chute(mu_i: &MuIParams, p: f64, half_width: f64) -> Result<MuIChute> {
 /// ```
 /// use granshear::{model::mu_i::MuIParams, report::rheology_panels::heap_statement};
 /// let line = heap_statement(&MuIParams::default(), &[22.0, 25.0])?;
-/// assert!(line.contains("no localized stationary state"), "{line}");
+/// assert!(line.contains("no stationary state on a heap"), "{line}");
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn heap_statement(mu_i: &MuIParams, thetas: &[f64]) -> Result<String> {
@@ -501,9 +501,9 @@ pub fn heap_statement(mu_i: &MuIParams, thetas: &[f64]) -> Result<String> {
     for &degrees in thetas {
         match heap::surface_velocity(mu_i, degrees.to_radians()) {
             Ok(_) => rest.push(format!("{degrees}°")),
-            Err(crate::Error::NoSolution(message)) => {
+            Err(e @ crate::Error::NoStationaryState { .. }) => {
                 flowing.push(format!("{degrees}°"));
-                reason.get_or_insert(format!("at {degrees}° the library says: {message}"));
+                reason.get_or_insert(format!("at {degrees}° the library says: {e}"));
             }
             Err(other) => return Err(other),
         }
