@@ -20,7 +20,6 @@ use granshear::eval::{evaluate_with, Input, Method, Options, Quantity, Rheology}
 use granshear::format::shortest;
 use granshear::model::inputs::{MU_I_PARAMETERS, PARAMETERS};
 use granshear::model::mu_i::MuIParams;
-use granshear::numeric::profile::Profile;
 use granshear::report::profile::{flow_profile, Flow};
 use granshear::report::verify;
 use granshear::{Error, Params};
@@ -384,7 +383,7 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
         }
     };
     let profile = flow_profile(flow, &params, &options, &args.inputs.library(), args.points, depth)?;
-    let columns = columns(flow, &profile);
+    let columns = profile.columns();
     for (name, values) in &columns {
         for (k, &v) in values.iter().enumerate() {
             finite(|| format!("profile {}: {name} at z = {}", flow.name(), shortest(profile.z[k])), v)?;
@@ -427,22 +426,6 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
             json!({"columns": columns, "meta": meta}).to_string()
         }
     })
-}
-
-/// The profile's columns the flow fills ([`Flow::columns`]), named as in the CSV header.
-fn columns(flow: Flow, profile: &Profile) -> Vec<(&'static str, &[f64])> {
-    [
-        ("z", &profile.z),
-        ("phi", &profile.phi),
-        ("gap", &profile.gap),
-        ("velocity", &profile.velocity),
-        ("tau_xz", &profile.tau_xz),
-        ("tau_zz", &profile.tau_zz),
-    ]
-    .into_iter()
-    .filter(|(name, _)| flow.columns().contains(name))
-    .map(|(name, values)| (name, values.as_slice()))
-    .collect()
 }
 
 fn run_scene(file: &std::path::Path, out: &std::path::Path) -> Result<String, Failure> {

@@ -258,18 +258,11 @@ pub fn flow_rule(
             );
         }
         if models.mu_i {
-            series.push(
-                Series::new("μ(I)".to_string(), fr_mu_i.clone())
-                    .dashed()
-                    .in_own_colour()
-                    .with_parameter(THETA_UNIT, degrees),
-            );
-            exponent.push(
-                Series::new("μ(I)".to_string(), local_exponents(&flux_mu_i))
-                    .dashed()
-                    .in_own_colour()
-                    .with_parameter(THETA_UNIT, degrees),
-            );
+            let mu_i_curve = |points| {
+                Series::new("μ(I)", points).dashed().in_own_colour().with_parameter(THETA_UNIT, degrees)
+            };
+            series.push(mu_i_curve(fr_mu_i.clone()));
+            exponent.push(mu_i_curve(local_exponents(&flux_mu_i)));
         }
         if models.data {
             series.push(

@@ -38,11 +38,20 @@ pub struct Profile {
 }
 
 impl Profile {
-    /// The profile as CSV with a header row, shortest round-trip digits.
-    pub fn to_csv(&self) -> String {
-        // The shorter of `{}` and `{:e}` per cell: 4.918500705361256e-19, not 36 digits.
-        // A column a flow does not fill (μ(I)'s gap) is empty and left out.
-        let columns: Vec<(&str, &Vec<f64>)> = [
+    /// The columns the profile fills, named as in its CSV header, in order: z, phi, gap,
+    /// velocity, tau_xz, tau_zz, less any column a flow leaves empty (μ(I)'s gap: it is
+    /// incompressible at a uniform φ).
+    ///
+    /// ```
+    /// use granshear::numeric::profile::Profile;
+    /// let p = Profile { z: vec![0.0], phi: vec![0.6], gap: vec![], velocity: vec![1.0],
+    ///                   tau_xz: vec![0.0], tau_zz: vec![0.0], velocity_error: 0.0,
+    ///                   evaluations: 0, warnings: vec![] };
+    /// let names: Vec<&str> = p.columns().iter().map(|c| c.0).collect();
+    /// assert_eq!(names, ["z", "phi", "velocity", "tau_xz", "tau_zz"]);
+    /// ```
+    pub fn columns(&self) -> Vec<(&'static str, &[f64])> {
+        [
             ("z", &self.z),
             ("phi", &self.phi),
             ("gap", &self.gap),
@@ -52,7 +61,14 @@ impl Profile {
         ]
         .into_iter()
         .filter(|(_, values)| values.len() == self.z.len())
-        .collect();
+        .map(|(name, values)| (name, values.as_slice()))
+        .collect()
+    }
+
+    /// The profile as CSV with a header row, shortest round-trip digits.
+    pub fn to_csv(&self) -> String {
+        // The shorter of `{}` and `{:e}` per cell: 4.918500705361256e-19, not 36 digits.
+        let columns = self.columns();
         let header = columns.iter().map(|(name, _)| name.to_string()).collect();
         let rows = (0..self.z.len()).map(|i| {
             columns.iter().map(|(_, values)| crate::format::shortest(values[i])).collect::<Vec<_>>()
