@@ -448,3 +448,28 @@ fn thick_gravity_layers_closed_form_at_any_h_general_path_refused_beyond_1e10_l0
     }
     assert_eq!(seen, 3);
 }
+
+/// V_heap(z) and Q_plate(h) of the linear-friction closure at depth, from
+/// tools/reference/linear_friction_depth.py (two mpmath routes, 40 digits): the general
+/// path's u(z) is an ODE there, whose summed local error estimate once fell 1.5 times short
+/// of the error of ln u. Every estimate must cover the error and stay far below the value.
+#[test]
+fn linear_friction_velocity_and_plate_flux_at_depth_are_covered_by_their_estimates() {
+    let text = std::fs::read_to_string(common::data_dir().join("linear-friction-depth.json")).unwrap();
+    let cases: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    assert_eq!(cases.len(), 48);
+    let mut worst: f64 = 0.0;
+    for case in &cases {
+        let params: Params = serde_json::from_value(case["params"].clone()).unwrap();
+        let options = Options { mu_loose: case["mu_loose"].as_f64(), ..Options::default() };
+        let inputs: Inputs = serde_json::from_value(case["inputs"].clone()).unwrap();
+        let quantity = Quantity::from_name(case["quantity"].as_str().unwrap()).unwrap();
+        let e = evaluate_with(quantity, &params, &inputs, &options).unwrap();
+        let (got, estimate, want) =
+            (e.value.unwrap(), e.error_estimate.unwrap(), case["value"].as_f64().unwrap());
+        assert!((got - want).abs() <= estimate, "{case}: error {:e} > estimate {estimate:e}", got - want);
+        assert!(estimate < 1e-10 * want, "{case}: absurd estimate {estimate:e} for {want:e}");
+        worst = worst.max((got - want).abs() / estimate);
+    }
+    assert!(worst > 0.0, "the errors cannot all be zero");
+}

@@ -22,6 +22,10 @@ use crate::error::{check, Error, Range, Result};
 use crate::model::{Closure, Compaction};
 use crate::numeric::cumulative::Cumulative;
 use crate::numeric::ode::{Dop853, State};
+
+/// The factor on DOP853's summed local error estimate of ln u taken as its global error
+/// (see `compactions_with_log_errors`).
+const ODE_ERROR_SAFETY: f64 = 4.0;
 use crate::numeric::quad::{Integral, TanhSinh};
 use crate::numeric::roots::Brent;
 use crate::special::double_double::{tan as tan_dd, DoubleDouble};
@@ -237,13 +241,25 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// V_heap(0) = ∫_{φm}^{φM} |V′| G′ dφ/φ (eq. vheap for any closure).
     pub fn surface_velocity(&self) -> Integral {
         let integral = self.integrate_gap(|c| self.velocity_density(c), 0.0, self.delta());
-        self.with_friction_rounding(integral, 1.5, |node| node.velocity_density(self.cos_theta))
+        self.with_friction_rounding(
+            integral,
+            1.5,
+            |node| node.velocity_density(self.cos_theta),
+            0.0,
+            self.delta(),
+        )
     }
 
     /// Q_heap = ∫_{φm}^{φM} G |V′| G′ dφ/φ (eq. qheap for any closure).
     pub fn flux(&self) -> Integral {
         let integral = self.integrate_gap(|c| self.node(c).flux_density(self.cos_theta), 0.0, self.delta());
-        self.with_friction_rounding(integral, 2.5, |node| node.flux_density(self.cos_theta))
+        self.with_friction_rounding(
+            integral,
+            2.5,
+            |node| node.flux_density(self.cos_theta),
+            0.0,
+            self.delta(),
+        )
     }
 
     /// Where μ(φ) is computed at each node (a closure whose μ varies), its rounding (a few
@@ -251,12 +267,15 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// ∝ (tanθ − μ)^{1/2} K^{−k}: near θmin (tanθ − μ → 0 at one end) that, not the
     /// quadrature, is the error (seen 33 times the quadrature's estimate). Added as the
     /// integral of |density| · 4ε μ (1/(2|tanθ − μ|) + k (μN/μT)/|K|) (one more
-    /// quadrature, only for such closures). The paper's μ is an input, exact.
+    /// quadrature, only for such closures) over the integral's own gaps [u_low, u_high].
+    /// The paper's μ is an input, exact.
     fn with_friction_rounding(
         &self,
         integral: Integral,
         k_power: f64,
         density: impl Fn(&Node) -> f64,
+        u_low: f64,
+        u_high: f64,
     ) -> Integral {
         if self.constant_factors.is_some() {
             return integral;
@@ -274,8 +293,8 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
                     0.0
                 }
             },
-            0.0,
-            self.delta(),
+            u_low,
+            u_high,
         );
         Integral {
             error_estimate: integral.error_estimate + sensitivity.value.abs() + sensitivity.error_estimate,
@@ -286,7 +305,8 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
 
     /// V_heap where the gap is u: ∫₀ᵘ |V′| G′ du/φ, the velocity left to lose below.
     pub fn velocity_at_gap(&self, gap: f64) -> Integral {
-        self.integrate_gap(|c| self.velocity_density(c), 0.0, gap)
+        let integral = self.integrate_gap(|c| self.velocity_density(c), 0.0, gap);
+        self.with_friction_rounding(integral, 1.5, |node| node.velocity_density(self.cos_theta), 0.0, gap)
     }
 
     /// The compaction at each depth of `depths` (sorted, ≥ 0), by DOP853 on eq. (dens)
@@ -366,11 +386,14 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
             solution.y.iter().map(|y| Compaction::from_gap(phi_max, y[0].exp())).collect();
         // The ODE's error in ln u is the relative error of u; to it add the rounding of the
         // state ln u itself, which dominates near the surface where F = F0 (ln Δ − ln u) is small.
+        // DOP853's estimate sums the local error estimates of its steps, which is not a bound
+        // on the global error: for the linear-friction closure the measured error of ln u
+        // reached 1.5 times it (against mpmath, random parameter sets), hence the factor 4.
         let log_errors: Vec<f64> = solution
             .y
             .iter()
             .zip(&solution.y_error)
-            .map(|(y, e)| e[0].abs() + f64::EPSILON * y[0].abs())
+            .map(|(y, e)| ODE_ERROR_SAFETY * e[0].abs() + f64::EPSILON * y[0].abs())
             .collect();
         let gap_errors = points.iter().zip(&log_errors).map(|(c, e)| c.gap * e).collect();
         let log_gaps = solution.y.iter().map(|y| y[0]).collect();
@@ -549,6 +572,13 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
         // below the rounding floor of the estimate.
         let lower = if deep { 0.0 } else { bottom.gap };
         let core = self.integrate_gap(|c| self.node(c).flux_density(self.cos_theta), lower, self.delta());
+        let core = self.with_friction_rounding(
+            core,
+            2.5,
+            |node| node.flux_density(self.cos_theta),
+            lower,
+            self.delta(),
+        );
         // u(h)'s error moves the core's lower end and the slip term G(φ(h)) Vs, dG/du = −G′;
         // deep, G from ln u and dG/d ln u = −u G′ (the core's end moves by nothing).
         let slip = self.weight_at(bottom, log_gap) * vs;
