@@ -301,6 +301,22 @@ pub fn flow_rule(
             sig(off_five_halves(&data_flux)),
         ));
     }
+    // With μs = tanθ1 and μ2 = tanθ2, μ(I)'s Fr = (2/5) I0 φ^{1/2} h (tanθ − μs)/(μ2 − tanθ)
+    // and the data law's β h/h_stop = (β/A) h (tanθ − tanθ1)/(tanθ2 − tanθ) have one shape:
+    // their ratio is the constant (2/5) I0 φ^{1/2} A/β.
+    let same_angles = (mu_i.mu_s - beads.theta_1.tan()).abs() <= 4.0 * f64::EPSILON * mu_i.mu_s
+        && (mu_i.mu_2 - beads.theta_2.tan()).abs() <= 4.0 * f64::EPSILON * mu_i.mu_2;
+    if same_angles {
+        let ratio = 0.4 * mu_i.i0 * mu_i.phi.sqrt() * beads.a / beads.beta;
+        drawn.notes.push(format!(
+            "with μs = tanθ1 and μ2 = tanθ2, μ(I)'s Bagnold Fr and the data law are the same function \
+             of h and θ up to the constant factor (2/5) I0 √φ A/β = {}: they coincide for \
+             I0 = 5β/(2A √φ) = {} (here I0 = {})",
+            sig(ratio),
+            sig(2.5 * beads.beta / (beads.a * mu_i.phi.sqrt())),
+            sig(mu_i.i0)
+        ));
+    }
     drawn.panels.extend(exponents);
     Ok(drawn)
 }
