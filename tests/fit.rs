@@ -445,3 +445,30 @@ fn the_inertial_friction_law_matches_plane_shear_and_is_recovered() {
     let err = fit_inertial_friction(&points, None, 20.0, &["phi_m"], &Params::default()).unwrap_err();
     assert!(matches!(err, Error::UnusedParameter { .. }), "{err}");
 }
+
+/// A profile column a flow does not fill (μ(I) has no gap u = φM − φ) is refused by name
+/// before any solve, not read as an empty column.
+#[test]
+fn a_profile_column_the_flow_does_not_fill_is_refused() {
+    use granshear::fit::data::Dataset;
+    use granshear::fit::quantity::{ModelChoice, ProfileColumn, ProfileFit};
+    let data = Dataset::from_columns(
+        vec![("z".into(), vec![0.0, 1.0, 2.0]), ("value".into(), vec![0.1, 0.1, 0.1])],
+        "gap",
+        &["z"],
+    )
+    .unwrap();
+    let inputs = granshear::eval::Inputs { theta: Some(0.45), h: Some(2.0), ..Default::default() };
+    let e = ProfileFit::new(
+        "mui-plate",
+        ProfileColumn::Gap,
+        data,
+        &["mu"],
+        granshear::Params::default(),
+        inputs,
+        ModelChoice::default(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("mui-plate") && e.contains("gap") && e.contains("velocity"), "{e}");
+}

@@ -413,6 +413,22 @@ impl ProfileColumn {
             }
         })
     }
+
+    /// Its name as `granshear profile` prints it.
+    ///
+    /// ```
+    /// use granshear::fit::quantity::ProfileColumn;
+    /// assert_eq!(ProfileColumn::TauXz.name(), "tau_xz");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            ProfileColumn::Velocity => "velocity",
+            ProfileColumn::Phi => "phi",
+            ProfileColumn::Gap => "gap",
+            ProfileColumn::TauXz => "tau_xz",
+            ProfileColumn::TauZz => "tau_zz",
+        }
+    }
 }
 
 /// A fit of one column of a flow's profile to data rows (z, value).
@@ -461,7 +477,13 @@ impl ProfileFit {
         model: ModelChoice,
     ) -> Result<ProfileFit> {
         let flow = Flow::from_name(flow)?;
-        let what = format!("profile {flow:?}").to_lowercase();
+        let what = format!("profile {}", flow.name());
+        if !flow.columns().contains(&column.name()) {
+            return Err(Error::Unavailable {
+                quantity: format!("{what} column {}", column.name()),
+                reason: format!("the {} profile has the columns {}", flow.name(), flow.columns().join(", ")),
+            });
+        }
         if data.columns != ["z"] {
             return Err(Error::Input {
                 file: "fit".to_string(),
@@ -558,4 +580,4 @@ fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Result<f64> {
     Ok(sum)
 }
 
-setup_problem!(ProfileFit, |p: &ProfileFit| format!("profile {:?} {:?}", p.flow, p.column).to_lowercase());
+setup_problem!(ProfileFit, |p: &ProfileFit| format!("profile {} {}", p.flow.name(), p.column.name()));
