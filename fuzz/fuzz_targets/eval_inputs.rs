@@ -3,8 +3,9 @@
 //! typed error and never panic.
 //!
 //! Layout: byte 0 picks the quantity, byte 1 the options (bit 0: numeric method, bit 1:
-//! μ(φm) given), bytes 2–3 which of the ten inputs are given; then 8 bytes per number (six
-//! parameters, ten inputs, μ(φm)). A number's first byte chooses its reading: odd, the raw
+//! μ(φm) given), bytes 2–3 which of the twelve inputs are given; then 8 bytes per number
+//! (six parameters, ten inputs, μ(φm), then the inertial number and the half-width, added
+//! after μ(φm) so that the committed corpus keeps its meaning). A number's first byte chooses its reading: odd, the raw
 //! bits of an f64 (NaN, ±∞, subnormals, huge values); even, a value in the plausible
 //! range of that slot, so that most runs reach the solvers rather than the range checks.
 #![no_main]
@@ -14,7 +15,7 @@ use granshear::Params;
 use libfuzzer_sys::fuzz_target;
 
 /// (low, high) of the plausible reading of each number slot.
-const PLAUSIBLE: [(f64, f64); 17] = [
+const PLAUSIBLE: [(f64, f64); 19] = [
     (0.0, 1.0),  // phi_m
     (0.0, 1.0),  // phi_max
     (1e-3, 1e3), // f0
@@ -32,6 +33,8 @@ const PLAUSIBLE: [(f64, f64); 17] = [
     (0.0, 1e30), // q
     (0.0, 1.0),  // phi_top
     (0.0, 2.0),  // mu_loose
+    (0.0, 1.0),  // inertial_number
+    (0.0, 1e2),  // half_width
 ];
 
 fn number(data: &[u8], slot: usize) -> f64 {
@@ -77,6 +80,8 @@ fuzz_target!(|data: &[u8]| {
         phi_w: input(7),
         q: input(8),
         phi_top: input(9),
+        inertial_number: (given >> 10 & 1 == 1).then(|| number(data, 17)),
+        half_width: (given >> 11 & 1 == 1).then(|| number(data, 18)),
     };
     let options = Options {
         method: if flags & 1 == 1 { Method::Numeric } else { Method::Analytic },
