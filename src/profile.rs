@@ -194,14 +194,17 @@ pub fn flow_profile(
     }
 }
 
+/// The value of an input the profile of `flow` reads, or the error naming it.
+fn required(flow: Flow, inputs: &Inputs, input: Input) -> Result<f64> {
+    inputs.get(input).ok_or_else(|| Error::MissingInput {
+        quantity: format!("profile {}", flow.name()),
+        name: input.name(),
+    })
+}
+
 /// The μ(I) profiles, from their closed forms.
 fn mu_i_profile(flow: Flow, mu_i: &MuIParams, inputs: &Inputs, points: usize) -> Result<Profile> {
-    let need = |input: Input| {
-        inputs.get(input).ok_or_else(|| Error::MissingInput {
-            quantity: format!("profile {}", flow.name()),
-            name: input.name(),
-        })
-    };
+    let need = |input: Input| required(flow, inputs, input);
     let (z, velocity, tau_xz, tau_zz) = if flow == Flow::MuIPlate {
         let theta = need(Input::Theta)?;
         let profile = Incline::new(mu_i, theta, need(Input::H)?)?.profile(points)?;
@@ -242,12 +245,7 @@ fn profile_for<C: Closure>(
     points: usize,
     depth: f64,
 ) -> Result<Profile> {
-    let need = |input: Input| {
-        inputs.get(input).ok_or_else(|| Error::MissingInput {
-            quantity: format!("profile {}", flow.name()),
-            name: input.name(),
-        })
-    };
+    let need = |input: Input| required(flow, inputs, input);
     let grid = |end: f64| uniform_grid(0.0, end, points);
     match flow {
         Flow::Heap => {

@@ -34,6 +34,7 @@ use crate::fit::solver::fit;
 use crate::model::mu_i::MuIParams;
 use crate::model::{PaperClosure, Params};
 use crate::numeric::flows::free_surface::FreeSurface;
+use crate::numeric::grid::log_grid;
 use std::fmt::Write as _;
 
 /// The P/F0 at which the model is fitted to μ(I).
@@ -48,12 +49,6 @@ pub const FLOW_RULE_FREE: [&str; 2] = ["mu", "mu_t0"];
 /// The incline angle of the flow-rule fit, in degrees.
 pub const FLOW_RULE_ANGLE_DEG: f64 = 25.0;
 
-/// `n` log-spaced points from `low` to `high`, both included.
-fn log_spaced(low: f64, high: f64, n: usize) -> Vec<f64> {
-    let (a, b) = (low.ln(), high.ln());
-    (0..n).map(|k| (a + (b - a) * k as f64 / (n - 1) as f64).exp()).collect()
-}
-
 /// Jop's μ(I) at 60 log-spaced I ∈ [10⁻³, 0.5], as (I, μ) points.
 ///
 /// ```
@@ -64,7 +59,7 @@ fn log_spaced(low: f64, high: f64, n: usize) -> Vec<f64> {
 /// ```
 pub fn inertial_data() -> Result<Vec<(f64, f64)>> {
     let law = MuIParams::default();
-    log_spaced(1e-3, 0.5, 60).into_iter().map(|i| Ok((i, law.friction(i)?))).collect()
+    log_grid(1e-3, 0.5, 60).into_iter().map(|i| Ok((i, law.friction(i)?))).collect()
 }
 
 /// The start of the μ(I) fit: μ = μs and μT/μN = μ2 − μs (the model's μ_eff runs from μ
@@ -105,10 +100,7 @@ pub fn with_fitted(base: &Params, result: &FitResult) -> Result<Params> {
 /// ```
 pub fn plate_mean_velocity(params: &Params, theta: f64, h: f64) -> Result<f64> {
     let closure = PaperClosure::new(*params)?;
-    let flow = FreeSurface::new(&closure, theta)?;
-    let flux = flow.plate_flux(h, 0.0)?.value;
-    let bottom = flow.compactions(&[h])?.points[0];
-    Ok(flux / flow.weight_above(bottom))
+    Ok(FreeSurface::new(&closure, theta)?.plate_mean_velocity(h)?.0)
 }
 
 /// The fit of [`plate_mean_velocity`] to (h, ū) points at θ.
@@ -183,7 +175,7 @@ pub fn flow_rule_data() -> Result<Vec<(f64, f64)>> {
     let beads = GlassBeads::default();
     let theta = FLOW_RULE_ANGLE_DEG.to_radians();
     let h_stop = beads.h_stop(theta)?;
-    log_spaced(h_stop, 50.0, 40).into_iter().map(|h| Ok((h, beads.mean_velocity(theta, h)?))).collect()
+    log_grid(h_stop, 50.0, 40).into_iter().map(|h| Ok((h, beads.mean_velocity(theta, h)?))).collect()
 }
 
 /// One calibration: its data, fit and residuals per case, for the figure and the text.

@@ -35,7 +35,7 @@ use crate::model::{Closure, PaperClosure, Params};
 use crate::numeric::flows::chute::ChuteSolver;
 use crate::numeric::flows::free_surface::FreeSurface;
 use crate::numeric::flows::friction_law::{low_inertia_law, max_inertial_number, plane_effective_friction};
-use crate::numeric::grid::uniform_grid;
+use crate::numeric::grid::{log_grid, uniform_grid};
 
 #[cfg(doc)]
 use crate::numeric::flows::friction_law::calibrated_params;
@@ -62,11 +62,6 @@ pub struct Drawn {
     pub notes: Vec<String>,
     /// Closure evaluations spent by the numeric solvers.
     pub evaluations: u64,
-}
-
-/// `n` log-spaced points from `low` to `high`, both included.
-fn log_grid(low: f64, high: f64, n: usize) -> Vec<f64> {
-    uniform_grid(low.ln(), high.ln(), n).into_iter().map(f64::exp).collect()
 }
 
 /// Four significant digits, for the notes: fixed notation from 10⁻³ to 10⁶ with trailing
@@ -238,10 +233,10 @@ pub fn flow_rule(
         let (mut fr_mu_i, mut flux_mu_i) = (Vec::new(), Vec::new());
         let flow = FreeSurface::new(&closure, theta)?;
         for &h in &depths {
-            let (u, q) = plate_mean_velocity_and_flux(&flow, h)?;
-            drawn.evaluations += q.1;
+            let (u, q) = flow.plate_mean_velocity(h)?;
+            drawn.evaluations += u64::from(q.evaluations);
             fr.push((h / h_stop, froude(h, u)));
-            flux.push((h / h_stop, q.0));
+            flux.push((h / h_stop, q.value));
             let incline = Incline::new(mu_i, theta, h)?;
             fr_mu_i.push((h / h_stop, froude(h, incline.mean_velocity())));
             flux_mu_i.push((h / h_stop, incline.flux()));
@@ -319,14 +314,6 @@ pub fn flow_rule(
     }
     drawn.panels.extend(exponents);
     Ok(drawn)
-}
-
-/// ū = Q_plate(h, Vs = 0)/G(φ(h)) and (Q_plate, evaluations) of a no-slip plate layer
-/// (`report::calibration`'s mean velocity, sharing the flow).
-fn plate_mean_velocity_and_flux<C: Closure>(flow: &FreeSurface<'_, C>, h: f64) -> Result<(f64, (f64, u64))> {
-    let flux = flow.plate_flux(h, 0.0)?;
-    let bottom = flow.compactions(&[h])?.points[0];
-    Ok((flux.value / flow.weight_above(bottom), (flux.value, u64::from(flux.evaluations))))
 }
 
 /// (V − Vw)/(Vplug − Vw) against the distance from the mid-plane at each P: the model's

@@ -563,6 +563,29 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// # Ok::<(), granshear::Error>(())
     /// ```
     pub fn plate_flux(&self, h: f64, vs: f64) -> Result<Integral> {
+        Ok(self.plate_layer(h, vs)?.0)
+    }
+
+    /// The depth-averaged velocity of a plate layer with no slip, ū = Q_plate(h, Vs = 0)/G(φ(h))
+    /// (the mass-weighted mean: ∫₀ʰ φ dz = G(φ(h)) by eq. dens), with the flux it divides.
+    ///
+    /// ```
+    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// let closure = PaperClosure::new(Params::default())?;
+    /// let flow = FreeSurface::new(&closure, 0.45)?;
+    /// let (mean, flux) = flow.plate_mean_velocity(3.0)?;
+    /// assert_eq!(flux.value, flow.plate_flux(3.0, 0.0)?.value);
+    /// assert!(mean > 0.0 && mean < flow.surface_velocity().value);
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn plate_mean_velocity(&self, h: f64) -> Result<(f64, Integral)> {
+        let (flux, weight) = self.plate_layer(h, 0.0)?;
+        Ok((flux.value / weight, flux))
+    }
+
+    /// Q_plate(h, Vs) ([`Self::plate_flux`]) and the weight G(φ(h)) of the layer, from one
+    /// solve of the depth ODE.
+    fn plate_layer(&self, h: f64, vs: f64) -> Result<(Integral, f64)> {
         check("h", h, Range::positive_from(0.0), "")?;
         check("vs", vs, Range::at_least(0.0), "")?;
         let (found, log_errors) = self.compactions_with_log_errors(&[h])?;
@@ -581,19 +604,21 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
         );
         // u(h)'s error moves the core's lower end and the slip term G(φ(h)) Vs, dG/du = −G′;
         // deep, G from ln u and dG/d ln u = −u G′ (the core's end moves by nothing).
-        let slip = self.weight_at(bottom, log_gap) * vs;
+        let weight = self.weight_at(bottom, log_gap);
+        let slip = weight * vs;
         let edge = if deep {
             (self.scaled_weight_slope(bottom, log_gap) * vs).abs() * log_errors[0]
         } else {
             (self.weight_above(bottom) * self.velocity_density(bottom) + self.weight_slope(bottom) * vs).abs()
                 * gap_error
         };
-        Ok(Integral {
+        let flux = Integral {
             value: slip + core.value,
             error_estimate: core.error_estimate + edge + 8.0 * f64::EPSILON * (slip + core.value),
             evaluations: core.evaluations + found.evaluations,
             ..core
-        })
+        };
+        Ok((flux, weight))
     }
 }
 
