@@ -34,11 +34,10 @@ use crate::model::mu_i::MuIParams;
 use crate::model::{Closure, PaperClosure, Params};
 use crate::numeric::flows::chute::ChuteSolver;
 use crate::numeric::flows::free_surface::FreeSurface;
-use crate::numeric::flows::friction_law::{low_inertia_law, max_inertial_number, plane_effective_friction};
+use crate::numeric::flows::friction_law::{
+    calibrated_params, low_inertia_law, max_inertial_number, plane_effective_friction,
+};
 use crate::numeric::grid::{log_grid, uniform_grid};
-
-#[cfg(doc)]
-use crate::numeric::flows::friction_law::calibrated_params;
 
 /// Which models a comparison draws.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -530,7 +529,7 @@ pub fn heap_statement(mu_i: &MuIParams, thetas: &[f64]) -> Result<String> {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn parameter_mapping(paper: &Params, mu_i: &MuIParams) -> Result<String> {
-    let calibrated = crate::numeric::flows::friction_law::calibrated_params(paper, mu_i)?;
+    let calibrated = calibrated_params(paper, mu_i)?;
     let degrees = |x: f64| sig(x.atan().to_degrees());
     let model_row = |name: &str, p: &Params| {
         let top = p.mu + 1.0 / p.dilatancy;
