@@ -327,7 +327,7 @@ fn a_loose_top_under_linear_friction_is_bounded_where_h_prime_vanishes() {
     assert!(top > 0.45 && top < Params::default().phi_m, "{top}");
     assert!(e.warnings.iter().any(|w| w.contains("below phi_m")), "{:?}", e.warnings);
     let profile = granshear::report::profile::flow_profile(
-        granshear::report::profile::Flow::Gravity,
+        granshear::report::profile::Flow::from_name("gravity").unwrap(),
         &Params::default(),
         &linear,
         &inputs,
@@ -346,7 +346,8 @@ fn profile_extents_beyond_the_largest_double_are_refused_naming_the_flag() {
     // L(25°) = F0/(φM K) with K = 1 − (μN/μT)(tanθ − μ) > 0 for these parameters.
     let k = 1.0 - p.dilatancy * (25f64.to_radians().tan() - p.mu);
     let largest = f64::MAX / (p.f0 / (p.phi_max * k));
-    let e = flow_profile(Flow::Heap, &p, &Options::default(), &heap, 3, 1e308).unwrap_err();
+    let e =
+        flow_profile(Flow::from_name("heap").unwrap(), &p, &Options::default(), &heap, 3, 1e308).unwrap_err();
     match &e {
         Error::OutOfRange { name: "depth", range, .. } => {
             assert!((range.high - largest).abs() <= 1e-12 * largest, "{} vs {largest:e}", range.high)
@@ -355,19 +356,24 @@ fn profile_extents_beyond_the_largest_double_are_refused_naming_the_flag() {
     }
     assert!(e.to_string().len() <= 200 && !e.to_string().contains("NaN"), "{e}");
     // Just inside, the deep rows are finite (V = 0 with an underflow warning).
-    let deep = flow_profile(Flow::Heap, &p, &Options::default(), &heap, 3, 0.5 * largest).unwrap();
+    let deep =
+        flow_profile(Flow::from_name("heap").unwrap(), &p, &Options::default(), &heap, 3, 0.5 * largest)
+            .unwrap();
     assert!(deep.velocity.iter().chain(&deep.tau_zz).all(|v| v.is_finite()), "{deep:?}");
     assert!(deep.warnings.iter().any(|w| w.contains("underflow") && w.len() < 200), "{:?}", deep.warnings);
     // Plane shear: V(0) = h dV/dz, with dV/dz = ((P − F(φ0))/μN(φ0))^{1/2} (P from S = μP + (P − F)/r).
     let plane = Inputs { h: Some(1e308), phi0: Some(0.6), s: Some(100.0), ..Inputs::default() };
-    let e = flow_profile(Flow::Plane, &p, &Options::default(), &plane, 3, 0.0).unwrap_err();
+    let e =
+        flow_profile(Flow::from_name("plane").unwrap(), &p, &Options::default(), &plane, 3, 0.0).unwrap_err();
     assert!(matches!(e, Error::OutOfRange { name: "h", .. }), "{e}");
     let inside = Inputs { h: Some(1e300), ..plane };
-    let profile = flow_profile(Flow::Plane, &p, &Options::default(), &inside, 3, 0.0).unwrap();
+    let profile =
+        flow_profile(Flow::from_name("plane").unwrap(), &p, &Options::default(), &inside, 3, 0.0).unwrap();
     assert!(profile.velocity.iter().all(|v| v.is_finite()), "{:?}", profile.velocity);
     // Gravity: the general path (which profiles use) refuses h beyond 1e10 L0, by name.
     let thick = Inputs { h: Some(1e300), phi0: Some(0.6), s: Some(2.0), ..Inputs::default() };
-    let e = flow_profile(Flow::Gravity, &p, &Options::default(), &thick, 3, 0.0).unwrap_err();
+    let e = flow_profile(Flow::from_name("gravity").unwrap(), &p, &Options::default(), &thick, 3, 0.0)
+        .unwrap_err();
     assert!(matches!(e, Error::OutOfRange { name: "h", .. }), "{e}");
 }
 

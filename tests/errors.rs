@@ -1,38 +1,10 @@
 //! Every invalid input gives a typed error that names it; nothing panics.
 
+mod common;
+
+use common::{valid_inputs, valid_values};
 use granshear::eval::{evaluate, Input, Inputs, Quantity};
 use granshear::{Error, Params};
-
-/// Values valid for every quantity at the default parameters.
-fn valid_values(quantity: Quantity) -> Inputs {
-    let plane_shear =
-        matches!(quantity, Quantity::PlanePressure | Quantity::PlaneShearRate | Quantity::PlaneFriction);
-    Inputs {
-        theta: Some(0.45),
-        z: Some(1.0),
-        // A glass-bead flow rule needs h above h_stop(0.45 rad) ≈ 2.7.
-        h: Some(if quantity == Quantity::DataFlowRuleVelocity { 5.0 } else { 2.0 }),
-        vs: Some(0.1),
-        phi0: Some(0.55),
-        s: Some(if plane_shear { 1.0 } else { 0.9 }),
-        p: Some(3.0),
-        phi_w: Some(0.55),
-        q: Some(10.0),
-        phi_top: Some(0.52),
-        inertial_number: Some(0.1),
-        half_width: Some(2.5),
-    }
-}
-
-/// The inputs `quantity` reads, at valid values (an input it does not read is refused).
-fn valid_inputs(quantity: Quantity) -> Inputs {
-    let all = valid_values(quantity);
-    let mut inputs = Inputs::default();
-    for &input in quantity.inputs() {
-        *inputs.slot_mut(input) = all.get(input);
-    }
-    inputs
-}
 
 fn with(inputs: Inputs, input: Input, value: Option<f64>) -> Inputs {
     let mut i = inputs;
@@ -189,7 +161,15 @@ fn profiles_refuse_inputs_their_flow_does_not_read() {
     use granshear::eval::Options;
     use granshear::report::profile::{flow_profile, Flow};
     let inputs = Inputs { theta: Some(0.45), z: Some(1.0), ..Inputs::default() };
-    let e = flow_profile(Flow::Heap, &Params::default(), &Options::default(), &inputs, 5, 3.0).unwrap_err();
+    let e = flow_profile(
+        Flow::from_name("heap").unwrap(),
+        &Params::default(),
+        &Options::default(),
+        &inputs,
+        5,
+        3.0,
+    )
+    .unwrap_err();
     assert!(matches!(e, Error::UnusedInput { ref unused, .. } if unused == &["z"]), "{e}");
 }
 

@@ -113,9 +113,15 @@ fn profile_csv_loads_with_short_cells() {
     use granshear::eval::{Inputs, Options};
     use granshear::report::profile::{flow_profile, Flow};
     let inputs = Inputs { theta: Some(0.45), ..Inputs::default() };
-    let profile =
-        flow_profile(Flow::Heap, &granshear::Params::default(), &Options::default(), &inputs, 201, 600.0)
-            .unwrap();
+    let profile = flow_profile(
+        Flow::from_name("heap").unwrap(),
+        &granshear::Params::default(),
+        &Options::default(),
+        &inputs,
+        201,
+        600.0,
+    )
+    .unwrap();
     let text = profile.to_csv();
     let mut reader = csv::Reader::from_reader(text.as_bytes());
     assert_eq!(reader.headers().unwrap().len(), 6);

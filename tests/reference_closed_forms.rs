@@ -7,39 +7,10 @@
 
 mod common;
 
-use common::{load, relative_error};
-use granshear::eval::{evaluate, Quantity};
+use common::{load, quantities_with_references, relative_error};
+use granshear::eval::evaluate;
 
 const TOLERANCE: f64 = 1e-13;
-
-/// The starred quantities of the foundation issue and the library closed forms beside them.
-const CLOSED_FORMS: &[&str] = &[
-    "theta-min",
-    "theta-max",
-    "heap-thickness",
-    "heap-phi",
-    "heap-velocity-fit",
-    "heap-velocity-coefficient",
-    "heap-flux-coefficient",
-    "heap-surface-velocity",
-    "heap-flux",
-    "plate-flux-small-h",
-    "plane-pressure",
-    "plane-shear-rate",
-    "plane-friction",
-    "gravity-static-length",
-    "gravity-moving-length",
-    "gravity-phi-star",
-    "gravity-static-phi",
-    "gravity-moving-phi",
-    "gravity-phi-top-uniform",
-    "chute-phi-star",
-    "chute-plug-half-width",
-    "chute-layer-length",
-    "chute-layer-width",
-    "chute-phi",
-    "chute-velocity-fit",
-];
 
 /// The plane shear rate at an excess stress S − μP0 = 8εS, the most a double evaluation
 /// of the threshold can misjudge: (u0/Δ)(8εS/(μT0(1 + μ μN/μT)))^{1/2}.
@@ -52,11 +23,16 @@ fn branch_ambiguity(p: &granshear::Params, inputs: &granshear::eval::Inputs) -> 
 fn every_closed_form_matches_the_mpmath_reference() {
     let mut failures = Vec::new();
     println!("{:<28} {:>6} {:>11}  worst case", "quantity", "cases", "max rel err");
-    for name in CLOSED_FORMS {
+    // Every `tests/data/<quantity>.json`: the closed forms of the foundation issue and the
+    // library's beside them (`tools/reference/closed_forms.py`).
+    let quantities = quantities_with_references("");
+    assert!(quantities.len() >= 25, "only {} closed-form reference files", quantities.len());
+    for quantity in quantities {
+        let name = &quantity.name();
+        assert!(quantity.has_closed_form(), "{name}: a reference file for a quantity without a closed form");
         let reference = load(name);
         assert_eq!(&reference.quantity, name);
         assert!(!reference.cases.is_empty(), "{name}: no cases");
-        let quantity = Quantity::from_name(name).unwrap();
         let mut worst = (0.0f64, String::new());
         let mut conditioned = (0usize, 0.0f64); // cases beyond 1e-13 that conditioning allows
         let mut well_conditioned_worst = 0.0f64; // over cases whose 8κε is below 1e-13

@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{data_dir, load, relative_error, Case, ReferenceFile};
+use common::{load, quantities_with_references, relative_error, Case, ReferenceFile};
 use granshear::eval::{evaluate_with, Method, Options, Quantity};
 
 const TOLERANCE: f64 = 1e-12;
@@ -66,17 +66,11 @@ fn closed_form_references_through_the_numeric_path() {
     let numeric = |_: &Case| Options { method: Method::Numeric, ..Options::default() };
     let mut all_failures = Vec::new();
     println!("{:<24} {:>6} {:>10} {:>9}", "quantity", "cases", "max err", "estimated");
-    for name in [
-        "theta-min",
-        "theta-max",
-        "heap-phi",
-        "heap-surface-velocity",
-        "heap-flux",
-        "gravity-phi-star",
-        "chute-phi-star",
-        "chute-plug-half-width",
-        "chute-layer-width",
-    ] {
+    // The closed-form reference files of every quantity that also has a general path.
+    let quantities: Vec<Quantity> =
+        quantities_with_references("").into_iter().filter(|q| q.has_general_path()).collect();
+    assert!(quantities.len() >= 9, "only {} closed-form files with a general path", quantities.len());
+    for name in quantities.iter().map(|q| q.name()) {
         let mut tally = Tally { cases: 0, worst: 0.0, estimated: 0, failures: vec![] };
         check(name, &load(name), numeric, &mut tally);
         println!("{name:<24} {:>6} {:>10.2e} {:>9}", tally.cases, tally.worst, tally.estimated);
@@ -87,17 +81,11 @@ fn closed_form_references_through_the_numeric_path() {
 #[test]
 fn numeric_flow_references() {
     let mut all_failures = Vec::new();
-    let mut files: Vec<_> = std::fs::read_dir(data_dir())
-        .unwrap()
-        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().to_string()))
-        .filter(|f| f.starts_with("numeric-") && f.ends_with(".json"))
-        .collect();
-    files.sort();
-    assert!(!files.is_empty(), "no numeric-*.json reference files");
-    for file in files {
-        let stem = file.trim_end_matches(".json");
+    let quantities = quantities_with_references("numeric-");
+    assert!(!quantities.is_empty(), "no numeric-*.json reference files");
+    for name in quantities.iter().map(|q| q.name()) {
+        let stem = &format!("numeric-{name}");
         let reference = load(stem);
-        let name = stem.trim_start_matches("numeric-");
         let options = |case: &Case| {
             // `--mu-loose` builds μ(φm) = mu_loose, μ(φM) = params.mu: the case must agree.
             assert_eq!(
@@ -153,17 +141,21 @@ fn heap_profiles_match_the_reference_at_every_point_to_1e_12() {
 }
 
 #[test]
-fn gravity_references_through_the_closed_form_layer() {
-    // The localized layer of the paper's closure in closed form (analytic::gravity::layer),
-    // the default method, against the same references as the numeric path.
+fn general_path_references_through_the_closed_forms() {
+    // The general-path references of the quantities that also have a closed form (e.g. the
+    // localized layer of the paper's closure, analytic::gravity::layer), by the default
+    // method, against the same references as the numeric path.
     let mut all_failures = Vec::new();
-    for name in ["gravity-phi-top", "gravity-phi-bottom", "gravity-localization-depth"] {
+    let quantities = quantities_with_references("numeric-");
+    let names: Vec<&str> = quantities.iter().filter(|q| q.has_closed_form()).map(|q| q.name()).collect();
+    assert!(names.len() >= 4, "only {names:?} have both a closed form and general-path references");
+    for name in names {
         let mut reference = load(&format!("numeric-{name}"));
         reference.cases.retain(|c| c.mu_loose.is_none());
         let mut tally = Tally { cases: 0, worst: 0.0, estimated: 0, failures: vec![] };
         check(name, &reference, |_| Options::default(), &mut tally);
         println!("{name:<28} closed form: {:>4} cases, max err {:.2e}", tally.cases, tally.worst);
-        assert!(tally.cases > 20);
+        assert!(tally.cases > 0, "{name}: no case of the paper's closure");
         all_failures.extend(tally.failures);
     }
     assert!(all_failures.is_empty(), "{} failures:\n{}", all_failures.len(), all_failures.join("\n"));

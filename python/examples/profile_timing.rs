@@ -19,7 +19,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let repeats = number(2, 20.0)? as u32;
     let (params, options) = (Params::default(), Options::default());
     let inputs = Inputs { theta: Some(theta), ..Inputs::default() };
-    let run = || flow_profile(Flow::Heap, &params, &options, black_box(&inputs), points, 5.0);
+    let run = || {
+        flow_profile(
+            Flow::from_name("heap").expect("heap has a profile"),
+            &params,
+            &options,
+            black_box(&inputs),
+            points,
+            5.0,
+        )
+    };
     run()?;
     let mut batches = Vec::new();
     for _ in 0..11 {

@@ -99,12 +99,12 @@ pub fn heap_column(q: Quantity) -> Option<HeapColumn> {
 /// The flow of `granshear profile` by its CLI name, if there is one (names, inputs and
 /// methods come from the library's [`Flow`]).
 pub fn flow_named(name: &str) -> Option<Flow> {
-    Flow::ALL.into_iter().find(|f| f.name() == name)
+    Flow::all().find(|f| f.name() == name)
 }
 
 /// The CLI names of every flow.
 pub fn flow_names() -> Vec<&'static str> {
-    Flow::ALL.map(Flow::name).to_vec()
+    Flow::all().map(Flow::name).collect()
 }
 
 /// The profile of a flow, as `granshear profile` computes it.

@@ -188,7 +188,7 @@ enum FormatArg {
 #[derive(Args)]
 struct ProfileArgs {
     /// The flow.
-    #[arg(value_parser = PossibleValuesParser::new(Flow::ALL.map(Flow::name)))]
+    #[arg(value_parser = PossibleValuesParser::new(Flow::all().map(Flow::name)))]
     flow: String,
     #[command(flatten)]
     params: ParamFlags,
@@ -370,10 +370,10 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
     let mu_i = args.mu_i.params()?;
     let mu_loose = args.closure.chosen()?;
     let options = Options { mu_loose, mu_i, ..Options::default() };
-    let depth = match (flow, args.depth) {
-        (Flow::Heap, depth) => depth.unwrap_or(DEFAULT_HEAP_DEPTH),
-        (_, None) => 0.0,
-        (_, Some(_)) => {
+    let depth = match (flow.has_depth(), args.depth) {
+        (true, depth) => depth.unwrap_or(DEFAULT_HEAP_DEPTH),
+        (false, None) => 0.0,
+        (false, Some(_)) => {
             let reads: Vec<&str> = flow.inputs().iter().map(|i| i.name()).collect();
             return Err(Failure::Model(Error::UnusedInput {
                 consumer: format!("profile {}", flow.name()),
@@ -420,7 +420,7 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
                 },
                 "points": args.points,
             });
-            if let (Some(map), Flow::Heap) = (meta.as_object_mut(), flow) {
+            if let (Some(map), true) = (meta.as_object_mut(), flow.has_depth()) {
                 map.insert("depth".to_string(), json!(depth));
             }
             json!({"columns": columns, "meta": meta}).to_string()

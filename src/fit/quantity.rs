@@ -530,10 +530,10 @@ impl ProfileFit {
         let same_grid = self.on_grid && z.len() == n;
         let points = if same_grid { n } else { (4 * z.len()).max(401) };
         let z_max = z.iter().copied().fold(0.0, f64::max);
-        let depth = if self.flow == Flow::Heap {
+        let depth = if self.flow.has_depth() {
             // The heap's grid is in units of its depth scale: read that scale off a
             // two-point profile over one scale.
-            let scale = flow_profile(Flow::Heap, &params, options, &inputs, 2, 1.0)?.z[1];
+            let scale = flow_profile(self.flow, &params, options, &inputs, 2, 1.0)?.z[1];
             z_max / scale
         } else {
             0.0

@@ -1,11 +1,18 @@
 //! The vertical chute (section 3): grains between two walls under wall pressure P, with
 //! wall compaction φw, as one problem.
 
-use super::Estimate;
-use crate::analytic::chute::VerticalChute;
-use crate::error::Result;
-use crate::model::{AnyClosure, Closure, ClosureSpec, Params};
+use super::estimate::Estimate;
+use super::quantity::{Evaluation, Quantity};
+use super::spec::{
+    no_closed_form, no_general_path, paper, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
+    Request, Rheology,
+};
+use crate::analytic::chute::{self as closed, VerticalChute};
+use crate::error::{Error, Result};
+use crate::model::inputs::Input;
+use crate::model::{AnyClosure, Closure, ClosureSpec, PaperClosure, Params};
 use crate::numeric::chute::ChuteSolver;
+use crate::numeric::profile::Profile;
 
 /// A chute under pressure P with wall compaction φw, for a closure.
 ///
@@ -93,4 +100,86 @@ pub(crate) fn plug_half_width_estimate<C: Closure + ?Sized>(solver: &ChuteSolver
     let slope = (cl.friction_slope(plug) / plug.phi - cl.friction(plug) / (plug.phi * plug.phi)).abs();
     let error = solver.pressure() * slope * solver.plug_error() + 4.0 * f64::EPSILON * width;
     Estimate::estimated(width, error, 0)
+}
+
+/// The chute's registration: the plug, the shear layer, the velocity jump, and its profile.
+pub static FLOW: FlowSpec = FlowSpec {
+    name: "chute",
+    rheology: Rheology::Paper,
+    quantities: &[
+        Quantity::ChutePhiStar,
+        Quantity::ChutePlugHalfWidth,
+        Quantity::ChuteLayerLength,
+        Quantity::ChuteLayerWidth,
+        Quantity::ChutePhi,
+        Quantity::ChuteVelocityFit,
+        Quantity::ChuteVelocityJump,
+    ],
+    closed_form,
+    general: Some(GeneralPath { paper: general::<PaperClosure>, any: general::<AnyClosure> }),
+    profile: Some(ProfileSpec {
+        inputs: &[Input::P, Input::PhiW],
+        method: "numeric: DOP853 on eq. denschute, running integral on eq. velochute",
+        depth: false,
+        compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
+    }),
+};
+
+fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
+    let (params, need) = (request.params, |input| request.need(input));
+    let closed_form = Evaluation::closed_form;
+    Ok(match quantity {
+        Quantity::ChutePhiStar => {
+            closed_form(closed::plug_compaction(params, need(Input::P)?)?.phi, "closed form: P = F(phi*)")
+        }
+        Quantity::ChutePlugHalfWidth => closed_form(
+            closed::plug_half_width(params, need(Input::P)?)?,
+            "closed form: z* = mu F(phi*)/phi*",
+        ),
+        Quantity::ChuteLayerLength => {
+            closed_form(closed::layer_length(params)?, "closed form: L* = muT F0/(muN phi_M)")
+        }
+        Quantity::ChuteLayerWidth => {
+            let flow = ChuteFlow::new(params, ClosureSpec::Paper, need(Input::P)?, need(Input::PhiW)?)?;
+            Evaluation::estimated(paper(flow.closed_form())?.layer_width, "closed form: shear-layer width")
+        }
+        Quantity::ChutePhi => closed_form(
+            closed::compaction(params, need(Input::P)?, need(Input::Z)?)?.phi,
+            "closed form (eq. eq:phic)",
+        ),
+        Quantity::ChuteVelocityFit => closed_form(
+            VerticalChute::new(params, need(Input::P)?, need(Input::PhiW)?)?.velocity_fit(need(Input::Z)?)?,
+            "paper's fit (eq. eq:fit)",
+        ),
+        _ => return Err(no_closed_form(quantity)),
+    })
+}
+
+fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
+    let need = |input| request.need(input);
+    let chute = || ChuteSolver::new(closure, need(Input::P)?);
+    let chute_flow = || ChuteFlow::with_closure(closure, need(Input::P)?, need(Input::PhiW)?)?.solve();
+    Ok(match quantity {
+        Quantity::ChutePhiStar => {
+            let chute = chute()?;
+            Evaluation::solved(chute.plug().phi, chute.plug_error(), "numeric: Brent on P = F(phi*)")
+        }
+        Quantity::ChutePlugHalfWidth => Evaluation::estimated(
+            plug_half_width_estimate(&chute()?),
+            "numeric: Brent on P = F(phi*), z* = mu P/phi*",
+        ),
+        Quantity::ChuteLayerWidth => {
+            Evaluation::estimated(chute_flow()?.layer_width, "numeric: tanh-sinh on eq. denschute")
+        }
+        Quantity::ChuteVelocityJump => match chute_flow()?.velocity_jump {
+            Some(jump) => Evaluation::estimated(jump, "numeric: tanh-sinh on eq. velochute"),
+            None => return Err(Error::NoSolution("the chute's general solve gave no velocity jump".into())),
+        },
+        _ => return Err(no_general_path(quantity)),
+    })
+}
+
+/// The chute's profile from the mid-plane to the wall; V is (V − Vw)/(Vplug − Vw).
+fn profile<C: Closure>(closure: &C, request: &Request, grid: ProfileGrid) -> Result<Profile> {
+    ChuteSolver::new(closure, request.need(Input::P)?)?.profile(request.need(Input::PhiW)?, grid.points)
 }

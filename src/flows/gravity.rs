@@ -3,11 +3,20 @@
 //! ([`crate::analytic::gravity::layer`]) and the general solve
 //! ([`crate::numeric::gravity::GravityShear`]) are read into.
 
-use super::Estimate;
+use super::estimate::Estimate;
+use super::quantity::{Evaluation, Quantity};
+use super::spec::{
+    no_closed_form, no_general_path, paper, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
+    Request, Rheology,
+};
 use crate::analytic::gravity::{self as closed, GravityLayer};
 use crate::error::Result;
-use crate::model::{loose_top_warning, AnyClosure, Closure, ClosureSpec, Compaction, Params, ShearState};
-use crate::numeric::gravity::{GravityShear, GravityShearSolution};
+use crate::model::inputs::Input;
+use crate::model::{
+    loose_top_warning, AnyClosure, Closure, ClosureSpec, Compaction, PaperClosure, Params, ShearState,
+};
+use crate::numeric::gravity::{phi_star_estimated, GravityShear, GravityShearSolution};
+use crate::numeric::profile::Profile;
 
 /// A layer of height h, at rest with φ0(0) at the upper plate, under shear stress S.
 ///
@@ -131,4 +140,127 @@ impl<C: Closure> GravityFlow<C> {
     pub fn general(&self) -> Result<GravityShear<'_, C>> {
         GravityShear::new(&self.closure, self.h, self.phi0, self.s)
     }
+}
+
+/// The registration of plane shear with gravity: the compaction lengths, φ*, the logistic
+/// profiles, the solved layer, and its profile.
+pub static FLOW: FlowSpec = FlowSpec {
+    name: "gravity",
+    rheology: Rheology::Paper,
+    quantities: &[
+        Quantity::GravityStaticLength,
+        Quantity::GravityMovingLength,
+        Quantity::GravityPhiStar,
+        Quantity::GravityStaticPhi,
+        Quantity::GravityMovingPhi,
+        Quantity::GravityPhiTopUniform,
+        Quantity::GravityPhiTop,
+        Quantity::GravityPhiBottom,
+        Quantity::GravityLocalizationDepth,
+        Quantity::GravityVelocityDrop,
+    ],
+    closed_form,
+    general: Some(GeneralPath { paper: general::<PaperClosure>, any: general::<AnyClosure> }),
+    profile: Some(ProfileSpec {
+        inputs: &[Input::H, Input::Phi0, Input::S],
+        method: "numeric: mass conservation by Brent, moving and static laws, running integral for V",
+        depth: false,
+        compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
+    }),
+};
+
+/// h, φ0(0) and S of a request.
+fn layer_inputs(request: &Request) -> Result<(f64, f64, f64)> {
+    Ok((request.need(Input::H)?, request.need(Input::Phi0)?, request.need(Input::S)?))
+}
+
+fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
+    let (params, need) = (request.params, |input| request.need(input));
+    let closed_form = Evaluation::closed_form;
+    Ok(match quantity {
+        Quantity::GravityStaticLength => {
+            closed_form(closed::static_length(params)?, "closed form: L0 = F0/phi_M")
+        }
+        Quantity::GravityMovingLength => {
+            closed_form(closed::moving_length(params)?, "closed form: L = L0/(1 + mu muN/muT)")
+        }
+        Quantity::GravityPhiStar => {
+            closed_form(closed::phi_star(params, need(Input::S)?)?.phi, "closed form: S = mu F(phi*)")
+        }
+        Quantity::GravityStaticPhi => closed_form(
+            closed::static_profile(params, need(Input::Phi0)?, need(Input::Z)?)?.phi,
+            "closed form: static logistic profile",
+        ),
+        Quantity::GravityMovingPhi => closed_form(
+            closed::moving_profile(params, need(Input::PhiTop)?, need(Input::Z)?)?.phi,
+            "closed form: moving logistic profile",
+        ),
+        Quantity::GravityPhiTopUniform => closed_form(
+            closed::phi_top_uniform(params, need(Input::H)?, need(Input::Phi0)?)?.phi,
+            "closed form: mass conservation of two logistic profiles",
+        ),
+        Quantity::GravityPhiTop | Quantity::GravityPhiBottom | Quantity::GravityLocalizationDepth => {
+            let (h, phi0, s) = layer_inputs(request)?;
+            let solution = paper(GravityFlow::new(params, ClosureSpec::Paper, h, phi0, s)?.closed_form())??;
+            // Only a localized layer needs the root search; at rest or moving all the way
+            // down the layer is the closed forms alone.
+            let method = match solution.state {
+                ShearState::Localized => "closed-form masses of the logistic profiles, Brent on ln(u(0)/u*)",
+                _ => "closed form: logistic profiles (at rest, or moving through the whole layer)",
+            };
+            layer_evaluation(quantity, solution, method)
+        }
+        _ => return Err(no_closed_form(quantity)),
+    })
+}
+
+fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
+    Ok(match quantity {
+        Quantity::GravityPhiStar => match phi_star_estimated(closure, request.need(Input::S)?)? {
+            Some((star, error)) => Evaluation::solved(star.phi, error, "numeric: Brent on S = mu F(phi*)"),
+            // Without friction at φM the layer always moves: φ* = φM exactly, no root.
+            None => {
+                Evaluation::solved(closure.phi_max(), 0.0, "exact: phi* = phi_M without friction at phi_M")
+            }
+        },
+        Quantity::GravityPhiTop
+        | Quantity::GravityPhiBottom
+        | Quantity::GravityLocalizationDepth
+        | Quantity::GravityVelocityDrop => {
+            let (h, phi0, s) = layer_inputs(request)?;
+            layer_evaluation(
+                quantity,
+                GravityFlow::with_closure(closure, h, phi0, s)?.solve()?,
+                "numeric: Brent on mass conservation, DOP853 on the moving and static laws",
+            )
+        }
+        _ => return Err(no_general_path(quantity)),
+    })
+}
+
+/// φ(0), φ(h), the localization depth or the velocity drop of a solved layer, with its
+/// warnings and the note that a layer at rest did not move.
+fn layer_evaluation(quantity: Quantity, solution: GravitySolution, method: &'static str) -> Evaluation {
+    let mut warnings = solution.warnings;
+    if solution.state == ShearState::Static {
+        warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
+    }
+    let estimate = match quantity {
+        Quantity::GravityPhiTop => Some(solution.phi_top),
+        Quantity::GravityPhiBottom => Some(solution.phi_bottom),
+        Quantity::GravityLocalizationDepth => solution.localization_depth,
+        _ => solution.velocity_drop,
+    };
+    Evaluation {
+        value: estimate.map(|e| e.value),
+        method,
+        error_estimate: estimate.and_then(|e| e.error_estimate),
+        warnings,
+    }
+}
+
+/// The layer's profile from the upper plate to h.
+fn profile<C: Closure>(closure: &C, request: &Request, grid: ProfileGrid) -> Result<Profile> {
+    let (h, phi0, s) = layer_inputs(request)?;
+    GravityShear::new(closure, h, phi0, s)?.profile(grid.points)
 }

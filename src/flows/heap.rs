@@ -1,10 +1,18 @@
 //! The heap: a layer flowing down a free surface at angle θ (section 2.1), as one problem.
 
-use super::Estimate;
-use crate::analytic::heap::Heap as ClosedHeap;
-use crate::error::Result;
-use crate::model::{AnyClosure, Closure, ClosureSpec, Params};
+use super::estimate::Estimate;
+use super::quantity::{Evaluation, Quantity};
+use super::spec::{
+    no_closed_form, no_general_path, paper, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
+    Request, Rheology,
+};
+use crate::analytic::heap::{self as closed_heap, Heap as ClosedHeap};
+use crate::error::{check, Range, Result};
+use crate::model::inputs::Input;
+use crate::model::{AnyClosure, Closure, ClosureSpec, PaperClosure, Params};
 use crate::numeric::free_surface::FreeSurface;
+use crate::numeric::grid::uniform_grid;
+use crate::numeric::profile::Profile;
 
 /// A heap at angle θ for a closure.
 ///
@@ -85,4 +93,116 @@ impl<C: Closure> HeapFlow<C> {
     pub fn closed(&self) -> Option<&ClosedHeap> {
         self.closed.as_ref()
     }
+}
+
+/// The heap's registration: θmin, θmax and the heap quantities, and its profile.
+pub static FLOW: FlowSpec = FlowSpec {
+    name: "heap",
+    rheology: Rheology::Paper,
+    quantities: &[
+        Quantity::ThetaMin,
+        Quantity::ThetaMax,
+        Quantity::HeapThickness,
+        Quantity::HeapPhi,
+        Quantity::HeapVelocityFit,
+        Quantity::HeapVelocityCoefficient,
+        Quantity::HeapFluxCoefficient,
+        Quantity::HeapSurfaceVelocity,
+        Quantity::HeapFlux,
+        Quantity::HeapVelocity,
+    ],
+    closed_form,
+    general: Some(GeneralPath { paper: general::<PaperClosure>, any: general::<AnyClosure> }),
+    profile: Some(ProfileSpec {
+        inputs: &[Input::Theta],
+        method: "numeric: DOP853 on eq. dens, cumulative quadrature on eq. velo",
+        depth: true,
+        compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
+    }),
+};
+
+fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
+    let params = request.params;
+    let heap = || ClosedHeap::new(params, request.need(Input::Theta)?);
+    let heap_flow =
+        || paper(HeapFlow::new(params, ClosureSpec::Paper, request.need(Input::Theta)?)?.closed_form());
+    let closed = Evaluation::closed_form;
+    Ok(match quantity {
+        Quantity::ThetaMin => closed(closed_heap::theta_min(params)?, "closed form: tan(theta_min) = mu"),
+        Quantity::ThetaMax => {
+            closed(closed_heap::theta_max(params)?, "closed form: tan(theta_max) = mu + muT/muN")
+        }
+        Quantity::HeapThickness => closed(heap()?.thickness(), "closed form (eq. ltetha)"),
+        Quantity::HeapPhi => {
+            closed(heap()?.compaction(request.need(Input::Z)?)?.phi, "closed form (eq. plog)")
+        }
+        Quantity::HeapVelocityFit => {
+            closed(heap()?.velocity_fit(request.need(Input::Z)?)?, "paper's fit (eq. vsimpl)")
+        }
+        Quantity::HeapVelocityCoefficient => {
+            closed(closed_heap::velocity_coefficient(params)?, "exact series: Gamma(3/2) Li_{3/2}(x)/Delta")
+        }
+        Quantity::HeapFluxCoefficient => {
+            closed(closed_heap::flux_coefficient(params)?, "exact series: Gamma(5/2) Li_{5/2}(x)/Delta")
+        }
+        Quantity::HeapSurfaceVelocity => {
+            Evaluation::estimated(heap_flow()?.surface_velocity, "closed form (eq. vheap), exact series")
+        }
+        Quantity::HeapFlux => {
+            let flux = heap_flow()?.flux;
+            closed_heap::finite_or_overflow(
+                flux.value,
+                "heap-flux",
+                "f0 (Q grows like F0^{5/2}/muT0^{1/2})",
+            )?;
+            Evaluation::estimated(flux, "closed form (eq. qheap), exact series")
+        }
+        _ => return Err(no_closed_form(quantity)),
+    })
+}
+
+fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
+    let theta = || request.need(Input::Theta);
+    let surface = || FreeSurface::new(closure, theta()?);
+    let heap = || HeapFlow::with_closure(closure, theta()?)?.solve();
+    Ok(match quantity {
+        // atan of the closure's bounds on tanθ (no root): the rounding of the bound carried
+        // through atan (d atanx = dx/(1 + x²)) and of atan itself.
+        Quantity::ThetaMin | Quantity::ThetaMax => {
+            let (low, high) = closure.free_surface_tan_range();
+            let (tan, method) = if quantity == Quantity::ThetaMin {
+                (low, "closed form in the closure: theta_min = atan(sup mu)")
+            } else {
+                (high, "closed form in the closure: theta_max = atan(inf(mu + muT/muN))")
+            };
+            let theta = tan.atan();
+            // x/(1 + x²) as 1/(1/x + x): finite for x = 0 and x = ∞ (μ + μT/μN overflowing).
+            let rounding = 2.0 * f64::EPSILON * (theta + 1.0 / (tan.recip() + tan));
+            Evaluation::solved(theta, rounding, method)
+        }
+        Quantity::HeapPhi => {
+            let found = surface()?.compactions(&[request.need(Input::Z)?])?;
+            // The ODE's error in u, plus the rounding of φ = φM − u itself (an ulp of φM).
+            let estimate = found.gap_errors[0] + 2.0 * f64::EPSILON * closure.phi_max();
+            Evaluation::solved(found.points[0].phi, estimate, "numeric: DOP853 on eq. dens")
+        }
+        Quantity::HeapVelocity => Evaluation::estimated(
+            surface()?.velocity_at_depth(request.need(Input::Z)?)?.into(),
+            "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo",
+        ),
+        Quantity::HeapSurfaceVelocity => {
+            Evaluation::estimated(heap()?.surface_velocity, "numeric: tanh-sinh on eq. vheap")
+        }
+        Quantity::HeapFlux => Evaluation::estimated(heap()?.flux, "numeric: tanh-sinh on eq. qheap"),
+        _ => return Err(no_general_path(quantity)),
+    })
+}
+
+/// The heap's profile down to `depth`·L(θ).
+fn profile<C: Closure>(closure: &C, request: &Request, grid: ProfileGrid) -> Result<Profile> {
+    let surface = FreeSurface::new(closure, request.need(Input::Theta)?)?;
+    // The grid's extent depth·L(θ) must be a finite double (beyond, z = NaN).
+    let reachable = Range::open(0.0, f64::MAX / surface.depth_scale());
+    check("depth", grid.depth, reachable, "(in units of L(theta): depth L(theta) must stay below 1.8e308)")?;
+    surface.profile(&uniform_grid(0.0, grid.depth * surface.depth_scale(), grid.points))
 }

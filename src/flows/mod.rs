@@ -14,59 +14,83 @@
 //! where the method gives one (closed forms in floating point give none). Tested by the
 //! doctests here (closed form against general solve for the paper's closure) and through
 //! `granshear::eval`, which computes every flow quantity with them.
+//!
+//! ## The registry
+//!
+//! Each flow also registers itself: its file ends in one `static FLOW:`
+//! [`FlowSpec`](spec::FlowSpec) that lists its quantities and carries the functions computing
+//! them (closed form, general path) and its profile, and [`ALL`] below lists every flow.
+//! `eval`, `profile`, `fit`, the CLI and the Python package read these, so adding a flow is
+//! its file, its line here, its rows in the quantity table ([`quantity`]) and its tests
+//! (README, "Adding a flow"). The μ(I) rheology ([`mu_i`]) and the glass-bead fits
+//! ([`glass_beads`]) register the same way, with closed forms only.
 
 pub mod chute;
+pub mod estimate;
+pub mod glass_beads;
 pub mod gravity;
 pub mod heap;
+pub mod mu_i;
 pub mod plane;
 pub mod plate;
+pub mod quantity;
+pub mod spec;
 
-use crate::numeric::quad::Integral;
-use serde::Serialize;
+pub use estimate::Estimate;
+use quantity::Quantity;
+use spec::{FlowSpec, Rheology};
+use std::sync::OnceLock;
 
-/// A computed number with what is known of its accuracy and what it cost.
+/// Every flow, in the order `granshear profile` lists them.
 ///
 /// ```
-/// use granshear::flows::Estimate;
-/// let e = Estimate::exact(2.0);
-/// assert_eq!((e.value, e.error_estimate, e.converged), (2.0, None, true));
+/// let names: Vec<&str> = granshear::flows::ALL.iter().map(|f| f.name).collect();
+/// assert_eq!(&names[..3], ["heap", "plate", "plane"]);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Estimate {
-    /// The value.
-    pub value: f64,
-    /// An estimate of its absolute error, where the method gives one.
-    pub error_estimate: Option<f64>,
-    /// Closure evaluations spent (0 for closed forms).
-    pub evaluations: u32,
-    /// Whether the method reached its tolerance.
-    pub converged: bool,
-}
+pub static ALL: &[&FlowSpec] = &[
+    &heap::FLOW,
+    &plate::FLOW,
+    &plane::FLOW,
+    &gravity::FLOW,
+    &chute::FLOW,
+    &mu_i::PLATE,
+    &mu_i::PLANE,
+    &mu_i::CHUTE,
+    &mu_i::HEAP,
+    &glass_beads::FLOW,
+];
 
-impl Estimate {
-    /// A closed-form value: no error estimate, no evaluations.
-    pub fn exact(value: f64) -> Self {
-        Estimate { value, error_estimate: None, evaluations: 0, converged: true }
-    }
-
-    /// A value with an error estimate.
+impl Quantity {
+    /// The flow that computes it: the one in [`ALL`] that lists it.
     ///
     /// ```
-    /// let e = granshear::flows::Estimate::estimated(1.0, 1e-15, 12);
-    /// assert_eq!(e.error_estimate, Some(1e-15));
+    /// assert_eq!(granshear::eval::Quantity::HeapFlux.flow().name, "heap");
     /// ```
-    pub fn estimated(value: f64, error_estimate: f64, evaluations: u32) -> Self {
-        Estimate { value, error_estimate: Some(error_estimate), evaluations, converged: true }
+    pub fn flow(self) -> &'static FlowSpec {
+        // Found once per quantity; `tests/registry.rs` checks that every quantity has
+        // exactly one flow, so the lookup cannot miss.
+        static FLOW_OF: OnceLock<Vec<&'static FlowSpec>> = OnceLock::new();
+        let table = FLOW_OF.get_or_init(|| {
+            Quantity::ALL
+                .iter()
+                .map(|q| {
+                    let found = ALL.iter().find(|f| f.quantities.contains(q));
+                    *found.unwrap_or_else(|| panic!("{} is listed by no flow in flows::ALL", q.name()))
+                })
+                .collect()
+        });
+        table[self as usize]
     }
-}
 
-impl From<Integral> for Estimate {
-    fn from(i: Integral) -> Self {
-        Estimate {
-            value: i.value,
-            error_estimate: Some(i.error_estimate),
-            evaluations: i.evaluations,
-            converged: i.converged,
-        }
+    /// The model it belongs to, its flow's.
+    ///
+    /// ```
+    /// use granshear::eval::{Quantity, Rheology};
+    /// assert_eq!(Quantity::MuIPlateFlux.rheology(), Rheology::MuI);
+    /// assert_eq!(Quantity::PlaneEffectiveFriction.rheology(), Rheology::Paper);
+    /// assert_eq!(Quantity::DataHStop.rheology(), Rheology::Data);
+    /// ```
+    pub fn rheology(self) -> Rheology {
+        self.flow().rheology
     }
 }

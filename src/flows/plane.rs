@@ -3,10 +3,19 @@
 //! (eqs. tzzbis, txz at fixed φ0): P = ((μN/μT) S + F)/(1 + μ μN/μT) and
 //! γ̇ = μT^{−1/2} (S − μP)^{1/2} where S > μF, else P = F and γ̇ = 0.
 
-use super::Estimate;
+use super::estimate::Estimate;
+use super::quantity::{Evaluation, Quantity};
+use super::spec::{
+    no_closed_form, no_general_path, paper, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
+    Request, Rheology,
+};
 use crate::analytic::plane::PlaneShear;
 use crate::error::{check, Range, Result};
-use crate::model::{AnyClosure, Closure, ClosureSpec, Compaction, Params};
+use crate::model::inputs::Input;
+use crate::model::{AnyClosure, Closure, ClosureSpec, Compaction, PaperClosure, Params};
+use crate::numeric::friction_law::{max_inertial_number, plane_effective_friction};
+use crate::numeric::grid::uniform_grid;
+use crate::numeric::profile::Profile;
 
 /// Plane shear of a layer at φ0 under S, for a closure.
 ///
@@ -87,4 +96,117 @@ impl<C: Closure> PlaneFlow<C> {
             friction: Estimate::exact(s / pressure),
         }
     }
+}
+
+/// The registration of plane shear without gravity: P(S), γ̇, S/P of the paper's closure,
+/// the friction law μ_eff(I) of any closure, and the profile.
+pub static FLOW: FlowSpec = FlowSpec {
+    name: "plane",
+    rheology: Rheology::Paper,
+    quantities: &[
+        Quantity::PlanePressure,
+        Quantity::PlaneShearRate,
+        Quantity::PlaneFriction,
+        Quantity::PlaneEffectiveFriction,
+        Quantity::PlaneEffectiveCompaction,
+        Quantity::PlaneMaxInertialNumber,
+    ],
+    closed_form,
+    general: Some(GeneralPath { paper: general::<PaperClosure>, any: general::<AnyClosure> }),
+    profile: Some(ProfileSpec {
+        inputs: &[Input::Phi0, Input::S, Input::H],
+        method: "closed form (section Without gravity)",
+        depth: false,
+        compute: ProfileCompute::ClosedForm {
+            compute: profile,
+            refusal: "plane shear without gravity uses the paper's closure's closed forms",
+        },
+    }),
+};
+
+fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
+    let (phi0, s) = (request.need(Input::Phi0)?, request.need(Input::S)?);
+    let plane = paper(PlaneFlow::new(request.params, ClosureSpec::Paper, phi0, s)?.closed_form())?;
+    Ok(match quantity {
+        Quantity::PlanePressure => {
+            Evaluation::estimated(plane.pressure, "closed form: P(S) (section Without gravity)")
+        }
+        Quantity::PlaneShearRate => {
+            Evaluation::estimated(plane.shear_rate, "closed form (section Without gravity)")
+        }
+        Quantity::PlaneFriction => {
+            Evaluation::estimated(plane.friction, "closed form: S/P (section Without gravity)")
+        }
+        _ => return Err(no_closed_form(quantity)),
+    })
+}
+
+fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
+    Ok(match quantity {
+        Quantity::PlaneEffectiveFriction | Quantity::PlaneEffectiveCompaction => {
+            let (i, p) = (request.need(Input::InertialNumber)?, request.need(Input::P)?);
+            friction_state(quantity, closure, i, p)?
+        }
+        Quantity::PlaneMaxInertialNumber => Evaluation::closed_form(
+            max_inertial_number(closure, request.need(Input::P)?)?,
+            "closed form in the closure: I_max^2 = (1 - F(phi_m)/P)/muN(phi_m)",
+        ),
+        _ => return Err(no_general_path(quantity)),
+    })
+}
+
+/// μ_eff or φ of the plane-shear state at (I, P) by [`plane_effective_friction`]. The root's
+/// bracket on u = φM − φ carries over to μ_eff(u) = μ(φ) + μT(φ) I² through the change of
+/// μ_eff across that bracket (plus rounding), and to φ directly.
+fn friction_state<C: Closure>(quantity: Quantity, closure: &C, i: f64, p: f64) -> Result<Evaluation> {
+    let state = plane_effective_friction(closure, i, p)?;
+    let gap_error = state.gap_error_estimate;
+    let (value, error) = if quantity == Quantity::PlaneEffectiveCompaction {
+        (state.compaction.phi, gap_error + 2.0 * f64::EPSILON * closure.phi_max())
+    } else {
+        let at = |u: f64| {
+            let c = closure.at_gap(u);
+            let excess = i / closure.shear_mobility(c);
+            closure.friction(c) + excess * excess
+        };
+        let u = state.compaction.gap;
+        let spread = [u - gap_error, u + gap_error]
+            .into_iter()
+            .filter(|&v| v > 0.0)
+            .map(|v| (at(v) - state.friction).abs())
+            .fold(0.0, f64::max);
+        (state.friction, spread + 4.0 * f64::EPSILON * state.friction)
+    };
+    Ok(Evaluation::solved(value, error, "numeric: Brent on muN(phi) I^2 = 1 - F(phi)/P in u = phi_M - phi"))
+}
+
+/// The uniform profile: V from γ̇h at the upper plate to 0, for the paper's closure.
+fn profile(request: &Request, grid: ProfileGrid) -> Result<Profile> {
+    let (phi0, s) = (request.need(Input::Phi0)?, request.need(Input::S)?);
+    let shear = PlaneShear::new(request.params, phi0, s)?;
+    // V(0) = (dV/dz) h must be a finite double.
+    let thickest = if shear.shear_rate() > 0.0 { f64::MAX / shear.shear_rate() } else { f64::MAX };
+    let h = check(
+        "h",
+        request.need(Input::H)?,
+        Range::open(0.0, thickest),
+        "(V(0) = h dV/dz must stay below 1.8e308)",
+    )?;
+    let points = grid.points;
+    let z = uniform_grid(0.0, h, points);
+    Ok(Profile {
+        velocity: z.iter().map(|&x| shear.shear_rate() * (h - x)).collect(),
+        phi: vec![phi0; points],
+        gap: vec![request.params.phi_max - phi0; points],
+        tau_xz: vec![s; points],
+        tau_zz: vec![shear.pressure(); points],
+        z,
+        velocity_error: 0.0,
+        evaluations: 0,
+        warnings: if shear.is_static() {
+            vec!["S <= mu P0: the layer is at rest".to_string()]
+        } else {
+            vec![]
+        },
+    })
 }

@@ -1,7 +1,7 @@
 //! Reading the reference data that `tools/reference/*.py` writes into `tests/data/`.
 #![allow(dead_code)] // each test crate uses part of this module
 
-use granshear::eval::Inputs;
+use granshear::eval::{Inputs, Quantity};
 use granshear::Params;
 use serde::Deserialize;
 use std::path::PathBuf;
@@ -48,6 +48,26 @@ pub fn load(quantity: &str) -> ReferenceFile {
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
+/// The quantities with a reference file `tests/data/<prefix><quantity>.json`, in name order:
+/// a new flow's generator writes its files there and the reference tests find them, with no
+/// list to edit.
+pub fn quantities_with_references(prefix: &str) -> Vec<Quantity> {
+    let mut found: Vec<Quantity> = std::fs::read_dir(data_dir())
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().to_string()))
+        .filter_map(|f| Some(f.strip_suffix(".json")?.strip_prefix(prefix)?.to_string()))
+        .filter_map(|stem| match Quantity::from_name(&stem) {
+            Ok(q) => Some(q),
+            // Files of other kinds (special functions, μ(I), audits) have names of their own;
+            // under a prefix every file must name a quantity.
+            Err(_) if prefix.is_empty() => None,
+            Err(e) => panic!("tests/data/{prefix}{stem}.json: {e}"),
+        })
+        .collect();
+    found.sort_by_key(|q| q.name());
+    found
+}
+
 /// Relative error, with an absolute floor for values that are exactly zero.
 pub fn relative_error(got: f64, want: f64) -> f64 {
     if want == 0.0 {
@@ -55,4 +75,35 @@ pub fn relative_error(got: f64, want: f64) -> f64 {
     } else {
         ((got - want) / want).abs()
     }
+}
+
+/// Values valid for every quantity at the default parameters.
+pub fn valid_values(quantity: Quantity) -> Inputs {
+    let plane_shear =
+        matches!(quantity, Quantity::PlanePressure | Quantity::PlaneShearRate | Quantity::PlaneFriction);
+    Inputs {
+        theta: Some(0.45),
+        z: Some(1.0),
+        // A glass-bead flow rule needs h above h_stop(0.45 rad) ≈ 2.7.
+        h: Some(if quantity == Quantity::DataFlowRuleVelocity { 5.0 } else { 2.0 }),
+        vs: Some(0.1),
+        phi0: Some(0.55),
+        s: Some(if plane_shear { 1.0 } else { 0.9 }),
+        p: Some(3.0),
+        phi_w: Some(0.55),
+        q: Some(10.0),
+        phi_top: Some(0.52),
+        inertial_number: Some(0.1),
+        half_width: Some(2.5),
+    }
+}
+
+/// The inputs `quantity` reads, at valid values (an input it does not read is refused).
+pub fn valid_inputs(quantity: Quantity) -> Inputs {
+    let all = valid_values(quantity);
+    let mut inputs = Inputs::default();
+    for &input in quantity.inputs() {
+        *inputs.slot_mut(input) = all.get(input);
+    }
+    inputs
 }

@@ -30,7 +30,7 @@ pub struct ProfileReads;
 
 impl Reads for ProfileReads {
     fn inputs() -> Vec<Input> {
-        Input::ALL.into_iter().filter(|i| Flow::ALL.iter().any(|f| f.inputs().contains(i))).collect()
+        Input::ALL.into_iter().filter(|i| Flow::all().any(|f| f.inputs().contains(i))).collect()
     }
 }
 
