@@ -56,7 +56,7 @@ use crate::error::{Error, Result};
 use crate::eval::refuse_unused;
 use crate::model::inputs::{Input, Inputs, ParamSpec};
 use crate::model::mu_i::MuIParams;
-use crate::model::{Closure, LinearFrictionClosure, PaperClosure, Params};
+use crate::model::{AnyClosure, LinearFrictionClosure, PaperClosure, Params};
 use crate::numeric::chute::ChuteSolver;
 use crate::numeric::flows::friction_law::calibrated_params;
 use crate::numeric::free_surface::FreeSurface;
@@ -181,7 +181,15 @@ pub struct LayoutSpec {
     pub reads: &'static [Input],
     /// The input it can sweep (one curve per value), if any.
     pub sweeps: Option<Input>,
+    /// The input with one figure column per value (gravity's S cases side by side); `None`
+    /// puts the panels in one row.
+    pub column_per: Option<Input>,
+    /// The function that computes its panels.
+    draw: Draw,
 }
+
+/// How a row computes its panels: from the scene and the computation's shared state.
+type Draw = fn(&Scene, &mut Run) -> Result<Vec<Panel>>;
 
 /// Every (flow, layout) a scene can ask for.
 pub const LAYOUTS: &[LayoutSpec] = &[
@@ -199,6 +207,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[Output::Velocity, Output::AbsoluteVelocity, Output::MuI],
         reads: &[Input::Theta],
         sweeps: Some(Input::Theta),
+        column_per: None,
+        draw: Scene::heap_profiles,
     },
     LayoutSpec {
         flow: SceneFlow::Heap,
@@ -207,6 +217,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[],
         reads: &[Input::Theta],
         sweeps: Some(Input::Theta),
+        column_per: None,
+        draw: Scene::heap_sweep,
     },
     LayoutSpec {
         flow: SceneFlow::Heap,
@@ -215,6 +227,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[],
         reads: &[Input::Theta],
         sweeps: Some(Input::Theta),
+        column_per: None,
+        draw: Scene::heap_fit_error,
     },
     LayoutSpec {
         flow: SceneFlow::Chute,
@@ -223,6 +237,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[],
         reads: &[Input::P, Input::PhiW],
         sweeps: Some(Input::P),
+        column_per: None,
+        draw: Scene::chute_profiles,
     },
     LayoutSpec {
         flow: SceneFlow::Chute,
@@ -231,6 +247,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[],
         reads: &[Input::P, Input::PhiW],
         sweeps: Some(Input::P),
+        column_per: None,
+        draw: Scene::chute_fit_error,
     },
     LayoutSpec {
         flow: SceneFlow::Gravity,
@@ -239,6 +257,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[Output::Velocity, Output::Compaction],
         reads: &[Input::H, Input::Phi0, Input::S],
         sweeps: Some(Input::S),
+        column_per: Some(Input::S),
+        draw: Scene::gravity_profiles,
     },
     LayoutSpec {
         flow: SceneFlow::Plate,
@@ -247,6 +267,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[Output::Velocity, Output::Compaction],
         reads: &[Input::Theta, Input::H, Input::Vs],
         sweeps: None,
+        column_per: None,
+        draw: Scene::plate_profiles,
     },
     LayoutSpec {
         flow: SceneFlow::Plate,
@@ -255,6 +277,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[],
         reads: &[Input::Theta],
         sweeps: None,
+        column_per: None,
+        draw: Scene::plate_ratio,
     },
     LayoutSpec {
         flow: SceneFlow::Plane,
@@ -263,6 +287,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[Output::PaperModel, Output::LowInertiaLaw, Output::MuI],
         reads: &[Input::P],
         sweeps: Some(Input::P),
+        column_per: None,
+        draw: Scene::friction_law_panels,
     },
     LayoutSpec {
         flow: SceneFlow::Plate,
@@ -271,6 +297,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[Output::MuI, Output::DataLaw],
         reads: &[Input::Theta, Input::H],
         sweeps: Some(Input::Theta),
+        column_per: Some(Input::Theta),
+        draw: Scene::flow_rule_panels,
     },
     LayoutSpec {
         flow: SceneFlow::Chute,
@@ -279,6 +307,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[Output::MuI],
         reads: &[Input::P, Input::PhiW],
         sweeps: Some(Input::P),
+        column_per: None,
+        draw: Scene::rheologies_panels,
     },
     LayoutSpec {
         flow: SceneFlow::Chute,
@@ -287,6 +317,8 @@ pub const LAYOUTS: &[LayoutSpec] = &[
         general: &[Output::MuI],
         reads: &[Input::P, Input::PhiW],
         sweeps: Some(Input::P),
+        column_per: None,
+        draw: Scene::widths_panels,
     },
 ];
 
@@ -547,71 +579,61 @@ impl Scene {
         }
     }
 
-    /// Computes the scene's figure, and only what its outputs ask for, with its closure.
+    /// Computes the scene's figure, and only what its outputs ask for, with its closure:
+    /// the [`LayoutSpec::draw`] function of its row of [`LAYOUTS`].
     pub fn compute(&self) -> Result<Computed> {
         let params = self.params()?;
-        let panels = match self.closure {
-            SceneClosure::Paper => self.panels(&mut Run::new(params, &PaperClosure::new(params)?, true))?,
+        let spec = self.spec().ok_or_else(|| Error::Unavailable {
+            quantity: format!("scene {:?}", self.title),
+            reason: format!("layout {:?} is not available for flow {:?}", self.layout, self.flow),
+        })?;
+        let closure = match self.closure {
+            SceneClosure::Paper => AnyClosure::Paper(PaperClosure::new(params)?),
             SceneClosure::LinearFriction { mu_loose } => {
-                let closure = LinearFrictionClosure::new(params, mu_loose, params.mu)?;
-                self.panels(&mut Run::new(params, &closure, false))?
+                AnyClosure::LinearFriction(LinearFrictionClosure::new(params, mu_loose, params.mu)?)
             }
         };
-        let (panels, evaluations, notes) = panels;
+        let mut run = Run::new(params, closure);
+        let panels = (spec.draw)(self, &mut run)?;
+        let columns = match spec.column_per {
+            Some(input) => self.cases(input)?.len(),
+            None => 0,
+        };
         Ok(Computed {
-            figure: Figure::new(self.title.clone(), panels).in_columns(self.columns()?),
-            evaluations,
+            figure: Figure::new(self.title.clone(), panels).in_columns(columns),
+            evaluations: run.evaluations,
             params,
-            notes,
+            notes: run.notes,
         })
     }
 
-    /// The panels of this scene's row of [`LAYOUTS`], one function per row, and the closure
-    /// evaluations they cost.
-    fn panels<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<(Vec<Panel>, u64, Vec<String>)> {
-        let panels = match (self.flow, self.layout) {
-            (SceneFlow::Heap, Layout::Profiles) => self.heap_profiles(run)?,
-            (SceneFlow::Heap, Layout::Sweep) => self.heap_sweep(run)?,
-            (SceneFlow::Heap, Layout::FitError) => self.heap_fit_error(run)?,
-            (SceneFlow::Chute, Layout::Profiles) => self.chute(run, Layout::Profiles)?,
-            (SceneFlow::Chute, Layout::FitError) => self.chute(run, Layout::FitError)?,
-            (SceneFlow::Gravity, Layout::Profiles) => self.gravity_profiles(run)?,
-            (SceneFlow::Plate, Layout::Profiles) => self.plate_profiles(run)?,
-            (SceneFlow::Plate, Layout::PlateRatio) => self.plate_ratio(run)?,
-            (SceneFlow::Plane, Layout::FrictionLaw)
-            | (SceneFlow::Plate, Layout::FlowRule)
-            | (SceneFlow::Chute, Layout::Rheologies | Layout::Widths) => self.comparison(run)?,
-            (flow, layout) => {
-                return Err(Error::Unavailable {
-                    quantity: format!("scene {:?}", self.title),
-                    reason: format!("layout {layout:?} is not available for flow {flow:?}"),
-                })
-            }
-        };
-        Ok((panels, run.evaluations, std::mem::take(&mut run.notes)))
+    /// μ_eff(I) of plane shear against I, beside μ(I), drawn by [`super::rheology_panels`].
+    fn friction_law_panels(&self, run: &mut Run) -> Result<Vec<Panel>> {
+        let (mu_i, ps) = (self.mu_i.params()?, self.cases(Input::P)?);
+        let drawn = friction_law(&run.params, &run.closure, &mu_i, &ps, self.points, self.models())?;
+        Ok(run.take(drawn))
     }
 
-    /// A comparison with μ(I) and the data laws, drawn by [`super::rheology_panels`].
-    fn comparison<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
-        let (mu_i, models, points) = (self.mu_i.params()?, self.models(), self.points);
-        let drawn = match self.layout {
-            Layout::FrictionLaw => {
-                friction_law(&run.params, run.closure, &mu_i, &self.cases(Input::P)?, points, models)?
-            }
-            Layout::FlowRule => {
-                let (thetas, h) = (self.cases(Input::Theta)?, self.need(Input::H)?);
-                flow_rule(&run.params, &mu_i, &GlassBeads::default(), &thetas, h, points, models)?
-            }
-            Layout::Rheologies => chute_profiles(
-                &run.params,
-                &mu_i,
-                &self.cases(Input::P)?,
-                self.need(Input::PhiW)?,
-                points,
-                models,
-            )?,
-            _ => chute_widths(&run.params, &mu_i, &self.cases(Input::P)?, self.need(Input::PhiW)?, models)?,
-        };
+    /// The flow rule on a rough incline beside μ(I) and the data law, drawn by
+    /// [`super::rheology_panels`].
+    fn flow_rule_panels(&self, run: &mut Run) -> Result<Vec<Panel>> {
+        let (mu_i, thetas, h) = (self.mu_i.params()?, self.cases(Input::Theta)?, self.need(Input::H)?);
+        let beads = GlassBeads::default();
+        let drawn = flow_rule(&run.params, &mu_i, &beads, &thetas, h, self.points, self.models())?;
+        Ok(run.take(drawn))
+    }
+
+    /// Chute profiles of the paper's model and of μ(I), drawn by [`super::rheology_panels`].
+    fn rheologies_panels(&self, run: &mut Run) -> Result<Vec<Panel>> {
+        let (mu_i, ps, phi_w) = (self.mu_i.params()?, self.cases(Input::P)?, self.need(Input::PhiW)?);
+        let drawn = chute_profiles(&run.params, &mu_i, &ps, phi_w, self.points, self.models())?;
+        Ok(run.take(drawn))
+    }
+
+    /// Chute plug and shear-layer widths of both models, drawn by [`super::rheology_panels`].
+    fn widths_panels(&self, run: &mut Run) -> Result<Vec<Panel>> {
+        let (mu_i, ps, phi_w) = (self.mu_i.params()?, self.cases(Input::P)?, self.need(Input::PhiW)?);
+        let drawn = chute_widths(&run.params, &mu_i, &ps, phi_w, self.models())?;
         Ok(run.take(drawn))
     }
 
@@ -629,7 +651,7 @@ impl Scene {
         uniform_grid(0.0, end, self.points)
     }
 
-    fn heap_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+    fn heap_profiles(&self, run: &mut Run) -> Result<Vec<Panel>> {
         let mut curves = Vec::new();
         let mut loss = Vec::new();
         let mut absolute = Vec::new();
@@ -637,7 +659,7 @@ impl Scene {
             let heap = run.heap(theta)?;
             let l = match &heap {
                 Some(heap) => heap.thickness(),
-                None => FreeSurface::new(run.closure, theta.to_radians())?.depth_scale(),
+                None => FreeSurface::new(&run.closure, theta.to_radians())?.depth_scale(),
             };
             let zeta = self.grid(self.extent.unwrap_or(5.0));
             let depths: Vec<f64> = zeta.iter().map(|x| x * l).collect();
@@ -646,7 +668,7 @@ impl Scene {
                 .iter()
                 .any(|&o| self.wants(o))
             {
-                let profile = FreeSurface::new(run.closure, theta.to_radians())?.profile(&depths)?;
+                let profile = FreeSurface::new(&run.closure, theta.to_radians())?.profile(&depths)?;
                 run.evaluations += u64::from(profile.evaluations);
                 Some(profile)
             } else {
@@ -732,7 +754,7 @@ impl Scene {
         Ok(panels)
     }
 
-    fn heap_sweep<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+    fn heap_sweep(&self, run: &mut Run) -> Result<Vec<Panel>> {
         let thetas = self.cases(Input::Theta)?;
         let heaps = thetas.iter().map(|&t| paper_only(&run.heap(t)?).cloned()).collect::<Result<Vec<_>>>()?;
         let mut curves = Vec::new();
@@ -748,14 +770,14 @@ impl Scene {
         Ok(vec![panel("θ (deg)", "Q_{heap}/(D√(gD)), l(θ)", curves).log_y()])
     }
 
-    fn heap_fit_error<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+    fn heap_fit_error(&self, run: &mut Run) -> Result<Vec<Panel>> {
         let mut curves = Vec::new();
         for theta in self.cases(Input::Theta)? {
             let heap = run.heap(theta)?;
             let heap = paper_only(&heap)?;
             let zeta = self.grid(self.extent.unwrap_or(5.0));
             let depths: Vec<f64> = zeta.iter().map(|x| x * heap.thickness()).collect();
-            let profile = FreeSurface::new(run.closure, theta.to_radians())?.profile(&depths)?;
+            let profile = FreeSurface::new(&run.closure, theta.to_radians())?.profile(&depths)?;
             run.evaluations += u64::from(profile.evaluations);
             let v0 = profile.velocity[0];
             let points = zeta
@@ -774,14 +796,22 @@ impl Scene {
 
     /// The chute's profiles and fit error share the exact profile, so one function draws
     /// both rows (the layout picks the panels).
-    fn chute<C: Closure>(&self, run: &mut Run<'_, C>, layout: Layout) -> Result<Vec<Panel>> {
+    fn chute_profiles(&self, run: &mut Run) -> Result<Vec<Panel>> {
+        self.chute(run, Layout::Profiles)
+    }
+
+    fn chute_fit_error(&self, run: &mut Run) -> Result<Vec<Panel>> {
+        self.chute(run, Layout::FitError)
+    }
+
+    fn chute(&self, run: &mut Run, layout: Layout) -> Result<Vec<Panel>> {
         let params = run.params;
         let phi_w = self.need(Input::PhiW)?;
         let length = closed_chute::layer_length(&params)?;
         let mut velocity = Vec::new();
         let mut compaction = Vec::new();
         for p in self.cases(Input::P)? {
-            let solver = ChuteSolver::new(run.closure, p)?;
+            let solver = ChuteSolver::new(&run.closure, p)?;
             let fit = VerticalChute::new(&params, p, phi_w)?;
             let tag = format!("P/(ρgDF_{{0}}) = {}", p / params.f0);
             let needs_velocity = self.wants(Output::Velocity) || layout == Layout::FitError;
@@ -843,13 +873,13 @@ impl Scene {
     /// One column per S case (the paper's "left large S, right small S"), rows V, φ and
     /// u = φM − φ on a log axis, where a localized layer's resting part shows as the static
     /// law's steeper decay; the localization depth z_c from the solver marked.
-    fn gravity_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+    fn gravity_profiles(&self, run: &mut Run) -> Result<Vec<Panel>> {
         let h = self.need(Input::H)?;
         let phi0 = self.need(Input::Phi0)?;
         let (mut velocity, mut compaction, mut gap) = (Vec::new(), Vec::new(), Vec::new());
         let x = "z/D (upper plate at 0)";
         for s in self.cases(Input::S)? {
-            let shear = GravityShear::new(run.closure, h, phi0, s)?;
+            let shear = GravityShear::new(&run.closure, h, phi0, s)?;
             let solution = shear.solve()?;
             let profile = shear.profile(self.points)?;
             run.evaluations += u64::from(solution.evaluations) + u64::from(profile.evaluations);
@@ -879,20 +909,11 @@ impl Scene {
         Ok(velocity.into_iter().chain(compaction).chain(gap).collect())
     }
 
-    /// Panels per row: one column per case where the layout draws one (gravity), else one row.
-    fn columns(&self) -> Result<usize> {
-        match (self.flow, self.layout) {
-            (SceneFlow::Gravity, Layout::Profiles) => Ok(self.cases(Input::S)?.len()),
-            (SceneFlow::Plate, Layout::FlowRule) => Ok(self.cases(Input::Theta)?.len()),
-            _ => Ok(0),
-        }
-    }
-
-    fn plate_ratio<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+    fn plate_ratio(&self, run: &mut Run) -> Result<Vec<Panel>> {
         let theta = self.need(Input::Theta)?;
         let heap = run.heap(theta)?;
         let heap = paper_only(&heap)?;
-        let flow = FreeSurface::new(run.closure, theta.to_radians())?;
+        let flow = FreeSurface::new(&run.closure, theta.to_radians())?;
         let q_heap = heap.flux();
         let l = heap.thickness();
         let ratios: Vec<f64> =
@@ -913,11 +934,11 @@ impl Scene {
         Ok(vec![panel("h/L(θ)", "Q_{plate}/Q_{heap} (V_{s} = 0)", curves).log_x().log_y()])
     }
 
-    fn plate_profiles<C: Closure>(&self, run: &mut Run<'_, C>) -> Result<Vec<Panel>> {
+    fn plate_profiles(&self, run: &mut Run) -> Result<Vec<Panel>> {
         let theta = self.need(Input::Theta)?;
         let h = self.need(Input::H)?;
         let vs = self.need(Input::Vs)?;
-        let profile = FreeSurface::new(run.closure, theta.to_radians())?.plate_profile(&self.grid(h), vs)?;
+        let profile = FreeSurface::new(&run.closure, theta.to_radians())?.plate_profile(&self.grid(h), vs)?;
         run.evaluations += u64::from(profile.evaluations);
         let mut panels = Vec::new();
         if self.wants(Output::Velocity) {
@@ -940,19 +961,19 @@ impl Scene {
     }
 }
 
-/// What one computation shares: the parameters, the closure, whether it is the paper's
-/// (whose closed forms the fits and compactions use), and the evaluations spent so far.
-struct Run<'c, C: Closure> {
+/// What one computation shares: the parameters, the closure (one type for every kind, so
+/// that the drawing functions of [`LayoutSpec::draw`] are plain `fn`s; each of its methods
+/// forwards to the closure's own), and the evaluations and notes so far.
+struct Run {
     params: Params,
-    closure: &'c C,
-    paper: bool,
+    closure: AnyClosure,
     evaluations: u64,
     notes: Vec<String>,
 }
 
-impl<'c, C: Closure> Run<'c, C> {
-    fn new(params: Params, closure: &'c C, paper: bool) -> Self {
-        Run { params, closure, paper, evaluations: 0, notes: Vec::new() }
+impl Run {
+    fn new(params: Params, closure: AnyClosure) -> Self {
+        Run { params, closure, evaluations: 0, notes: Vec::new() }
     }
 
     /// The panels of a comparison, its notes and evaluations kept.
@@ -964,7 +985,7 @@ impl<'c, C: Closure> Run<'c, C> {
 
     /// The paper's closed-form heap at θ (degrees) when the closure is the paper's.
     fn heap(&self, theta: f64) -> Result<Option<Heap>> {
-        if self.paper {
+        if matches!(self.closure, AnyClosure::Paper(_)) {
             Heap::new(&self.params, theta.to_radians()).map(Some)
         } else {
             Ok(None)
