@@ -31,8 +31,10 @@
 //! back as [`Computed::notes`].
 //!
 //! Which layouts each flow has, the outputs each offers, the inputs each reads and the one
-//! it can sweep are the rows of one table ([`LAYOUTS`]); each row is computed by its own
-//! function. An input the row does not read, a sweep over another input, or a value given
+//! it can sweep are the rows of one table ([`layouts`]); each row carries the function that
+//! draws it, and a flow's rows and functions are one file of this folder (`heap.rs`,
+//! `chute.rs`, `gravity.rs`, `plate.rs`, and `comparison.rs` for the comparisons with
+//! μ(I)), listed once in [`layouts`]. An input the row does not read, a sweep over another input, or a value given
 //! both fixed and swept is refused, naming it. With a closure other than the paper's, only
 //! the outputs the general solvers compute are offered (the fits and closed-form
 //! compactions belong to the paper's closure).
@@ -43,24 +45,21 @@
 //! and the field. Tested by `tests/scenes.rs` and by `granshear reproduce` (byte-identical
 //! reports in CI).
 
-use super::figure::{Figure, Marker, Panel, Series};
-use super::rheology_panels::{
-    chute_profiles, chute_widths, flow_rule, friction_law, heap_statement, Drawn, Models,
-};
-use crate::analytic::chute::{self as closed_chute, VerticalChute};
-use crate::analytic::glass_beads::GlassBeads;
+mod chute;
+mod comparison;
+mod gravity;
+mod heap;
+mod plate;
+
+use super::figure::{Figure, Panel, Series};
+use super::rheology_panels::Drawn;
 use crate::analytic::heap::Heap;
-use crate::analytic::plate::Plate;
-use crate::asymptotics::heap_surface;
 use crate::error::{Error, Result};
 use crate::eval::refuse_unused;
 use crate::model::inputs::{Input, Inputs, ParamSpec};
 use crate::model::mu_i::MuIParams;
 use crate::model::{AnyClosure, LinearFrictionClosure, PaperClosure, Params};
-use crate::numeric::chute::ChuteSolver;
 use crate::numeric::flows::friction_law::calibrated_params;
-use crate::numeric::free_surface::FreeSurface;
-use crate::numeric::gravity::GravityShear;
 use crate::numeric::profile::uniform_grid;
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -191,136 +190,19 @@ pub struct LayoutSpec {
 /// How a row computes its panels: from the scene and the computation's shared state.
 type Draw = fn(&Scene, &mut Run) -> Result<Vec<Panel>>;
 
-/// Every (flow, layout) a scene can ask for.
-pub const LAYOUTS: &[LayoutSpec] = &[
-    LayoutSpec {
-        flow: SceneFlow::Heap,
-        layout: Layout::Profiles,
-        outputs: &[
-            Output::Velocity,
-            Output::VelocityFit,
-            Output::Compaction,
-            Output::VelocityLoss,
-            Output::AbsoluteVelocity,
-            Output::MuI,
-        ],
-        general: &[Output::Velocity, Output::AbsoluteVelocity, Output::MuI],
-        reads: &[Input::Theta],
-        sweeps: Some(Input::Theta),
-        column_per: None,
-        draw: Scene::heap_profiles,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Heap,
-        layout: Layout::Sweep,
-        outputs: &[Output::Flux, Output::Thickness],
-        general: &[],
-        reads: &[Input::Theta],
-        sweeps: Some(Input::Theta),
-        column_per: None,
-        draw: Scene::heap_sweep,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Heap,
-        layout: Layout::FitError,
-        outputs: &[Output::VelocityFit],
-        general: &[],
-        reads: &[Input::Theta],
-        sweeps: Some(Input::Theta),
-        column_per: None,
-        draw: Scene::heap_fit_error,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Chute,
-        layout: Layout::Profiles,
-        outputs: &[Output::Velocity, Output::VelocityFit, Output::Compaction],
-        general: &[],
-        reads: &[Input::P, Input::PhiW],
-        sweeps: Some(Input::P),
-        column_per: None,
-        draw: Scene::chute_profiles,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Chute,
-        layout: Layout::FitError,
-        outputs: &[Output::VelocityFit],
-        general: &[],
-        reads: &[Input::P, Input::PhiW],
-        sweeps: Some(Input::P),
-        column_per: None,
-        draw: Scene::chute_fit_error,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Gravity,
-        layout: Layout::Profiles,
-        outputs: &[Output::Velocity, Output::Compaction],
-        general: &[Output::Velocity, Output::Compaction],
-        reads: &[Input::H, Input::Phi0, Input::S],
-        sweeps: Some(Input::S),
-        column_per: Some(Input::S),
-        draw: Scene::gravity_profiles,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Plate,
-        layout: Layout::Profiles,
-        outputs: &[Output::Velocity, Output::Compaction],
-        general: &[Output::Velocity, Output::Compaction],
-        reads: &[Input::Theta, Input::H, Input::Vs],
-        sweeps: None,
-        column_per: None,
-        draw: Scene::plate_profiles,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Plate,
-        layout: Layout::PlateRatio,
-        outputs: &[Output::Flux],
-        general: &[],
-        reads: &[Input::Theta],
-        sweeps: None,
-        column_per: None,
-        draw: Scene::plate_ratio,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Plane,
-        layout: Layout::FrictionLaw,
-        outputs: &[Output::PaperModel, Output::LowInertiaLaw, Output::MuI],
-        general: &[Output::PaperModel, Output::LowInertiaLaw, Output::MuI],
-        reads: &[Input::P],
-        sweeps: Some(Input::P),
-        column_per: None,
-        draw: Scene::friction_law_panels,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Plate,
-        layout: Layout::FlowRule,
-        outputs: &[Output::PaperModel, Output::MuI, Output::DataLaw],
-        general: &[Output::MuI, Output::DataLaw],
-        reads: &[Input::Theta, Input::H],
-        sweeps: Some(Input::Theta),
-        column_per: Some(Input::Theta),
-        draw: Scene::flow_rule_panels,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Chute,
-        layout: Layout::Rheologies,
-        outputs: &[Output::PaperModel, Output::MuI],
-        general: &[Output::MuI],
-        reads: &[Input::P, Input::PhiW],
-        sweeps: Some(Input::P),
-        column_per: None,
-        draw: Scene::rheologies_panels,
-    },
-    LayoutSpec {
-        flow: SceneFlow::Chute,
-        layout: Layout::Widths,
-        outputs: &[Output::PaperModel, Output::MuI],
-        general: &[Output::MuI],
-        reads: &[Input::P, Input::PhiW],
-        sweeps: Some(Input::P),
-        column_per: None,
-        draw: Scene::widths_panels,
-    },
-];
+/// Every (flow, layout) a scene can ask for: the rows of each flow's file, in this order.
+///
+/// ```
+/// use granshear::report::scene::{layouts, Layout, SceneFlow};
+/// let rows: Vec<_> = layouts().map(|s| (s.flow, s.layout)).collect();
+/// assert!(rows.contains(&(SceneFlow::Gravity, Layout::Profiles)));
+/// assert!(rows.iter().enumerate().all(|(i, row)| !rows[..i].contains(row))); // each once
+/// ```
+pub fn layouts() -> impl Iterator<Item = &'static LayoutSpec> {
+    [heap::LAYOUTS, chute::LAYOUTS, gravity::LAYOUTS, plate::LAYOUTS, comparison::LAYOUTS]
+        .into_iter()
+        .flatten()
+}
 
 /// The report section a scene's figure goes to.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
@@ -554,9 +436,9 @@ impl Scene {
         Ok(params)
     }
 
-    /// The row of [`LAYOUTS`] of this scene's flow and layout, if it has one.
+    /// The row of [`layouts`] of this scene's flow and layout, if it has one.
     fn spec(&self) -> Option<&'static LayoutSpec> {
-        LAYOUTS.iter().find(|s| s.flow == self.flow && s.layout == self.layout)
+        layouts().find(|s| s.flow == self.flow && s.layout == self.layout)
     }
 
     /// Whether the scene asks for an output.
@@ -580,7 +462,7 @@ impl Scene {
     }
 
     /// Computes the scene's figure, and only what its outputs ask for, with its closure:
-    /// the [`LayoutSpec::draw`] function of its row of [`LAYOUTS`].
+    /// the drawing function of its row of [`layouts`].
     pub fn compute(&self) -> Result<Computed> {
         let params = self.params()?;
         let spec = self.spec().ok_or_else(|| Error::Unavailable {
@@ -607,362 +489,13 @@ impl Scene {
         })
     }
 
-    /// μ_eff(I) of plane shear against I, beside μ(I), drawn by [`super::rheology_panels`].
-    fn friction_law_panels(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let (mu_i, ps) = (self.mu_i.params()?, self.cases(Input::P)?);
-        let drawn = friction_law(&run.params, &run.closure, &mu_i, &ps, self.points, self.models())?;
-        Ok(run.take(drawn))
-    }
-
-    /// The flow rule on a rough incline beside μ(I) and the data law, drawn by
-    /// [`super::rheology_panels`].
-    fn flow_rule_panels(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let (mu_i, thetas, h) = (self.mu_i.params()?, self.cases(Input::Theta)?, self.need(Input::H)?);
-        let beads = GlassBeads::default();
-        let drawn = flow_rule(&run.params, &mu_i, &beads, &thetas, h, self.points, self.models())?;
-        Ok(run.take(drawn))
-    }
-
-    /// Chute profiles of the paper's model and of μ(I), drawn by [`super::rheology_panels`].
-    fn rheologies_panels(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let (mu_i, ps, phi_w) = (self.mu_i.params()?, self.cases(Input::P)?, self.need(Input::PhiW)?);
-        let drawn = chute_profiles(&run.params, &mu_i, &ps, phi_w, self.points, self.models())?;
-        Ok(run.take(drawn))
-    }
-
-    /// Chute plug and shear-layer widths of both models, drawn by [`super::rheology_panels`].
-    fn widths_panels(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let (mu_i, ps, phi_w) = (self.mu_i.params()?, self.cases(Input::P)?, self.need(Input::PhiW)?);
-        let drawn = chute_widths(&run.params, &mu_i, &ps, phi_w, self.models())?;
-        Ok(run.take(drawn))
-    }
-
-    /// The models a comparison layout draws, from the outputs asked for.
-    fn models(&self) -> Models {
-        Models {
-            paper: self.wants(Output::PaperModel),
-            low_inertia: self.wants(Output::LowInertiaLaw),
-            mu_i: self.wants(Output::MuI),
-            data: self.wants(Output::DataLaw),
-        }
-    }
-
     fn grid(&self, end: f64) -> Vec<f64> {
         uniform_grid(0.0, end, self.points)
-    }
-
-    fn heap_profiles(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let mut curves = Vec::new();
-        let mut loss = Vec::new();
-        let mut absolute = Vec::new();
-        for theta in self.cases(Input::Theta)? {
-            let heap = run.heap(theta)?;
-            let l = match &heap {
-                Some(heap) => heap.thickness(),
-                None => FreeSurface::new(&run.closure, theta.to_radians())?.depth_scale(),
-            };
-            let zeta = self.grid(self.extent.unwrap_or(5.0));
-            let depths: Vec<f64> = zeta.iter().map(|x| x * l).collect();
-            let tag = format!("θ = {theta}°");
-            let profile = if [Output::Velocity, Output::VelocityLoss, Output::AbsoluteVelocity]
-                .iter()
-                .any(|&o| self.wants(o))
-            {
-                let profile = FreeSurface::new(&run.closure, theta.to_radians())?.profile(&depths)?;
-                run.evaluations += u64::from(profile.evaluations);
-                Some(profile)
-            } else {
-                None
-            };
-            if let (true, Some(profile)) = (self.wants(Output::Velocity), &profile) {
-                let v0 = profile.velocity[0];
-                let points = zeta.iter().zip(&profile.velocity).map(|(&x, &v)| (x, v / v0)).collect();
-                curves.push(
-                    series(format!("V/V(0), exact, {tag}"), points, false).with_parameter(THETA, theta),
-                );
-            }
-            if let (true, Some(profile)) = (self.wants(Output::AbsoluteVelocity), &profile) {
-                let points = depths.iter().copied().zip(profile.velocity.iter().copied()).collect();
-                absolute.push(series(format!("V, {tag}"), points, false).with_parameter(THETA, theta));
-            }
-            if let (true, Some(profile)) = (self.wants(Output::VelocityLoss), &profile) {
-                // z = 0 has no place on the log axis; the law is the leading term of
-                // heap_surface::velocity_loss, its coefficient exact (not fitted).
-                let heap = paper_only(&heap)?;
-                let v0 = profile.velocity[0];
-                let below: Vec<_> =
-                    zeta.iter().zip(&depths).zip(&profile.velocity).filter(|((&x, _), _)| x > 0.0).collect();
-                let exact = below.iter().map(|((&x, _), &v)| (x, (v0 - v) / v0)).collect();
-                let law = below
-                    .iter()
-                    .map(|((&x, &z), _)| Ok((x, heap_surface::velocity_loss(heap, z)?.leading / v0)))
-                    .collect::<Result<_>>()?;
-                loss.push(
-                    series(format!("(V(0) − V)/V(0), exact, {tag}"), exact, false)
-                        .with_parameter(THETA, theta),
-                );
-                loss.push(
-                    series(format!("z^{{3/2}} law (Bagnold layer), {tag}"), law, true)
-                        .with_parameter(THETA, theta),
-                );
-            }
-            if self.wants(Output::VelocityFit) {
-                let heap = paper_only(&heap)?;
-                let points = zeta
-                    .iter()
-                    .zip(&depths)
-                    .map(|(&x, &z)| Ok((x, heap.velocity_fit(z)?)))
-                    .collect::<Result<_>>()?;
-                curves.push(
-                    series(format!("fit (eq. vsimpl), {tag}"), points, true).with_parameter(THETA, theta),
-                );
-            }
-            if self.wants(Output::Compaction) {
-                let heap = paper_only(&heap)?;
-                let points = zeta
-                    .iter()
-                    .zip(&depths)
-                    .map(|(&x, &z)| Ok((x, heap.reduced_compaction(z)?)))
-                    .collect::<Result<_>>()?;
-                curves.push(
-                    series(format!("(φ − φ_{{m}})/(φ_{{M}} − φ_{{m}}), {tag}"), points, false)
-                        .with_parameter(THETA, theta),
-                );
-            }
-        }
-        if self.wants(Output::MuI) {
-            run.notes.push(heap_statement(&self.mu_i.params()?, &self.cases(Input::Theta)?)?);
-        }
-        let mut panels = Vec::new();
-        if !curves.is_empty() {
-            let y = match (
-                self.wants(Output::Compaction),
-                self.wants(Output::Velocity) || self.wants(Output::VelocityFit),
-            ) {
-                (true, true) => "V/V(0), (φ − φ_{m})/(φ_{M} − φ_{m})",
-                (true, false) => "(φ − φ_{m})/(φ_{M} − φ_{m})",
-                _ => "V/V(0)",
-            };
-            panels.push(panel("z/L(θ)", y, curves));
-        }
-        if !loss.is_empty() {
-            panels.push(panel("z/L(θ)", "(V(0) − V)/V(0)", loss).log_x().log_y());
-        }
-        if !absolute.is_empty() {
-            panels.push(panel("z/D (free surface at 0)", "V/√(gD)", absolute));
-        }
-        Ok(panels)
-    }
-
-    fn heap_sweep(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let thetas = self.cases(Input::Theta)?;
-        let heaps = thetas.iter().map(|&t| paper_only(&run.heap(t)?).cloned()).collect::<Result<Vec<_>>>()?;
-        let mut curves = Vec::new();
-        if self.wants(Output::Flux) {
-            let points = thetas.iter().zip(&heaps).map(|(&t, h)| (t, h.flux())).collect();
-            curves.push(series("Q_{heap}/(D√(gD))".to_string(), points, false));
-        }
-        if self.wants(Output::Thickness) {
-            let points =
-                thetas.iter().zip(&heaps).map(|(&t, h)| (t, run.params.phi_max * h.thickness())).collect();
-            curves.push(series("l(θ) = φ_{M} L(θ)/D".to_string(), points, false));
-        }
-        Ok(vec![panel("θ (deg)", "Q_{heap}/(D√(gD)), l(θ)", curves).log_y()])
-    }
-
-    fn heap_fit_error(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let mut curves = Vec::new();
-        for theta in self.cases(Input::Theta)? {
-            let heap = run.heap(theta)?;
-            let heap = paper_only(&heap)?;
-            let zeta = self.grid(self.extent.unwrap_or(5.0));
-            let depths: Vec<f64> = zeta.iter().map(|x| x * heap.thickness()).collect();
-            let profile = FreeSurface::new(&run.closure, theta.to_radians())?.profile(&depths)?;
-            run.evaluations += u64::from(profile.evaluations);
-            let v0 = profile.velocity[0];
-            let points = zeta
-                .iter()
-                .zip(&depths)
-                .zip(&profile.velocity)
-                .map(|((&x, &z), &v)| Ok((x, heap.velocity_fit(z)? - v / v0)))
-                .collect::<Result<_>>()?;
-            curves.push(
-                series(format!("eq. vsimpl − exact, θ = {theta}°"), points, false)
-                    .with_parameter(THETA, theta),
-            );
-        }
-        Ok(vec![panel("z/L(θ)", "V/V(0): fit − exact", curves)])
-    }
-
-    /// The chute's profiles and fit error share the exact profile, so one function draws
-    /// both rows (the layout picks the panels).
-    fn chute_profiles(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        self.chute(run, Layout::Profiles)
-    }
-
-    fn chute_fit_error(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        self.chute(run, Layout::FitError)
-    }
-
-    fn chute(&self, run: &mut Run, layout: Layout) -> Result<Vec<Panel>> {
-        let params = run.params;
-        let phi_w = self.need(Input::PhiW)?;
-        let length = closed_chute::layer_length(&params)?;
-        let mut velocity = Vec::new();
-        let mut compaction = Vec::new();
-        for p in self.cases(Input::P)? {
-            let solver = ChuteSolver::new(&run.closure, p)?;
-            let fit = VerticalChute::new(&params, p, phi_w)?;
-            let tag = format!("P/(ρgDF_{{0}}) = {}", p / params.f0);
-            let needs_velocity = self.wants(Output::Velocity) || layout == Layout::FitError;
-            let profile = if needs_velocity { Some(solver.profile(phi_w, self.points)?) } else { None };
-            let z: Vec<f64> = self.grid(fit.wall_position());
-            if let Some(profile) = &profile {
-                run.evaluations += u64::from(profile.evaluations);
-                let exact: Vec<(f64, f64)> =
-                    z.iter().zip(&profile.velocity).map(|(&x, &v)| (x / length, v)).collect();
-                if layout == Layout::FitError {
-                    let points = exact
-                        .iter()
-                        .zip(&z)
-                        .map(|(&(x, v), &zz)| Ok((x, fit.velocity_fit(zz)? - v)))
-                        .collect::<Result<_>>()?;
-                    velocity.push(
-                        series(format!("eq. eq:fit − exact, {tag}"), points, false)
-                            .with_parameter(P, p / params.f0),
-                    );
-                    continue;
-                }
-                velocity.push(series(format!("exact, {tag}"), exact, false).with_parameter(P, p / params.f0));
-            }
-            if self.wants(Output::VelocityFit) && layout == Layout::Profiles {
-                let points =
-                    z.iter().map(|&zz| Ok((zz / length, fit.velocity_fit(zz)?))).collect::<Result<_>>()?;
-                velocity.push(
-                    series(format!("fit (eq. eq:fit), {tag}"), points, true).with_parameter(P, p / params.f0),
-                );
-            }
-            if self.wants(Output::Compaction) && layout == Layout::Profiles {
-                let points = z
-                    .iter()
-                    .map(|&zz| {
-                        Ok((zz / length, closed_chute::compaction(&params, p, zz)?.phi / params.phi_max))
-                    })
-                    .collect::<Result<_>>()?;
-                compaction.push(
-                    series(format!("φ/φ_{{M}}, {tag}"), points, false).with_parameter(P, p / params.f0),
-                );
-            }
-        }
-        let x = "z μ_{N} φ_{M}/(D μ_{T} F_{0})";
-        let mut panels = Vec::new();
-        if !velocity.is_empty() {
-            let y = if layout == Layout::FitError {
-                "(V − V_{w})/(V_{plug} − V_{w}): fit − exact"
-            } else {
-                "(V − V_{w})/(V_{plug} − V_{w})"
-            };
-            panels.push(panel(x, y, velocity));
-        }
-        if !compaction.is_empty() {
-            panels.push(panel(x, "φ/φ_{M}", compaction));
-        }
-        Ok(panels)
-    }
-
-    /// One column per S case (the paper's "left large S, right small S"), rows V, φ and
-    /// u = φM − φ on a log axis, where a localized layer's resting part shows as the static
-    /// law's steeper decay; the localization depth z_c from the solver marked.
-    fn gravity_profiles(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let h = self.need(Input::H)?;
-        let phi0 = self.need(Input::Phi0)?;
-        let (mut velocity, mut compaction, mut gap) = (Vec::new(), Vec::new(), Vec::new());
-        let x = "z/D (upper plate at 0)";
-        for s in self.cases(Input::S)? {
-            let shear = GravityShear::new(&run.closure, h, phi0, s)?;
-            let solution = shear.solve()?;
-            let profile = shear.profile(self.points)?;
-            run.evaluations += u64::from(solution.evaluations) + u64::from(profile.evaluations);
-            let depth = solution.localization_depth.filter(|&d| d > 0.0 && d < h);
-            let tag = match depth {
-                Some(_) => format!("S/(ρgD) = {s}: localized"),
-                None => format!("S/(ρgD) = {s}: the whole layer moves"),
-            };
-            let mark = |panel: Panel| match depth {
-                Some(d) => panel.with_marker(Marker { x: d, label: format!("z_{{c}} = {d:.2} D") }),
-                None => panel,
-            };
-            let curve = |name: &str, values: &[f64]| {
-                let points = profile.z.iter().copied().zip(values.iter().copied()).collect();
-                vec![series(format!("{name}, {tag}"), points, false).with_parameter(S, s)]
-            };
-            if self.wants(Output::Velocity) {
-                // Linear: on a log axis the resting part's exact zeros and V(h)'s rounding
-                // residue would dominate; u below shows the two cases apart.
-                velocity.push(mark(panel(x, "V/√(gD)", curve("V", &profile.velocity))));
-            }
-            if self.wants(Output::Compaction) {
-                compaction.push(mark(panel(x, "φ (volume fraction)", curve("φ", &profile.phi))));
-                gap.push(mark(panel(x, "u = φ_{M} − φ", curve("u", &profile.gap)).log_y()));
-            }
-        }
-        Ok(velocity.into_iter().chain(compaction).chain(gap).collect())
-    }
-
-    fn plate_ratio(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let theta = self.need(Input::Theta)?;
-        let heap = run.heap(theta)?;
-        let heap = paper_only(&heap)?;
-        let flow = FreeSurface::new(&run.closure, theta.to_radians())?;
-        let q_heap = heap.flux();
-        let l = heap.thickness();
-        let ratios: Vec<f64> =
-            uniform_grid(-3.0, 1.0, self.points).into_iter().map(|e| 10f64.powf(e)).collect();
-        let mut exact = Vec::new();
-        let mut small_h = Vec::new();
-        for &r in &ratios {
-            let q = flow.plate_flux(r * l, 0.0)?;
-            run.evaluations += u64::from(q.evaluations);
-            exact.push((r, q.value / q_heap));
-            small_h
-                .push((r, Plate::new(&run.params, theta.to_radians(), r * l, 0.0)?.flux_small_h() / q_heap));
-        }
-        let curves = vec![
-            series("Q_{plate}/Q_{heap}, exact (eq. qplate)".to_string(), exact, false),
-            series("h^{5/2} law (eq. qsimp)".to_string(), small_h, true),
-        ];
-        Ok(vec![panel("h/L(θ)", "Q_{plate}/Q_{heap} (V_{s} = 0)", curves).log_x().log_y()])
-    }
-
-    fn plate_profiles(&self, run: &mut Run) -> Result<Vec<Panel>> {
-        let theta = self.need(Input::Theta)?;
-        let h = self.need(Input::H)?;
-        let vs = self.need(Input::Vs)?;
-        let profile = FreeSurface::new(&run.closure, theta.to_radians())?.plate_profile(&self.grid(h), vs)?;
-        run.evaluations += u64::from(profile.evaluations);
-        let mut panels = Vec::new();
-        if self.wants(Output::Velocity) {
-            let points = profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect();
-            panels.push(panel(
-                "z/D (free surface at 0)",
-                "V/√(gD)",
-                vec![series("V".to_string(), points, false)],
-            ));
-        }
-        if self.wants(Output::Compaction) {
-            let points = profile.z.iter().copied().zip(profile.phi.iter().copied()).collect();
-            panels.push(panel(
-                "z/D (free surface at 0)",
-                "φ (volume fraction)",
-                vec![series("φ".to_string(), points, false)],
-            ));
-        }
-        Ok(panels)
     }
 }
 
 /// What one computation shares: the parameters, the closure (one type for every kind, so
-/// that the drawing functions of [`LayoutSpec::draw`] are plain `fn`s; each of its methods
+/// that the drawing functions of the rows, `LayoutSpec::draw`, are plain `fn`s; each of its methods
 /// forwards to the closure's own), and the evaluations and notes so far.
 struct Run {
     params: Params,
