@@ -18,7 +18,7 @@
 //! ## The registry
 //!
 //! Each flow also registers itself: its file ends in one `static FLOW:`
-//! [`FlowSpec`](spec::FlowSpec) that lists its quantities and carries the functions computing
+//! [`FlowSpec`] that lists its quantities and carries the functions computing
 //! them (closed form, general path) and its profile, and [`ALL`] below lists every flow.
 //! `eval`, `profile`, `fit`, the CLI and the Python package read these, so adding a flow is
 //! its file, its line here, its rows in the quantity table ([`quantity`]) and its tests
