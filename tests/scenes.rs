@@ -127,6 +127,10 @@ fn the_closure_table_chooses_the_closure() {
     assert!(matches!(Scene::parse(&closed, "c.toml"), Err(Error::Input { .. })));
     let kind = linear.replace("linear-friction", "lineal");
     assert!(matches!(Scene::parse(&kind, "k.toml"), Err(Error::Input { .. })));
+    // The paper's closure reads no parameter: a stray mu_loose is refused, not ignored.
+    let stray = linear.replace("linear-friction", "paper");
+    let err = Scene::parse(&stray, "s.toml").unwrap_err().to_string();
+    assert!(err.contains("mu_loose"), "{err}");
 }
 
 #[test]

@@ -58,7 +58,7 @@ use crate::error::{Error, Result};
 use crate::eval::refuse_unused;
 use crate::model::inputs::{Input, Inputs, ParamSpec};
 use crate::model::mu_i::MuIParams;
-use crate::model::{AnyClosure, LinearFrictionClosure, PaperClosure, Params};
+use crate::model::{AnyClosure, ClosureSpec, Params};
 use crate::numeric::flows::friction_law::calibrated_params;
 use crate::numeric::profile::uniform_grid;
 use serde::Deserialize;
@@ -148,21 +148,6 @@ impl Output {
             Output::DataLaw => "data_law",
         }
     }
-}
-
-/// The closure of a scene's `[closure]` table (to become the library's closure
-/// specification when it lands; the same TOML shape).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
-pub enum SceneClosure {
-    /// The paper's closure (eq. eq:FmuT).
-    #[default]
-    Paper,
-    /// μ linear in φ from `mu_loose` at φm to the parameter μ at φM.
-    LinearFriction {
-        /// μ(φm).
-        mu_loose: f64,
-    },
 }
 
 /// One row of the scene table: a layout of a flow, what it offers and what it reads.
@@ -277,8 +262,10 @@ pub struct Scene {
     outputs: Vec<Output>,
     #[serde(default)]
     params: BTreeMap<String, f64>,
+    /// The `[closure]` table: the library's closure specification, which refuses a stray
+    /// parameter (`kind = "paper"` with a `mu_loose`) instead of ignoring it.
     #[serde(default)]
-    closure: SceneClosure,
+    closure: ClosureSpec,
     #[serde(default)]
     inputs: Inputs,
     sweep: Option<Sweep>,
@@ -346,9 +333,8 @@ impl Scene {
         }
         scene.mu_i.params().map_err(|e| fail("[mu_i]", format!("mu_i: {e}")))?;
         scene.params().map_err(|e| fail("[params]", format!("params: {e}")))?;
-        if let SceneClosure::LinearFriction { mu_loose } = scene.closure {
-            LinearFrictionClosure::new(scene.params()?, mu_loose, scene.params()?.mu)
-                .map_err(|e| fail("mu_loose", format!("closure: {e}")))?;
+        if !scene.closure.is_paper() {
+            scene.closure.build(&scene.params()?).map_err(|e| fail("mu_loose", format!("closure: {e}")))?;
         }
         if scene.outputs.is_empty() {
             return Err(fail("outputs", "outputs: ask for at least one output".to_string()));
@@ -366,10 +352,10 @@ impl Scene {
                 (format!("{:?}", scene.flow).to_lowercase(), format!("{:?}", scene.layout).to_lowercase());
             return Err(fail("layout", format!("layout `{layout}` is not available for flow `{flow}`")));
         };
-        let allowed = if scene.closure == SceneClosure::Paper { spec.outputs } else { spec.general };
+        let allowed = if scene.closure.is_paper() { spec.outputs } else { spec.general };
         if let Some(bad) = scene.outputs.iter().find(|o| !allowed.contains(o)) {
             let allowed: Vec<_> = allowed.iter().map(|o| o.name()).collect();
-            let closure = if scene.closure == SceneClosure::Paper { "" } else { " and closure" };
+            let closure = if scene.closure.is_paper() { "" } else { " and closure" };
             let message = format!(
                 "output `{}` is not available for this flow{closure} and layout; allowed: {}",
                 bad.name(),
@@ -469,12 +455,7 @@ impl Scene {
             quantity: format!("scene {:?}", self.title),
             reason: format!("layout {:?} is not available for flow {:?}", self.layout, self.flow),
         })?;
-        let closure = match self.closure {
-            SceneClosure::Paper => AnyClosure::Paper(PaperClosure::new(params)?),
-            SceneClosure::LinearFriction { mu_loose } => {
-                AnyClosure::LinearFriction(LinearFrictionClosure::new(params, mu_loose, params.mu)?)
-            }
-        };
+        let closure = self.closure.build(&params)?;
         let mut run = Run::new(params, closure);
         let panels = (spec.draw)(self, &mut run)?;
         let columns = match spec.column_per {
