@@ -17,6 +17,9 @@
 //! median relative error, the worst error over its allowed bound, estimate violations,
 //! numeric results without an estimate, failures, known-open violations).
 
+mod common;
+
+use common::data_dir;
 use granshear::eval::{evaluate_with, Inputs, Method, Options, Quantity};
 use granshear::{Error, Params};
 use serde::Deserialize;
@@ -63,7 +66,9 @@ const KNOWN_OPEN: &[(&str, Path, &str)] = &[
 /// Quantities this audit does not draw, each with the test that holds it to independent
 /// mpmath references instead (the μ(I) rheology, the friction-law reading of plane shear and
 /// the glass-bead laws came after the audit's generator; their references are
-/// `tools/reference/mu_i.py`).
+/// `tools/reference/mu_i.py`). A quantity with reference files of its own name
+/// (`tests/data/<quantity>.json`, `numeric-<quantity>.json`, which the reference tests read)
+/// needs no entry here: [`own_reference_cases`] counts them.
 const AUDITED_ELSEWHERE: &[(&str, &str)] = &[
     ("plane-effective-friction", "tests/mu_i.rs"),
     ("plane-effective-compaction", "tests/mu_i.rs"),
@@ -86,6 +91,20 @@ const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
 
 /// The accuracy every value must reach.
 const ABSOLUTE_FLOOR: f64 = 1e-12;
+
+/// The cases of `tests/data/<quantity>.json` and `tests/data/numeric-<quantity>.json`, which
+/// `tests/reference_closed_forms.rs` and `tests/reference_numeric.rs` check.
+fn own_reference_cases(quantity: Quantity) -> usize {
+    ["", "numeric-"]
+        .iter()
+        .map(|prefix| data_dir().join(format!("{prefix}{}.json", quantity.name())))
+        .filter(|path| path.exists())
+        .map(|path| {
+            let file = path.file_stem().unwrap().to_string_lossy().to_string();
+            common::load(&file).cases.len()
+        })
+        .sum()
+}
 
 fn load() -> AuditFile {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/audit.json");
@@ -214,6 +233,11 @@ fn every_quantity_against_the_random_audit() {
             continue;
         }
         let n = per_quantity.get(&(index(q.name()), Path::Default)).map_or(0, |(t, _)| t.cases);
+        let own = own_reference_cases(*q);
+        if n == 0 && own >= 15 {
+            println!("{}: not drawn here; {own} cases of its own reference files", q.name());
+            continue;
+        }
         if n < 15 {
             failures.push(format!("{}: only {n} audit cases", q.name()));
         }

@@ -148,9 +148,9 @@ def profile(
     mu_loose: Optional[float] = None,
     **inputs_and_params: float,
 ) -> Profile:
-    """The profile of ``flow`` (heap, plate, plane, gravity, chute, and μ(I)'s mui-plate and
-    mui-chute, which take the μ(I) parameters mu_s, mu_2, i0, phi and have no gap column) at
-    ``points`` points.
+    """The profile of ``flow`` (a flow of ``granshear profile``: heap, plate, … ; μ(I)'s
+    ``mui-`` flows take the μ(I) parameters mu_s, mu_2, i0, phi and have no gap column) at
+    ``points`` points; an unknown flow's ``ValueError`` lists them all.
 
     Inputs and parameters are scalars, by code name (θ in degrees); ``depth`` is the heap's
     extent in units of L(θ) (default 5). Same as ``granshear profile FLOW``.
@@ -302,7 +302,7 @@ def fit(
     """Fit the model's free parameters to data, as ``granshear fit`` does (Levenberg–Marquardt).
 
     ``quantity`` is any name of ``granshear.quantities()``; or ``None`` with
-    ``profile=FLOW`` (heap, plate, plane, gravity, chute) and ``column=`` (velocity, phi,
+    ``profile=FLOW`` (a flow of ``profile``: heap, plate, …) and ``column=`` (velocity, phi,
     gap, tau_xz, tau_zz; default velocity) to fit a profile column over depth ``z``.
     ``data`` is a pandas ``DataFrame`` or a dict of 1-D arrays: one column per swept input
     (``theta`` in degrees, ``z``, ``s``, …), ``value`` (angle-valued quantities in

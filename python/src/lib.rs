@@ -119,8 +119,9 @@ fn profile<'py>(
         ))
     })?;
     let uses = kind.inputs();
-    let is_heap = flow == "heap";
-    if depth.is_some() && !is_heap {
+    // Only a profile whose extent is a multiple of its own length scale (the heap's) reads it.
+    let has_depth = kind.has_depth();
+    if depth.is_some() && !has_depth {
         return Err(PyValueError::new_err(format!("depth applies to the heap profile only, not to {flow}")));
     }
     let mu_i_flow = kind.rheology() == Rheology::MuI;
@@ -205,7 +206,7 @@ fn profile<'py>(
         meta.set_item("params", params_dict(py, &params)?)?;
     }
     meta.set_item("inputs", given)?;
-    if is_heap {
+    if has_depth {
         meta.set_item("depth", depth)?;
     }
     if mu_i_flow {

@@ -458,7 +458,7 @@ fn list_quantities(markdown: bool) -> String {
 struct FitCmd {
     /// The quantity's name (`granshear quantities`); omit with --profile.
     quantity: Option<String>,
-    /// Fit a profile column of this flow instead (heap, plate, plane, gravity, chute).
+    /// Fit a profile column of this flow instead (a flow of `granshear profile`).
     #[arg(long)]
     profile: Option<String>,
     /// The profile column: velocity, phi, gap, tau_xz, tau_zz.

@@ -27,7 +27,7 @@ use std::path::PathBuf;
 pub struct FitArgs {
     /// The quantity's name (`heap-flux`, …); or None with `profile`.
     pub quantity: Option<String>,
-    /// The flow of a profile fit (`heap`, `plate`, `plane`, `gravity`, `chute`).
+    /// The flow of a profile fit: a flow of [`Flow::all`](crate::profile::Flow::all) (`heap`, …).
     pub profile: Option<String>,
     /// The profile column (`velocity`, `phi`, `gap`, `tau_xz`, `tau_zz`).
     pub column: String,

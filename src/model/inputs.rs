@@ -93,7 +93,8 @@ pub struct InputSpec {
     pub unit: Unit,
     /// The valid range, as the flows' constructors check it.
     pub range: &'static str,
-    /// What it is, in one line.
+    /// What it is, in one line, naming no flow (which flows read it comes from the flow
+    /// registry: the CLI's help lists them).
     pub description: &'static str,
 }
 
@@ -135,7 +136,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "θ",
         unit: Unit::Angle,
         range: "(θmin, θmax): tan θmin = μ, tan θmax = μ + μT/μN",
-        description: "inclination of the free surface (heap, plate)",
+        description: "inclination of the free surface",
     },
     InputSpec {
         input: Input::Z,
@@ -153,7 +154,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "h",
         unit: Unit::Length,
         range: "(0, ∞)",
-        description: "layer thickness (plate core) or gap (plane shear)",
+        description: "layer thickness, or gap between the plates",
     },
     InputSpec {
         input: Input::Vs,
@@ -162,7 +163,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "Vs",
         unit: Unit::Velocity,
         range: "[0, ∞)",
-        description: "slip velocity below the plate's core layer",
+        description: "slip velocity at the base of the layer",
     },
     InputSpec {
         input: Input::Phi0,
@@ -171,7 +172,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "φ0",
         unit: Unit::One,
         range: "[φm, φM) (with gravity); (φm, φM) (without)",
-        description: "compaction at rest (plane shear; upper plate with gravity)",
+        description: "compaction at rest (uniform, or at the upper plate)",
     },
     InputSpec {
         input: Input::S,
@@ -180,7 +181,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "S",
         unit: Unit::Stress,
         range: "[0, ∞); (0, ∞) for φ*",
-        description: "shear stress imposed by the upper plate",
+        description: "imposed shear stress",
     },
     InputSpec {
         input: Input::P,
@@ -189,7 +190,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "P",
         unit: Unit::Stress,
         range: "(0, ∞)",
-        description: "pressure load on the chute walls",
+        description: "imposed pressure (normal stress)",
     },
     InputSpec {
         input: Input::PhiW,
@@ -198,7 +199,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "φw",
         unit: Unit::One,
         range: "(φm, φ*), P = F(φ*)",
-        description: "compaction at the chute wall",
+        description: "compaction at the wall",
     },
     InputSpec {
         input: Input::Q,
@@ -207,7 +208,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "Q",
         unit: Unit::Flux,
         range: "(Q_heap(θ), ∞)",
-        description: "flux imposed on a plate (immature sliding)",
+        description: "imposed flux",
     },
     InputSpec {
         input: Input::PhiTop,
@@ -216,7 +217,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "φ(0)",
         unit: Unit::One,
         range: "(0, φM)",
-        description: "top compaction of a moving gravity profile",
+        description: "compaction at the top of a moving profile",
     },
     InputSpec {
         input: Input::InertialNumber,
@@ -225,7 +226,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "I",
         unit: Unit::One,
         range: "[0, I_max), I_max = ((1 − F(φm)/P)/μN(φm))^½",
-        description: "inertial number γ̇D/√(P/ρp) of a plane-shear state (grain density ρp)",
+        description: "inertial number γ̇D/√(P/ρp) (grain density ρp)",
     },
     InputSpec {
         input: Input::HalfWidth,
@@ -234,7 +235,7 @@ pub const INPUTS: &[InputSpec] = &[
         symbol: "W",
         unit: Unit::Length,
         range: "(0, μ2 P/φ)",
-        description: "half-width of a μ(I) chute (walls at x = ±W)",
+        description: "half-width between walls at x = ±W",
     },
 ];
 

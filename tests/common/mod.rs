@@ -99,11 +99,29 @@ pub fn valid_values(quantity: Quantity) -> Inputs {
 }
 
 /// The inputs `quantity` reads, at valid values (an input it does not read is refused).
+///
+/// Where the shared values are not valid for a quantity (a new flow's, say) and it has a
+/// reference file of its own name, the inputs of that file's first case at the default
+/// parameters are taken instead, so that a new flow's tests need no entry here.
 pub fn valid_inputs(quantity: Quantity) -> Inputs {
     let all = valid_values(quantity);
     let mut inputs = Inputs::default();
     for &input in quantity.inputs() {
         *inputs.slot_mut(input) = all.get(input);
+    }
+    let params = Params::default();
+    if granshear::eval::evaluate(quantity, &params, &inputs).is_err() {
+        for prefix in ["", "numeric-"] {
+            let stem = format!("{prefix}{}", quantity.name());
+            if !data_dir().join(format!("{stem}.json")).exists() {
+                continue;
+            }
+            if let Some(case) =
+                load(&stem).cases.into_iter().find(|c| c.params == params && c.mu_loose.is_none())
+            {
+                return case.inputs;
+            }
+        }
     }
     inputs
 }

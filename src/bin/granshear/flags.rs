@@ -4,6 +4,7 @@
 
 use clap::{Arg, ArgMatches, Command, FromArgMatches};
 use granshear::eval::{Input, Inputs, Unit};
+use granshear::flows::spec::FlowSpec;
 use granshear::model::inputs::{ParamSpec, MU_I_PARAMETERS, PARAMETERS};
 use granshear::model::mu_i::MuIParams;
 use granshear::report::profile::Flow;
@@ -14,6 +15,8 @@ use std::marker::PhantomData;
 pub trait Reads {
     /// The inputs, in the table's order.
     fn inputs() -> Vec<Input>;
+    /// The flows that read `input` here, in the registry's order (for the flag's help).
+    fn readers(input: Input) -> Vec<&'static str>;
 }
 
 /// `eval`: every input (each quantity then refuses those it does not read).
@@ -23,6 +26,11 @@ impl Reads for EvalReads {
     fn inputs() -> Vec<Input> {
         Input::ALL.to_vec()
     }
+
+    fn readers(input: Input) -> Vec<&'static str> {
+        let reads = |flow: &&&FlowSpec| flow.quantities.iter().any(|q| q.inputs().contains(&input));
+        granshear::flows::ALL.iter().filter(reads).map(|f| f.name).collect()
+    }
 }
 
 /// `profile`: the inputs some flow's profile reads.
@@ -30,7 +38,11 @@ pub struct ProfileReads;
 
 impl Reads for ProfileReads {
     fn inputs() -> Vec<Input> {
-        Input::ALL.into_iter().filter(|i| Flow::all().any(|f| f.inputs().contains(i))).collect()
+        Input::ALL.into_iter().filter(|&i| !Self::readers(i).is_empty()).collect()
+    }
+
+    fn readers(input: Input) -> Vec<&'static str> {
+        Flow::all().filter(|f| f.inputs().contains(&input)).map(Flow::name).collect()
     }
 }
 
@@ -86,7 +98,9 @@ impl<R: Reads> clap::Args for InputFlags<R> {
         for input in R::inputs() {
             let s = input.spec();
             let unit = if s.unit == Unit::One { String::new() } else { format!("{}; ", s.unit.cli()) };
-            let help = format!("{}, {} ({unit}valid {})", s.symbol, s.description, s.range);
+            let readers = R::readers(input).join(", ");
+            let help =
+                format!("{}, {}; read by {readers} ({unit}valid {})", s.symbol, s.description, s.range);
             cmd = cmd.arg(number_flag(s.name, s.flag, s.symbol, help));
         }
         cmd
