@@ -97,12 +97,9 @@ const ABSOLUTE_FLOOR: f64 = 1e-12;
 fn own_reference_cases(quantity: Quantity) -> usize {
     ["", "numeric-"]
         .iter()
-        .map(|prefix| data_dir().join(format!("{prefix}{}.json", quantity.name())))
-        .filter(|path| path.exists())
-        .map(|path| {
-            let file = path.file_stem().unwrap().to_string_lossy().to_string();
-            common::load(&file).cases.len()
-        })
+        .map(|prefix| format!("{prefix}{}", quantity.name()))
+        .filter(|stem| data_dir().join(format!("{stem}.json")).exists())
+        .map(|stem| common::load(&stem).cases.len())
         .sum()
 }
 

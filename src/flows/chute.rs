@@ -95,7 +95,7 @@ impl<C: Closure> ChuteFlow<C> {
 
 /// z* = μ(φ*) P/φ* with the error that φ*'s carries, |dz*/dφ| δφ* with
 /// dz*/dφ = P (μ′/φ − μ/φ²), plus 4 ulps of z* for its own rounding.
-pub(crate) fn plug_half_width_estimate<C: Closure + ?Sized>(solver: &ChuteSolver<'_, C>) -> Estimate {
+fn plug_half_width_estimate<C: Closure + ?Sized>(solver: &ChuteSolver<'_, C>) -> Estimate {
     let (cl, plug, width) = (solver.closure(), solver.plug(), solver.plug_half_width());
     let slope = (cl.friction_slope(plug) / plug.phi - cl.friction(plug) / (plug.phi * plug.phi)).abs();
     let error = solver.pressure() * slope * solver.plug_error() + 4.0 * f64::EPSILON * width;
@@ -127,27 +127,26 @@ pub static FLOW: FlowSpec = FlowSpec {
 
 fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
     let (params, need) = (request.params, |input| request.need(input));
-    let closed_form = Evaluation::closed_form;
+    let exact = Evaluation::closed_form;
     Ok(match quantity {
         Quantity::ChutePhiStar => {
-            closed_form(closed::plug_compaction(params, need(Input::P)?)?.phi, "closed form: P = F(phi*)")
+            exact(closed::plug_compaction(params, need(Input::P)?)?.phi, "closed form: P = F(phi*)")
         }
-        Quantity::ChutePlugHalfWidth => closed_form(
-            closed::plug_half_width(params, need(Input::P)?)?,
-            "closed form: z* = mu F(phi*)/phi*",
-        ),
+        Quantity::ChutePlugHalfWidth => {
+            exact(closed::plug_half_width(params, need(Input::P)?)?, "closed form: z* = mu F(phi*)/phi*")
+        }
         Quantity::ChuteLayerLength => {
-            closed_form(closed::layer_length(params)?, "closed form: L* = muT F0/(muN phi_M)")
+            exact(closed::layer_length(params)?, "closed form: L* = muT F0/(muN phi_M)")
         }
         Quantity::ChuteLayerWidth => {
             let flow = ChuteFlow::new(params, ClosureSpec::Paper, need(Input::P)?, need(Input::PhiW)?)?;
             Evaluation::estimated(paper(flow.closed_form())?.layer_width, "closed form: shear-layer width")
         }
-        Quantity::ChutePhi => closed_form(
+        Quantity::ChutePhi => exact(
             closed::compaction(params, need(Input::P)?, need(Input::Z)?)?.phi,
             "closed form (eq. eq:phic)",
         ),
-        Quantity::ChuteVelocityFit => closed_form(
+        Quantity::ChuteVelocityFit => exact(
             VerticalChute::new(params, need(Input::P)?, need(Input::PhiW)?)?.velocity_fit(need(Input::Z)?)?,
             "paper's fit (eq. eq:fit)",
         ),

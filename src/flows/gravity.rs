@@ -176,26 +176,24 @@ fn layer_inputs(request: &Request) -> Result<(f64, f64, f64)> {
 
 fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
     let (params, need) = (request.params, |input| request.need(input));
-    let closed_form = Evaluation::closed_form;
+    let exact = Evaluation::closed_form;
     Ok(match quantity {
-        Quantity::GravityStaticLength => {
-            closed_form(closed::static_length(params)?, "closed form: L0 = F0/phi_M")
-        }
+        Quantity::GravityStaticLength => exact(closed::static_length(params)?, "closed form: L0 = F0/phi_M"),
         Quantity::GravityMovingLength => {
-            closed_form(closed::moving_length(params)?, "closed form: L = L0/(1 + mu muN/muT)")
+            exact(closed::moving_length(params)?, "closed form: L = L0/(1 + mu muN/muT)")
         }
         Quantity::GravityPhiStar => {
-            closed_form(closed::phi_star(params, need(Input::S)?)?.phi, "closed form: S = mu F(phi*)")
+            exact(closed::phi_star(params, need(Input::S)?)?.phi, "closed form: S = mu F(phi*)")
         }
-        Quantity::GravityStaticPhi => closed_form(
+        Quantity::GravityStaticPhi => exact(
             closed::static_profile(params, need(Input::Phi0)?, need(Input::Z)?)?.phi,
             "closed form: static logistic profile",
         ),
-        Quantity::GravityMovingPhi => closed_form(
+        Quantity::GravityMovingPhi => exact(
             closed::moving_profile(params, need(Input::PhiTop)?, need(Input::Z)?)?.phi,
             "closed form: moving logistic profile",
         ),
-        Quantity::GravityPhiTopUniform => closed_form(
+        Quantity::GravityPhiTopUniform => exact(
             closed::phi_top_uniform(params, need(Input::H)?, need(Input::Phi0)?)?.phi,
             "closed form: mass conservation of two logistic profiles",
         ),
