@@ -143,7 +143,6 @@ pub(crate) enum Anchor {
 /// placed by its estimated [`width`] rather than by `text-anchor`, because renderers such
 /// as cairosvg anchor each `<tspan>` on its own and scatter a centred label.
 pub(crate) fn svg_text(x: f64, y: f64, size: f64, anchor: Anchor, label: &str, attributes: &str) -> String {
-    use super::svg::number;
     let pieces = runs(label);
     let scripted = pieces.iter().any(|(_, shift)| *shift != Shift::Base);
     let (x, anchor_attribute) = match (scripted, anchor) {
@@ -186,4 +185,15 @@ pub(crate) fn svg_text(x: f64, y: f64, size: f64, anchor: Anchor, label: &str, a
 /// XML-escapes text.
 pub(crate) fn escape(text: &str) -> String {
     text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// A coordinate or length as SVG text, to 0.01 px, without trailing zeros.
+pub(crate) fn number(v: f64) -> String {
+    let text = format!("{v:.2}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" {
+        "0".to_string()
+    } else {
+        text.to_string()
+    }
 }

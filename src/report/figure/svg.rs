@@ -8,7 +8,7 @@
 //! vertical marker lines.
 
 use super::axis::{Axis, Tick};
-use super::markup::{self, svg_text, Anchor};
+use super::markup::{self, number, svg_text, Anchor};
 use super::{Figure, Panel};
 use crate::error::Result;
 use std::fmt::Write as _;
@@ -28,17 +28,6 @@ const PALETTE: [&str; 10] = [
     "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#7f7f7f",
     "#bcbd22",
 ];
-
-/// A coordinate or length as SVG text, to 0.01 px, without trailing zeros.
-pub(crate) fn number(v: f64) -> String {
-    let text = format!("{v:.2}");
-    let text = text.trim_end_matches('0').trim_end_matches('.');
-    if text == "-0" {
-        "0".to_string()
-    } else {
-        text.to_string()
-    }
-}
 
 /// A rectangle in px: left, top, width, height.
 #[derive(Debug, Clone, Copy)]
