@@ -19,13 +19,99 @@
 /// assert_eq!(shortest(-2.5e-7).parse::<f64>(), Ok(-2.5e-7));
 /// ```
 pub fn shortest(v: f64) -> String {
-    let plain = format!("{v}");
-    let exponent = format!("{v:e}");
-    if exponent.len() < plain.len() {
-        exponent
-    } else {
-        plain
+    let mut out = String::with_capacity(24);
+    write_shortest(&mut out, v);
+    out
+}
+
+/// Appends [`shortest`]`(v)` to `out` without allocating: the shortest round-trip digits
+/// (from `{:e}`), laid out as plain decimal (`{}`) unless the exponent form is shorter.
+///
+/// Why: a profile of 10⁶ points writes 6·10⁶ numbers, and two formatted `String`s per
+/// number were most of the CSV's time. Both of Rust's forms print the same shortest digits,
+/// so the plain form is laid out from the exponent form's digits and exponent; the unit
+/// test checks the two agree with `format!("{v}")` and `format!("{v:e}")` on 10⁵ values.
+///
+/// ```
+/// let mut line = String::from("z=");
+/// granshear::format::write_shortest(&mut line, 1e-300);
+/// assert_eq!(line, "z=1e-300");
+/// ```
+pub fn write_shortest(out: &mut String, v: f64) {
+    use std::fmt::Write;
+    if !v.is_finite() {
+        let _ = write!(out, "{v}");
+        return;
     }
+    let start = out.len();
+    // Writing into a String cannot fail.
+    let _ = write!(out, "{v:e}");
+    let text = &out[start..];
+    let (mantissa, exponent) = text.split_once('e').unwrap_or((text, "0"));
+    let exponent: i32 = exponent.parse().unwrap_or(0);
+    let negative = mantissa.starts_with('-');
+    // At most 17 significant digits: a stack buffer, no allocation.
+    let mut buffer = [0u8; 24];
+    let mut count = 0;
+    for b in mantissa.bytes().filter(u8::is_ascii_digit) {
+        buffer[count] = b;
+        count += 1;
+    }
+    // ASCII digits are UTF-8.
+    let digits = std::str::from_utf8(&buffer[..count]).unwrap_or("0");
+    let n = count as i32;
+    let sign = usize::from(negative);
+    // The plain layout's length: sign, digits, zeros to fill, and a point where needed.
+    let plain_len = sign as i32
+        + if exponent >= 0 {
+            if exponent + 1 >= n {
+                exponent + 1
+            } else {
+                n + 1
+            }
+        } else {
+            // "0." then -exponent - 1 zeros then the digits.
+            2 + (-exponent - 1) + n
+        };
+    if (text.len() as i32) < plain_len {
+        return;
+    }
+    out.truncate(start);
+    if negative {
+        out.push('-');
+    }
+    if exponent >= 0 {
+        let point = (exponent + 1) as usize;
+        if point >= digits.len() {
+            out.push_str(digits);
+            out.extend(std::iter::repeat_n('0', point - digits.len()));
+        } else {
+            out.push_str(&digits[..point]);
+            out.push('.');
+            out.push_str(&digits[point..]);
+        }
+    } else {
+        out.push_str("0.");
+        out.extend(std::iter::repeat_n('0', (-exponent - 1) as usize));
+        out.push_str(digits);
+    }
+}
+
+/// At most `max` characters of `text`, on one line, with `…` where it was cut: how a
+/// message echoes what a user typed without quoting a whole file back.
+///
+/// ```
+/// assert_eq!(granshear::format::one_line_prefix("steep\nslope", 40), "steep slope");
+/// assert_eq!(granshear::format::one_line_prefix("abcdef", 4), "abc…");
+/// ```
+pub fn one_line_prefix(text: &str, max: usize) -> String {
+    let flat: String = text.split_whitespace().collect::<Vec<_>>().join(" ");
+    if flat.chars().count() <= max {
+        return flat;
+    }
+    let mut cut: String = flat.chars().take(max.saturating_sub(1)).collect();
+    cut.push('…');
+    cut
 }
 
 /// Rows of text cells as RFC 4180 CSV: a cell holding a comma, a quote or a line break is
@@ -52,6 +138,38 @@ pub fn csv_text(rows: &[Vec<String>]) -> String {
 #[cfg(test)]
 mod tests {
     use super::shortest;
+
+    /// The two layouts Rust prints, the shorter chosen: what `write_shortest` must equal.
+    fn by_formatting_twice(v: f64) -> String {
+        let plain = format!("{v}");
+        let exponent = format!("{v:e}");
+        if exponent.len() < plain.len() {
+            exponent
+        } else {
+            plain
+        }
+    }
+
+    #[test]
+    fn write_shortest_is_the_shorter_of_rusts_two_layouts() {
+        // A fixed xorshift stream over every binade, plus round values and their neighbours.
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut values = vec![0.0, -0.0, 1.0, -1.0, 10.0, 100.0, 1e15, 1e16, 1e17, 1e-5, 1e-4, 0.1, 123456.0];
+        for _ in 0..100_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let v = f64::from_bits(state);
+            if v.is_finite() {
+                values.push(v);
+            }
+            // And a value of ordinary size with few digits.
+            values.push(((state % 20001) as f64 - 10000.0) * 10f64.powi((state % 41) as i32 - 20));
+        }
+        for v in values {
+            assert_eq!(shortest(v), by_formatting_twice(v), "{v:e}");
+        }
+    }
 
     #[test]
     fn numbers_round_trip_in_the_shorter_form() {
