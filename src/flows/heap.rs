@@ -3,7 +3,7 @@
 use super::estimate::Estimate;
 use super::quantity::{Evaluation, Quantity};
 use super::spec::{
-    no_closed_form, no_general_path, paper, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
+    no_closed_form, no_general_path, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
     Request, Rheology,
 };
 use crate::analytic::heap::{self as closed_heap, Heap as ClosedHeap};
@@ -124,8 +124,6 @@ pub static FLOW: FlowSpec = FlowSpec {
 fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
     let params = request.params;
     let heap = || ClosedHeap::new(params, request.need(Input::Theta)?);
-    let heap_flow =
-        || paper(HeapFlow::new(params, ClosureSpec::Paper, request.need(Input::Theta)?)?.closed_form());
     let closed = Evaluation::closed_form;
     Ok(match quantity {
         Quantity::ThetaMin => closed(closed_heap::theta_min(params)?, "closed form: tan(theta_min) = mu"),
@@ -145,17 +143,15 @@ fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
         Quantity::HeapFluxCoefficient => {
             closed(closed_heap::flux_coefficient(params)?, "exact series: Gamma(5/2) Li_{5/2}(x)/Delta")
         }
+        // Each quantity computes only itself: the closed heap validates θ as the general
+        // solver would (θmin < θ < θmax), without building that solver.
         Quantity::HeapSurfaceVelocity => {
-            Evaluation::estimated(heap_flow()?.surface_velocity, "closed form (eq. vheap), exact series")
+            closed(heap()?.surface_velocity(), "closed form (eq. vheap), exact series")
         }
         Quantity::HeapFlux => {
-            let flux = heap_flow()?.flux;
-            closed_heap::finite_or_overflow(
-                flux.value,
-                "heap-flux",
-                "f0 (Q grows like F0^{5/2}/muT0^{1/2})",
-            )?;
-            Evaluation::estimated(flux, "closed form (eq. qheap), exact series")
+            let flux = heap()?.flux();
+            closed_heap::finite_or_overflow(flux, "heap-flux", "f0 (Q grows like F0^{5/2}/muT0^{1/2})")?;
+            closed(flux, "closed form (eq. qheap), exact series")
         }
         _ => return Err(no_closed_form(quantity)),
     })
