@@ -142,6 +142,25 @@ pub enum Error {
         /// The known names, comma separated.
         known: String,
     },
+    /// A name in a request (a keyword, a query key) that is no input, parameter or option.
+    #[error("unknown name `{name}`; known names: {known}")]
+    UnknownName {
+        /// What was given.
+        name: String,
+        /// The known code names, comma separated.
+        known: String,
+    },
+    /// A result that is not finite (an overflow or an undefined result at these inputs):
+    /// never handed to a user as a value.
+    #[error(
+        "{what} = {value} is not finite (overflow or an undefined result at these inputs); nothing printed"
+    )]
+    NotFiniteResult {
+        /// What it is (`heap-flux`, `profile heap: velocity at z = 3`).
+        what: String,
+        /// The value.
+        value: f64,
+    },
     /// A quantity whose name is reserved but which this build cannot compute.
     #[error("{quantity} is not available: {reason}")]
     Unavailable {

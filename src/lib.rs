@@ -69,6 +69,7 @@
 //! ```
 
 pub mod analytic;
+pub mod api;
 pub mod asymptotics;
 pub mod error;
 pub mod eval;

@@ -198,13 +198,14 @@ fn the_closure_flag_selects_the_linear_friction_closure() {
         by_flag["closure"],
         serde_json::json!({"kind": "linear-friction", "mu_loose": 0.3, "mu_dense": 0.36})
     );
+    // The request layer's words, which name the inputs by their code names.
     assert_one_line_error(
         &["eval", "heap-flux", "--theta", "25", "--closure", "linear-friction"],
-        "--mu-loose",
+        "the linear-friction closure needs the input mu_loose",
     );
     assert_one_line_error(
         &["eval", "heap-flux", "--theta", "25", "--closure", "paper", "--mu-loose", "0.3"],
-        "--mu-loose",
+        "mu_loose is a parameter of the linear-friction closure",
     );
 }
 

@@ -16,15 +16,14 @@ mod output;
 use clap::builder::PossibleValuesParser;
 use clap::{Args, Parser, Subcommand};
 use flags::{EvalReads, InputFlags, ParamFlags, ProfileReads};
-use granshear::eval::{evaluate_with, Input, Method, Options, Quantity, Rheology};
+use granshear::api::{self, Name, PreparedEval, Settings, Value};
 use granshear::format::shortest;
-use granshear::model::inputs::{MU_I_PARAMETERS, PARAMETERS};
 use granshear::model::mu_i::MuIParams;
-use granshear::report::profile::{flow_profile, Flow};
-use granshear::report::verify;
-use granshear::{Error, Params};
+use granshear::model::ClosureSpec;
+use granshear::report::profile::Flow;
+use granshear::Error;
 use output::Failure;
-use serde_json::{json, Value};
+use serde_json::json;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -64,8 +63,11 @@ enum Command {
     /// List every quantity with the inputs it needs and its unit.
     Quantities {
         /// Print the README's Markdown table instead.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "json")]
         markdown: bool,
+        /// Print one JSON object (`{"schema_version", "quantities": [...]}`) instead.
+        #[arg(long)]
+        json: bool,
     },
     /// Check every equation and printed number of the paper under the given parameters; exit 1
     /// if one expected to hold does not.
@@ -92,30 +94,30 @@ enum ClosureArg {
 }
 
 impl ClosureFlags {
-    /// The closure chosen, as the library's options take it today: `None` for the paper's
-    /// closure, `Some(μ(φm))` for the linear-friction one. The one place that reads the two
-    /// flags (when `ClosureSpec` lands: Paper → `ClosureSpec::Paper`, `Some(x)` →
-    /// `ClosureSpec::LinearFriction { mu_loose: x }`).
-    fn chosen(&self) -> Result<Option<f64>, Failure> {
-        match (self.closure, self.mu_loose) {
-            (None | Some(ClosureArg::LinearFriction), Some(mu_loose)) => Ok(Some(mu_loose)),
-            (None | Some(ClosureArg::Paper), None) => Ok(None),
-            (Some(ClosureArg::Paper), Some(_)) => Err(Failure::Usage(
-                "--mu-loose is a parameter of --closure linear-friction, not of the paper's closure"
-                    .to_string(),
-            )),
-            (Some(ClosureArg::LinearFriction), None) => {
-                Err(Failure::Usage("--closure linear-friction needs --mu-loose, its μ(φm)".to_string()))
-            }
-        }
+    /// μ(φm) of the linear-friction closure these flags choose (None for the paper's), by
+    /// the request layer's rules.
+    fn mu_loose_chosen(&self) -> Result<Option<f64>, Error> {
+        let mut settings = Settings::new();
+        self.fill(&mut settings)?;
+        Ok(match settings.closure()? {
+            ClosureSpec::LinearFriction { mu_loose } => Some(mu_loose),
+            _ => None,
+        })
     }
-}
 
-/// The closure as every JSON output records it.
-fn closure_json(mu_loose: Option<f64>, params: &Params) -> Value {
-    match mu_loose {
-        None => json!({"kind": "paper"}),
-        Some(mu_loose) => json!({"kind": "linear-friction", "mu_loose": mu_loose, "mu_dense": params.mu}),
+    /// Hands the two flags to the request layer, which owns the closure's rules.
+    fn fill(&self, settings: &mut Settings) -> Result<(), Error> {
+        if let Some(kind) = self.closure {
+            let name = match kind {
+                ClosureArg::Paper => "paper",
+                ClosureArg::LinearFriction => "linear-friction",
+            };
+            settings.set_name(Name::Closure, Value::Text(name))?;
+        }
+        if let Some(mu_loose) = self.mu_loose {
+            settings.set_name(Name::MuLoose, Value::Number(mu_loose))?;
+        }
+        Ok(())
     }
 }
 
@@ -209,26 +211,29 @@ struct ProfileArgs {
     format: FormatArg,
 }
 
-/// The heap profile's default depth, in units of L(θ).
-const DEFAULT_HEAP_DEPTH: f64 = 5.0;
-
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Eval(args) => run_eval(&args),
         Command::Profile(args) => run_profile(&args),
-        Command::Scene { file, out } => run_scene(&file, &out),
+        Command::Scene { file, out } => run_scene(&file, &out).map(Output::Text),
         Command::Reproduce { scenes, out } => granshear::report::reproduce::reproduce(&scenes, &out)
-            .map(|w| listing(&w.files))
+            .map(|w| Output::Text(listing(&w.files)))
             .map_err(Failure::from),
-        Command::Quantities { markdown } => Ok(list_quantities(markdown)),
-        Command::Verify(params) => return run_verify(&params),
-        Command::Fit(args) => args.to_library().and_then(|a| Ok(granshear::fit::cli::run(&a)?)),
+        Command::Quantities { markdown, json } => list_quantities(markdown, json).map(Output::Text),
+        Command::Verify(args) => return run_verify(&args),
+        Command::Fit(args) => args.to_library().and_then(|a| Ok(Output::Text(granshear::fit::cli::run(&a)?))),
     };
     match result {
-        Ok(text) => emit(&text, ExitCode::SUCCESS),
+        Ok(out) => emit(&out, ExitCode::SUCCESS),
         Err(failure) => fail(&failure),
     }
+}
+
+/// What a command prints: text, or a profile streamed as it is written.
+enum Output {
+    Text(String),
+    Profile(Box<api::ProfileOutcome>, output::ProfileFormat),
 }
 
 /// One line on stderr and exit 2.
@@ -237,10 +242,14 @@ fn fail(failure: &Failure) -> ExitCode {
     ExitCode::from(2)
 }
 
-/// Prints `text` and exits with `code`; a closed pipe exits quietly, a failed write with
+/// Prints `out` and exits with `code`; a closed pipe exits quietly, a failed write with
 /// one line.
-fn emit(text: &str, code: ExitCode) -> ExitCode {
-    match output::print(text) {
+fn emit(out: &Output, code: ExitCode) -> ExitCode {
+    let written = match out {
+        Output::Text(text) => output::print(text),
+        Output::Profile(profile, format) => output::print_profile(profile, *format),
+    };
+    match written {
         Ok(()) => code,
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::from(output::EXIT_CLOSED_PIPE),
         Err(e) => {
@@ -256,175 +265,89 @@ fn emit(text: &str, code: ExitCode) -> ExitCode {
 struct VerifyArgs {
     #[command(flatten)]
     params: ParamFlags,
+    /// Print one JSON object (`{"params", "rows", "failures", "schema_version"}`) instead of the table.
+    #[arg(long)]
+    json: bool,
 }
 
 /// Prints the verification table; exit 1 if a check expected to hold fails, 2 on error.
 fn run_verify(args: &VerifyArgs) -> ExitCode {
-    match args.params.params().and_then(|p| verify::run_with(&p)) {
-        Ok(checks) => {
-            let failed = verify::failures(&checks);
-            for check in &failed {
-                output::note(&format!("verify: {} failed: {}", check.label, check.status.text()));
+    let mut settings = Settings::new();
+    let report = args.params.fill(&mut settings).and_then(|()| api::verify(&settings));
+    match report {
+        Ok(report) => {
+            for row in report.rows.iter().filter(|r| r.expected_to_hold && !r.holds) {
+                output::note(&format!("verify: {} failed: {}", row.label, row.status));
             }
-            let code = if failed.is_empty() { ExitCode::SUCCESS } else { ExitCode::from(1) };
-            emit(&verify::render_table(&checks), code)
+            let code = if report.failures == 0 { ExitCode::SUCCESS } else { ExitCode::from(1) };
+            let text = match args.json {
+                true => match serde_json::to_string(&report) {
+                    Ok(text) => text,
+                    Err(e) => return fail(&Failure::Usage(e.to_string())),
+                },
+                false => report.to_markdown(),
+            };
+            emit(&Output::Text(text), code)
         }
         Err(error) => fail(&Failure::Model(error)),
     }
 }
 
-/// `value` if finite, else a [`Failure::NotFinite`] naming `what`.
-fn finite(what: impl FnOnce() -> String, value: f64) -> Result<f64, Failure> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(Failure::NotFinite { what: what(), value })
+impl ModelFlags {
+    /// The closure, the method and the inputs, into the request.
+    fn fill(&self, settings: &mut Settings) -> Result<(), Error> {
+        self.closure.fill(settings)?;
+        if let MethodArg::Numeric = self.method {
+            settings.set_name(Name::Method, Value::Text("numeric"))?;
+        }
+        self.inputs.fill(settings)
     }
 }
 
-/// A parameter of another model than the quantity's (or profile's) is refused like an
-/// unused input: the paper's parameters for a μ(I) or data quantity, μ(I)'s for any other.
-fn refuse_other_parameters(
-    consumer: &str,
-    rheology: Rheology,
-    params: &ParamFlags,
-    mu_i: &ParamFlags<MuIParams>,
-) -> Result<(), Failure> {
-    let (paper, mu_i) = (params.given_names(), mu_i.given_names());
-    let names = |table: Vec<&str>| format!("the parameters {}", table.join(", "));
-    let (unused, reads) = match rheology {
-        Rheology::MuI => (paper, names(MU_I_PARAMETERS.iter().map(|s| s.name).collect())),
-        Rheology::Paper => (mu_i, names(PARAMETERS.iter().map(|s| s.name).collect())),
-        _ => ([paper, mu_i].concat(), "no parameter (a fit to glass-bead data)".to_string()),
-    };
-    if unused.is_empty() {
-        return Ok(());
-    }
-    Err(Error::UnusedInput { consumer: consumer.to_string(), unused, reads }.into())
-}
-
-fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
-    let quantity = Quantity::from_name(&args.quantity)?;
-    refuse_other_parameters(quantity.name(), quantity.rheology(), &args.params, &args.mu_i)?;
-    let params = args.params.params()?;
-    let mu_i = args.mu_i.params()?;
-    let mu_loose = args.model.closure.chosen()?;
-    let method = match args.model.method {
-        MethodArg::Analytic => Method::Analytic,
-        MethodArg::Numeric => Method::Numeric,
-    };
-    let options = Options { method, mu_loose, mu_i, ..Options::default() };
-    let inputs = args.model.inputs.library();
-    let evaluation = evaluate_with(quantity, &params, &inputs, &options)?;
-    let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };
-    let value = evaluation.value.map(to_cli_units);
-    if let Some(v) = value {
-        finite(|| quantity.name().to_string(), v)?;
-    }
-    let estimate = evaluation.error_estimate.map(to_cli_units);
-    if let Some(e) = estimate {
-        finite(|| format!("the error estimate of {}", quantity.name()), e)?;
-    }
-    let timing = match args.repeat {
-        Some(n) => Some(seconds_per_call(n, || {
-            std::hint::black_box(evaluate_with(quantity, &params, std::hint::black_box(&inputs), &options)?);
-            Ok(())
-        })?),
-        None => None,
-    };
+fn run_eval(args: &EvalArgs) -> Result<Output, Failure> {
+    let mut settings = Settings::new();
+    args.params.fill(&mut settings)?;
+    args.mu_i.fill(&mut settings)?;
+    args.model.fill(&mut settings)?;
+    let request = PreparedEval::new(&args.quantity, &settings)?;
+    let outcome = request.outcome(request.evaluate()?)?;
     if !args.json {
-        for warning in &evaluation.warnings {
+        for warning in &outcome.warnings {
             output::note(&format!("warning: {warning}"));
         }
-        return Ok(value.map_or_else(|| "none".to_string(), shortest));
+        return Ok(Output::Text(outcome.value.map_or_else(|| "none".to_string(), shortest)));
     }
-    let mut object = json!({
-        "quantity": quantity.name(),
-        "value": value,
-        "unit": quantity.unit().cli(),
-        "inputs": args.model.inputs.given,
-        "params": match quantity.rheology() {
-            Rheology::Paper => json!(params),
-            Rheology::MuI => json!(mu_i),
-            _ => json!({}),
-        },
-        "closure": match quantity.rheology() {
-            Rheology::Paper => closure_json(mu_loose, &params),
-            _ => Value::Null,
-        },
-        "method": evaluation.method,
-        "error_estimate": estimate,
-        "warnings": evaluation.warnings,
-    });
-    if let (Some(map), Some(seconds)) = (object.as_object_mut(), timing) {
-        map.insert("repeat".to_string(), json!(args.repeat));
-        map.insert("seconds_per_call".to_string(), json!(seconds));
+    let mut object = serde_json::to_value(&outcome).map_err(|e| Failure::Usage(e.to_string()))?;
+    if let Some(n) = args.repeat {
+        let seconds = seconds_per_call(n, || {
+            std::hint::black_box(std::hint::black_box(&request).evaluate()?);
+            Ok(())
+        })?;
+        if let Some(map) = object.as_object_mut() {
+            map.insert("repeat".to_string(), json!(n));
+            map.insert("seconds_per_call".to_string(), json!(seconds));
+        }
     }
-    Ok(object.to_string())
+    Ok(Output::Text(object.to_string()))
 }
 
-fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
-    let flow = Flow::from_name(&args.flow)?;
-    refuse_other_parameters(&format!("profile {}", flow.name()), flow.rheology(), &args.params, &args.mu_i)?;
-    let params = args.params.params()?;
-    let mu_i = args.mu_i.params()?;
-    let mu_loose = args.closure.chosen()?;
-    let options = Options { mu_loose, mu_i, ..Options::default() };
-    let depth = match (flow.has_depth(), args.depth) {
-        (true, depth) => depth.unwrap_or(DEFAULT_HEAP_DEPTH),
-        (false, None) => 0.0,
-        (false, Some(_)) => {
-            let reads: Vec<&str> = flow.inputs().iter().map(|i| i.name()).collect();
-            return Err(Failure::Model(Error::UnusedInput {
-                consumer: format!("profile {}", flow.name()),
-                unused: vec!["depth"],
-                reads: reads.join(", "),
-            }));
-        }
-    };
-    let profile = flow_profile(flow, &params, &options, &args.inputs.library(), args.points, depth)?;
-    let columns = profile.columns();
-    for (name, values) in &columns {
-        for (k, &v) in values.iter().enumerate() {
-            finite(|| format!("profile {}: {name} at z = {}", flow.name(), shortest(profile.z[k])), v)?;
-        }
+fn run_profile(args: &ProfileArgs) -> Result<Output, Failure> {
+    let mut settings = Settings::new();
+    args.params.fill(&mut settings)?;
+    args.mu_i.fill(&mut settings)?;
+    args.closure.fill(&mut settings)?;
+    args.inputs.fill(&mut settings)?;
+    settings.set_name(Name::Points, Value::Number(args.points as f64))?;
+    if let Some(depth) = args.depth {
+        settings.set_name(Name::Depth, Value::Number(depth))?;
     }
-    finite(|| format!("profile {}: velocity_error", flow.name()), profile.velocity_error)?;
-    for warning in &profile.warnings {
+    let outcome = api::profile(&args.flow, &settings)?;
+    for warning in &outcome.meta.warnings {
         output::note(&format!("warning: {warning}"));
     }
     Ok(match args.format {
-        FormatArg::Csv => {
-            let header: Vec<&str> = columns.iter().map(|(name, _)| *name).collect();
-            let rows = (0..profile.z.len())
-                .map(|k| columns.iter().map(|(_, values)| shortest(values[k])).collect::<Vec<_>>().join(","));
-            std::iter::once(header.join(",")).chain(rows).collect::<Vec<_>>().join("\n")
-        }
-        FormatArg::Json => {
-            let columns: serde_json::Map<String, Value> =
-                columns.iter().map(|(name, values)| (name.to_string(), json!(values))).collect();
-            let mut meta = json!({
-                "flow": flow.name(),
-                "method": flow.method(),
-                "velocity_error": profile.velocity_error,
-                "evaluations": profile.evaluations,
-                "warnings": profile.warnings,
-                "params": match flow.rheology() {
-                    Rheology::MuI => json!(mu_i),
-                    _ => json!(params),
-                },
-                "inputs": args.inputs.given,
-                "closure": match flow.rheology() {
-                    Rheology::MuI => Value::Null,
-                    _ => closure_json(mu_loose, &params),
-                },
-                "points": args.points,
-            });
-            if let (Some(map), true) = (meta.as_object_mut(), flow.has_depth()) {
-                map.insert("depth".to_string(), json!(depth));
-            }
-            json!({"columns": columns, "meta": meta}).to_string()
-        }
+        FormatArg::Csv => Output::Profile(Box::new(outcome), output::ProfileFormat::Csv),
+        FormatArg::Json => Output::Profile(Box::new(outcome), output::ProfileFormat::Json),
     })
 }
 
@@ -438,19 +361,21 @@ fn listing(files: &[std::path::PathBuf]) -> String {
     files.iter().map(|f| format!("wrote {}", f.display())).collect::<Vec<_>>().join("\n")
 }
 
-fn list_quantities(markdown: bool) -> String {
-    let flag = |i: &Input| format!("--{}", i.spec().flag);
-    let rows = Quantity::ALL.iter().map(|q| {
-        let inputs = q.inputs().iter().map(flag).collect::<Vec<_>>().join(" ");
-        let unit = q.unit().cli();
+fn list_quantities(markdown: bool, json: bool) -> Result<String, Failure> {
+    if json {
+        return serde_json::to_string(&api::quantity_table()).map_err(|e| Failure::Usage(e.to_string()));
+    }
+    let flag = |name: &&str| format!("--{}", name.replace('_', "-"));
+    let rows = api::quantities().into_iter().map(|q| {
+        let inputs = q.inputs.iter().map(flag).collect::<Vec<_>>().join(" ");
         if markdown {
-            format!("| `{}` | {inputs} | {unit} | {} |", q.name(), q.summary())
+            format!("| `{}` | {inputs} | {} | {} |", q.name, q.unit, q.summary)
         } else {
-            format!("{:<28} {:<24} {:<7} {}", q.name(), inputs, unit, q.summary())
+            format!("{:<28} {:<24} {:<7} {}", q.name, inputs, q.unit, q.summary)
         }
     });
     let header = if markdown { "| quantity | inputs | unit | what it is |\n|---|---|---|---|\n" } else { "" };
-    format!("{header}{}", rows.collect::<Vec<_>>().join("\n"))
+    Ok(format!("{header}{}", rows.collect::<Vec<_>>().join("\n")))
 }
 
 /// `granshear fit QUANTITY --data FILE.csv --free NAME[,NAME…]` (or `--profile FLOW`).
@@ -505,7 +430,7 @@ impl FitCmd {
             inputs: self.model.inputs.given,
             model: granshear::fit::quantity::ModelChoice {
                 numeric: matches!(self.model.method, MethodArg::Numeric),
-                mu_loose: self.model.closure.chosen()?,
+                mu_loose: self.model.closure.mu_loose_chosen()?,
             },
             json: self.json,
             plot: self.plot.clone(),

@@ -426,6 +426,13 @@ impl<T> Clone for ParamSpec<T> {
 }
 impl<T> Copy for ParamSpec<T> {}
 
+// Two rows are the same row when they name the same field (fn pointers do not compare).
+impl<T> PartialEq for ParamSpec<T> {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
+}
+
 impl<T: Default> ParamSpec<T> {
     /// The default value, from `T::default()` ([`Params::default`],
     /// [`MuIParams::default`]; never copied elsewhere).

@@ -3,6 +3,7 @@
 //! nothing is listed twice. Each subcommand offers only the inputs it can read (`profile` has no `--z`).
 
 use clap::{Arg, ArgMatches, Command, FromArgMatches};
+use granshear::api::{Name, Settings, Value};
 use granshear::eval::{Input, Inputs, Unit};
 use granshear::flows::spec::FlowSpec;
 use granshear::model::inputs::{ParamSpec, MU_I_PARAMETERS, PARAMETERS};
@@ -64,15 +65,12 @@ pub struct InputFlags<R> {
 }
 
 impl<R> InputFlags<R> {
-    /// The library's inputs: θ converted to radians.
-    pub fn library(&self) -> Inputs {
-        let mut inputs = self.given;
+    /// The inputs given, into the request (θ in degrees, as given).
+    pub fn fill(&self, settings: &mut Settings) -> Result<(), Error> {
         for (input, value) in self.given.given() {
-            if input.spec().unit == Unit::Angle {
-                inputs.set(input, value.to_radians());
-            }
+            settings.set_name(Name::Input(input), Value::Number(value))?;
         }
-        inputs
+        Ok(())
     }
 }
 
@@ -150,9 +148,12 @@ impl<T: ParamTable> ParamFlags<T> {
         Ok(params)
     }
 
-    /// The code names of the parameters given, in the table's order.
-    pub fn given_names(&self) -> Vec<&'static str> {
-        self.given.iter().map(|(spec, _)| spec.name).collect()
+    /// The parameters given, into the request (which validates the assembled set).
+    pub fn fill(&self, settings: &mut Settings) -> Result<(), Error> {
+        for (spec, value) in &self.given {
+            settings.set(spec.name, Value::Number(*value))?;
+        }
+        Ok(())
     }
 }
 

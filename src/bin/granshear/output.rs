@@ -25,13 +25,6 @@ pub enum Failure {
     Model(Error),
     /// Flags that contradict each other.
     Usage(String),
-    /// A value that is not finite (an overflow or NaN); never printed as a result.
-    NotFinite {
-        /// What it is (`heap-flux`, `profile heap: velocity at z = 3`).
-        what: String,
-        /// The value.
-        value: f64,
-    },
 }
 
 impl From<Error> for Failure {
@@ -53,11 +46,6 @@ impl fmt::Display for Failure {
             }
             Failure::Model(error) => write!(f, "{error}"),
             Failure::Usage(message) => write!(f, "{message}"),
-            Failure::NotFinite { what, value } => write!(
-                f,
-                "{what} = {value} is not finite (overflow or an undefined result at these inputs); \
-                 nothing printed"
-            ),
         }
     }
 }
@@ -94,6 +82,29 @@ pub fn print(text: &str) -> std::io::Result<()> {
     out.write_all(text.as_bytes())?;
     if !text.ends_with('\n') {
         out.write_all(b"\n")?;
+    }
+    out.flush()
+}
+
+/// How a profile is printed.
+#[derive(Debug, Clone, Copy)]
+pub enum ProfileFormat {
+    /// CSV with a header row.
+    Csv,
+    /// One JSON object.
+    Json,
+}
+
+/// Streams a profile to stdout through one locked, buffered handle (so that 10⁶ points
+/// need no text of 10⁸ bytes in memory), then a newline, flushed.
+pub fn print_profile(profile: &granshear::api::ProfileOutcome, format: ProfileFormat) -> std::io::Result<()> {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    match format {
+        ProfileFormat::Csv => profile.write_csv(&mut out)?,
+        ProfileFormat::Json => {
+            profile.write_json(&mut out)?;
+            out.write_all(b"\n")?;
+        }
     }
     out.flush()
 }

@@ -1,0 +1,333 @@
+//! What a request sets: inputs, parameters of either model, the closure, the method and a
+//! profile's grid, each by name, checked as it is set and assembled once.
+//!
+//! Why: the closure used to be read from `--closure`/`--mu-loose` in four places (the CLI's
+//! flags, the library's options, the Python batch and the Python profile), with four sets
+//! of rules and messages; the parameters of the other model were refused twice. A
+//! [`Settings`] is filled by any client from (name, value) pairs — CLI flags, Python
+//! keywords, an HTTP query — and gives the library's [`Params`], [`MuIParams`],
+//! [`ClosureSpec`], [`Options`] and [`Inputs`] with one set of rules. Angles are given in
+//! degrees, as every client speaks them; [`Settings::library_inputs`] converts them exactly
+//! as the CLI always has (`f64::to_radians`). Tested by the doctests and `tests/api.rs`.
+
+use super::names::Name;
+use crate::error::{Error, Result};
+use crate::flows::spec::{Method, Options, Rheology};
+use crate::model::inputs::{Input, Inputs, ParamSpec, Unit, MU_I_PARAMETERS, PARAMETERS};
+use crate::model::mu_i::MuIParams;
+use crate::model::{ClosureSpec, Params};
+
+/// A value as a client hands it: a number, or text (a closure's kind, a method, or a
+/// number still in text, as in an HTTP query).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value<'a> {
+    /// A number.
+    Number(f64),
+    /// Text: a kind (`linear-friction`, `numeric`) or a number to parse.
+    Text(&'a str),
+}
+
+impl From<f64> for Value<'_> {
+    fn from(v: f64) -> Self {
+        Value::Number(v)
+    }
+}
+
+impl<'a> From<&'a str> for Value<'a> {
+    fn from(text: &'a str) -> Self {
+        Value::Text(text)
+    }
+}
+
+/// The closure's kind as a request names it (its parameter `mu_loose` is set on its own).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ClosureKind {
+    Paper,
+    LinearFriction,
+}
+
+/// Everything a request sets besides what it asks for.
+///
+/// ```
+/// use granshear::api::Settings;
+/// use granshear::model::ClosureSpec;
+/// let s = Settings::new().with("theta", 25.0)?.with("mu-loose", 0.45)?;
+/// assert_eq!(s.closure()?, ClosureSpec::LinearFriction { mu_loose: 0.45 });
+/// assert_eq!(s.library_inputs().theta, Some(25f64.to_radians()));
+/// let paper = Settings::new().with("closure", "paper")?.with("mu_loose", 0.4)?;
+/// assert!(paper.closure().is_err()); // mu_loose is not a parameter of the paper's closure
+/// let query = Settings::from_pairs([("theta", "25"), ("mu", "0.4")])?;
+/// assert_eq!(query.params()?.mu, 0.4);
+/// assert!(Settings::from_pairs([("theta", "steep")]).is_err());
+/// # Ok::<(), granshear::Error>(())
+/// ```
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Settings {
+    params: Vec<(&'static ParamSpec<Params>, f64)>,
+    mu_i: Vec<(&'static ParamSpec<MuIParams>, f64)>,
+    inputs: Inputs,
+    closure: Option<ClosureKind>,
+    mu_loose: Option<f64>,
+    method: Option<Method>,
+    points: Option<usize>,
+    depth: Option<f64>,
+}
+
+/// The number a value holds, or an error naming `name`.
+fn number(name: Name, value: Value) -> Result<f64> {
+    match value {
+        Value::Number(v) => Ok(v),
+        Value::Text(text) => text.trim().parse::<f64>().map_err(|_| Error::InvalidInput {
+            name: name.code_name(),
+            reason: format!("`{}` is not a number", crate::format::one_line_prefix(text, 40)),
+        }),
+    }
+}
+
+impl Settings {
+    /// Nothing set: the default parameters of both models, the paper's closure, the default
+    /// method, no input.
+    pub fn new() -> Self {
+        Settings::default()
+    }
+
+    /// From (name, text) pairs, as an HTTP query or a form gives them.
+    pub fn from_pairs<'a>(pairs: impl IntoIterator<Item = (&'a str, &'a str)>) -> Result<Self> {
+        let mut settings = Settings::new();
+        for (name, text) in pairs {
+            settings.set(name, Value::Text(text))?;
+        }
+        Ok(settings)
+    }
+
+    /// These settings with one more name set ([`Settings::set`]).
+    pub fn with<'a>(mut self, name: &str, value: impl Into<Value<'a>>) -> Result<Self> {
+        self.set(name, value.into())?;
+        Ok(self)
+    }
+
+    /// Sets `name` (a code name or CLI spelling, [`Name::resolve`]) to `value`. Each name
+    /// may be set once; a number that is not one is refused here, ranges later, where the
+    /// model knows them.
+    pub fn set(&mut self, name: &str, value: Value) -> Result<()> {
+        self.set_name(Name::resolve(name)?, value)
+    }
+
+    /// Sets a resolved name (see [`Settings::set`]).
+    pub fn set_name(&mut self, name: Name, value: Value) -> Result<()> {
+        let twice =
+            || Error::InvalidInput { name: name.code_name(), reason: "given twice; give it once".into() };
+        match name {
+            Name::Input(input) => {
+                let slot = self.inputs.slot_mut(input);
+                if slot.is_some() {
+                    return Err(twice());
+                }
+                *slot = Some(number(name, value)?);
+            }
+            Name::Param(spec) => {
+                if self.params.iter().any(|(s, _)| *s == spec) {
+                    return Err(twice());
+                }
+                self.params.push((spec, number(name, value)?));
+            }
+            Name::MuIParam(spec) => {
+                if self.mu_i.iter().any(|(s, _)| *s == spec) {
+                    return Err(twice());
+                }
+                self.mu_i.push((spec, number(name, value)?));
+            }
+            Name::MuLoose => {
+                if self.mu_loose.replace(number(name, value)?).is_some() {
+                    return Err(twice());
+                }
+            }
+            Name::Depth => {
+                if self.depth.replace(number(name, value)?).is_some() {
+                    return Err(twice());
+                }
+            }
+            Name::Points => {
+                let v = number(name, value)?;
+                if !(v.fract() == 0.0 && (2.0..=1e7).contains(&v)) {
+                    return Err(Error::out_of_range(
+                        "points",
+                        v,
+                        crate::error::Range::closed(2.0, 1e7),
+                        "(a whole number of grid points)",
+                    ));
+                }
+                if self.points.replace(v as usize).is_some() {
+                    return Err(twice());
+                }
+            }
+            Name::Closure => {
+                let kind = match text(name, value)? {
+                    "paper" => ClosureKind::Paper,
+                    "linear-friction" | "linear_friction" => ClosureKind::LinearFriction,
+                    other => {
+                        return Err(Error::InvalidInput {
+                            name: "closure",
+                            reason: format!(
+                                "unknown closure `{}`; closures: paper, linear-friction",
+                                crate::format::one_line_prefix(other, 40)
+                            ),
+                        })
+                    }
+                };
+                if self.closure.replace(kind).is_some() {
+                    return Err(twice());
+                }
+            }
+            Name::Method => {
+                let method = match text(name, value)? {
+                    "analytic" => Method::Analytic,
+                    "numeric" => Method::Numeric,
+                    other => {
+                        return Err(Error::InvalidInput {
+                            name: "method",
+                            reason: format!(
+                                "unknown method `{}`; methods: analytic, numeric",
+                                crate::format::one_line_prefix(other, 40)
+                            ),
+                        })
+                    }
+                };
+                if self.method.replace(method).is_some() {
+                    return Err(twice());
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The paper's parameters: the defaults with those set, validated.
+    pub fn params(&self) -> Result<Params> {
+        let mut params = Params::default();
+        for (spec, value) in &self.params {
+            (spec.set)(&mut params, *value);
+        }
+        params.validate()?;
+        Ok(params)
+    }
+
+    /// The μ(I) parameters: the defaults with those set, validated.
+    pub fn mu_i(&self) -> Result<MuIParams> {
+        let mut mu_i = MuIParams::default();
+        for (spec, value) in &self.mu_i {
+            (spec.set)(&mut mu_i, *value);
+        }
+        mu_i.validate()?;
+        Ok(mu_i)
+    }
+
+    /// The closure: `mu_loose` alone chooses the linear-friction closure; `closure =
+    /// linear-friction` needs it; `closure = paper` refuses it.
+    pub fn closure(&self) -> Result<ClosureSpec> {
+        match (self.closure, self.mu_loose) {
+            (None | Some(ClosureKind::LinearFriction), Some(mu_loose)) => {
+                Ok(ClosureSpec::LinearFriction { mu_loose })
+            }
+            (None | Some(ClosureKind::Paper), None) => Ok(ClosureSpec::Paper),
+            (Some(ClosureKind::Paper), Some(_)) => Err(Error::Conflict {
+                first: "closure",
+                second: "mu_loose",
+                detail: "mu_loose is a parameter of the linear-friction closure, not of the paper's".into(),
+            }),
+            (Some(ClosureKind::LinearFriction), None) => {
+                Err(Error::MissingInput { quantity: "the linear-friction closure".into(), name: "mu_loose" })
+            }
+        }
+    }
+
+    /// Whether a closure (or its `mu_loose`) was named at all.
+    pub fn closure_given(&self) -> bool {
+        self.closure.is_some() || self.mu_loose.is_some()
+    }
+
+    /// The method (analytic by default).
+    pub fn method(&self) -> Method {
+        self.method.unwrap_or_default()
+    }
+
+    /// The inputs as given (θ in degrees).
+    pub fn given_inputs(&self) -> Inputs {
+        self.inputs
+    }
+
+    /// The inputs as the library takes them: angles converted to radians.
+    pub fn library_inputs(&self) -> Inputs {
+        let mut inputs = self.inputs;
+        for (input, value) in self.inputs.given() {
+            if input.spec().unit == Unit::Angle {
+                inputs.set(input, value.to_radians());
+            }
+        }
+        inputs
+    }
+
+    /// The value of one input as given, if set.
+    pub fn input(&self, input: Input) -> Option<f64> {
+        self.inputs.get(input)
+    }
+
+    /// The library's options: method, closure and μ(I) parameters.
+    pub fn options(&self) -> Result<Options> {
+        Ok(Options {
+            method: self.method(),
+            closure: self.closure()?,
+            mu_i: self.mu_i()?,
+            ..Options::default()
+        })
+    }
+
+    /// A profile's grid points, if set.
+    pub fn points(&self) -> Option<usize> {
+        self.points
+    }
+
+    /// A heap profile's depth, if set.
+    pub fn depth(&self) -> Option<f64> {
+        self.depth
+    }
+
+    /// The code names of the paper's and μ(I)'s parameters that were set.
+    pub fn given_parameters(&self) -> (Vec<&'static str>, Vec<&'static str>) {
+        (self.params.iter().map(|(s, _)| s.name).collect(), self.mu_i.iter().map(|(s, _)| s.name).collect())
+    }
+
+    /// Refuses the parameters of a model other than `rheology` (the paper's for a μ(I) or
+    /// data quantity, μ(I)'s for the paper's), like an unused input, and a closure for a
+    /// model that reads none.
+    pub(crate) fn refuse_other_model(&self, consumer: &str, rheology: Rheology) -> Result<()> {
+        let (paper, mu_i) = self.given_parameters();
+        let names = |table: Vec<&str>| format!("the parameters {}", table.join(", "));
+        let (unused, reads) = match rheology {
+            Rheology::MuI => (paper, names(MU_I_PARAMETERS.iter().map(|s| s.name).collect())),
+            Rheology::Paper => (mu_i, names(PARAMETERS.iter().map(|s| s.name).collect())),
+            _ => ([paper, mu_i].concat(), "no parameter (a fit to glass-bead data)".to_string()),
+        };
+        if !unused.is_empty() {
+            return Err(Error::UnusedInput { consumer: consumer.to_string(), unused, reads });
+        }
+        if rheology != Rheology::Paper && self.closure_given() && self.closure()? != ClosureSpec::Paper {
+            return Err(Error::Conflict {
+                first: "closure",
+                second: "quantity",
+                detail: format!("{consumer} does not read a closure of the paper's model; drop the closure"),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The text a value holds, or an error naming `name`.
+fn text<'a>(name: Name, value: Value<'a>) -> Result<&'a str> {
+    match value {
+        Value::Text(text) => Ok(text.trim()),
+        Value::Number(v) => Err(Error::InvalidInput {
+            name: name.code_name(),
+            reason: format!("takes a name, not the number {}", crate::format::shortest(v)),
+        }),
+    }
+}
