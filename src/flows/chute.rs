@@ -8,7 +8,7 @@ use super::spec::{
     Request, Rheology,
 };
 use crate::analytic::chute::{self as closed, VerticalChute};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::model::inputs::Input;
 use crate::model::{AnyClosure, Closure, ClosureSpec, PaperClosure, Params};
 use crate::numeric::chute::ChuteSolver;
@@ -157,7 +157,13 @@ fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
 fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
     let need = |input| request.need(input);
     let chute = || ChuteSolver::new(closure, need(Input::P)?);
-    let chute_flow = || ChuteFlow::with_closure(closure, need(Input::P)?, need(Input::PhiW)?)?.solve();
+    // The solver and the wall once, and only the quantity asked (ChuteFlow::solve would
+    // find φ* twice and compute the layer width and the jump both).
+    let at_wall = || -> Result<(ChuteSolver<'_, C>, f64)> {
+        let (solver, phi_w) = (chute()?, need(Input::PhiW)?);
+        solver.check_wall(phi_w)?;
+        Ok((solver, phi_w))
+    };
     Ok(match quantity {
         Quantity::ChutePhiStar => {
             let chute = chute()?;
@@ -168,12 +174,13 @@ fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Re
             "numeric: Brent on P = F(phi*), z* = mu P/phi*",
         ),
         Quantity::ChuteLayerWidth => {
-            Evaluation::estimated(chute_flow()?.layer_width, "numeric: tanh-sinh on eq. denschute")
+            let (solver, phi_w) = at_wall()?;
+            Evaluation::estimated(solver.layer_width(phi_w)?.into(), "numeric: tanh-sinh on eq. denschute")
         }
-        Quantity::ChuteVelocityJump => match chute_flow()?.velocity_jump {
-            Some(jump) => Evaluation::estimated(jump, "numeric: tanh-sinh on eq. velochute"),
-            None => return Err(Error::NoSolution("the chute's general solve gave no velocity jump".into())),
-        },
+        Quantity::ChuteVelocityJump => {
+            let (solver, phi_w) = at_wall()?;
+            Evaluation::estimated(solver.velocity_jump(phi_w)?.into(), "numeric: tanh-sinh on eq. velochute")
+        }
         _ => return Err(no_general_path(quantity)),
     })
 }

@@ -6,7 +6,7 @@
 use super::estimate::Estimate;
 use super::quantity::{Evaluation, Quantity};
 use super::spec::{
-    no_closed_form, no_general_path, paper, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
+    no_closed_form, no_general_path, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
     Request, Rheology,
 };
 use crate::analytic::gravity::{self as closed, GravityLayer};
@@ -199,7 +199,9 @@ fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
         ),
         Quantity::GravityPhiTop | Quantity::GravityPhiBottom | Quantity::GravityLocalizationDepth => {
             let (h, phi0, s) = layer_inputs(request)?;
-            let solution = paper(GravityFlow::new(params, ClosureSpec::Paper, h, phi0, s)?.closed_form())??;
+            // The closed-form layer alone: building the general solver (GravityFlow::new)
+            // only to validate cost more than the closed forms themselves.
+            let solution = GravitySolution::from_layer(&closed::layer(params, h, phi0, s)?, params.phi_m);
             // Only a localized layer needs the root search; at rest or moving all the way
             // down the layer is the closed forms alone.
             let method = match solution.state {
