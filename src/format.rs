@@ -24,13 +24,18 @@ pub fn shortest(v: f64) -> String {
     out
 }
 
-/// Appends [`shortest`]`(v)` to `out` without allocating: the shortest round-trip digits
-/// (from `{:e}`), laid out as plain decimal (`{}`) unless the exponent form is shorter.
+/// Appends [`shortest`]`(v)` to `out` without allocating: the shortest round-trip digits,
+/// laid out as plain decimal (as `{}` prints) unless the exponent form (`{:e}`) is shorter.
 ///
 /// Why: a profile of 10⁶ points writes 6·10⁶ numbers, and two formatted `String`s per
-/// number were most of the CSV's time. Both of Rust's forms print the same shortest digits,
-/// so the plain form is laid out from the exponent form's digits and exponent; the unit
-/// test checks the two agree with `format!("{v}")` and `format!("{v:e}")` on 10⁵ values.
+/// number were most of the CSV's time. The digits come from `ryu` (the shortest
+/// round-trip digits, as serde_json prints them, so a profile's CSV and JSON carry the
+/// same digits), and both layouts are laid out from those digits and their decimal
+/// exponent. Where two 17-digit strings are equally close (an exact tie, as for
+/// 1658206780088562.25), ryu keeps the even last digit and Rust's formatter rounds up; both
+/// read back to the same double. The unit test checks the result against `format!("{v}")`
+/// and `format!("{v:e}")` on 4·10⁵ values: equal, or a tie of the same length that reads
+/// back to the same bits.
 ///
 /// ```
 /// let mut line = String::from("z=");
@@ -43,45 +48,72 @@ pub fn write_shortest(out: &mut String, v: f64) {
         let _ = write!(out, "{v}");
         return;
     }
-    let start = out.len();
-    // Writing into a String cannot fail.
-    let _ = write!(out, "{v:e}");
-    let text = &out[start..];
+    if v == 0.0 {
+        out.push_str(if v.is_sign_negative() { "-0" } else { "0" });
+        return;
+    }
+    let mut buffer = ryu::Buffer::new();
+    let text = buffer.format_finite(v);
+    let negative = text.starts_with('-');
     let (mantissa, exponent) = text.split_once('e').unwrap_or((text, "0"));
     let exponent: i32 = exponent.parse().unwrap_or(0);
-    let negative = mantissa.starts_with('-');
-    // At most 17 significant digits: a stack buffer, no allocation.
-    let mut buffer = [0u8; 24];
-    let mut count = 0;
-    for b in mantissa.bytes().filter(u8::is_ascii_digit) {
-        buffer[count] = b;
-        count += 1;
+    // The significant digits (at most 17) and the power of ten of the first one.
+    let mut digits = [0u8; 24];
+    let mut count = 0usize;
+    // Digits before the decimal point, less the leading zeros (before or after the point).
+    let mut point_after: i32 = 0;
+    let mut seen_point = false;
+    let mut leading = true;
+    for b in mantissa.bytes() {
+        match b {
+            b'.' => seen_point = true,
+            b'0'..=b'9' => {
+                if !seen_point {
+                    point_after += 1;
+                }
+                if leading && b == b'0' {
+                    // A leading zero moves the first significant digit one place right.
+                    point_after -= 1;
+                    continue;
+                }
+                leading = false;
+                digits[count] = b;
+                count += 1;
+            }
+            _ => {}
+        }
     }
-    // ASCII digits are UTF-8.
-    let digits = std::str::from_utf8(&buffer[..count]).unwrap_or("0");
+    while count > 1 && digits[count - 1] == b'0' {
+        count -= 1;
+    }
+    let digits = std::str::from_utf8(&digits[..count]).unwrap_or("0");
+    // The value is 0.d1d2… × 10^(point_after + exponent); the first digit's power is one less.
+    let power = point_after + exponent - 1;
     let n = count as i32;
-    let sign = usize::from(negative);
-    // The plain layout's length: sign, digits, zeros to fill, and a point where needed.
-    let plain_len = sign as i32
-        + if exponent >= 0 {
-            if exponent + 1 >= n {
-                exponent + 1
+    let sign = i32::from(negative);
+    let exponent_text_len = sign + n + i32::from(n > 1) + 1 + decimal_len(power);
+    let plain_len = sign
+        + if power >= 0 {
+            if power + 1 >= n {
+                power + 1
             } else {
                 n + 1
             }
         } else {
-            // "0." then -exponent - 1 zeros then the digits.
-            2 + (-exponent - 1) + n
+            2 + (-power - 1) + n
         };
-    if (text.len() as i32) < plain_len {
-        return;
-    }
-    out.truncate(start);
     if negative {
         out.push('-');
     }
-    if exponent >= 0 {
-        let point = (exponent + 1) as usize;
+    if exponent_text_len < plain_len {
+        out.push_str(&digits[..1]);
+        if n > 1 {
+            out.push('.');
+            out.push_str(&digits[1..]);
+        }
+        let _ = write!(out, "e{power}");
+    } else if power >= 0 {
+        let point = (power + 1) as usize;
         if point >= digits.len() {
             out.push_str(digits);
             out.extend(std::iter::repeat_n('0', point - digits.len()));
@@ -92,9 +124,16 @@ pub fn write_shortest(out: &mut String, v: f64) {
         }
     } else {
         out.push_str("0.");
-        out.extend(std::iter::repeat_n('0', (-exponent - 1) as usize));
+        out.extend(std::iter::repeat_n('0', (-power - 1) as usize));
         out.push_str(digits);
     }
+}
+
+/// The length of an exponent as `{:e}` prints it (`-7`, `20`).
+fn decimal_len(power: i32) -> i32 {
+    let magnitude = power.unsigned_abs();
+    let digits = if magnitude == 0 { 1 } else { magnitude.ilog10() as i32 + 1 };
+    digits + i32::from(power < 0)
 }
 
 /// At most `max` characters of `text`, on one line, with `…` where it was cut: how a
@@ -155,7 +194,7 @@ mod tests {
         // A fixed xorshift stream over every binade, plus round values and their neighbours.
         let mut state = 0x9E37_79B9_7F4A_7C15u64;
         let mut values = vec![0.0, -0.0, 1.0, -1.0, 10.0, 100.0, 1e15, 1e16, 1e17, 1e-5, 1e-4, 0.1, 123456.0];
-        for _ in 0..100_000 {
+        for _ in 0..200_000 {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
@@ -166,9 +205,17 @@ mod tests {
             // And a value of ordinary size with few digits.
             values.push(((state % 20001) as f64 - 10000.0) * 10f64.powi((state % 41) as i32 - 20));
         }
+        let mut ties = 0;
         for v in values {
-            assert_eq!(shortest(v), by_formatting_twice(v), "{v:e}");
+            let (ours, rusts) = (shortest(v), by_formatting_twice(v));
+            assert_eq!(ours.parse::<f64>().map(f64::to_bits), Ok(v.to_bits()), "{v:e}: {ours}");
+            if ours != rusts {
+                // An exact tie between two shortest strings: the same length, the same double.
+                assert_eq!(ours.len(), rusts.len(), "{v:e}: {ours} vs {rusts}");
+                ties += 1;
+            }
         }
+        assert!(ties < 100, "{ties} ties: more than ties explain");
     }
 
     #[test]
