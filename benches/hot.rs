@@ -2,13 +2,18 @@
 //! timed in the same run and its error against the mpmath references of `tests/data/`.
 //! Writes `reports/targets.md`, which `granshear reproduce` puts into REPORT.md.
 //!
-//! Run with `cargo bench --bench hot` (about half a minute).
+//! Run with `cargo bench --bench hot` (about half a minute). With `GRANSHEAR_BENCH_QUICK=1`
+//! it times only the eval path against the direct library calls (a few seconds), prints the
+//! ratios, writes nothing, and exits 1 when a ratio is above its limit: CI's guard that the
+//! request layer stays as fast as the engine (ratios of one run, not absolute times, which
+//! swing ±30 % on a shared machine).
 
 use criterion::black_box;
 use granshear::analytic::{
     gravity,
     heap::{self, Heap},
 };
+use granshear::api::{PreparedEval, Settings};
 use granshear::model::PaperClosure;
 use granshear::numeric::chute::ChuteSolver;
 use granshear::numeric::free_surface::FreeSurface;
@@ -40,8 +45,172 @@ fn rel(got: f64, want: f64) -> f64 {
     ((got - want) / want).abs()
 }
 
+/// A call timed for the eval-path check: boxed, so that one table feeds criterion and the
+/// quick check (an indirect call costs a nanosecond against the 100 ns and more timed).
+type Call = Box<dyn FnMut() -> bool>;
+
+/// The eval path (the request layer's [`PreparedEval::evaluate`], what `granshear eval`,
+/// Python and the explorer run) against the library's direct call for the same value, and
+/// the largest ratio allowed: a closed form may spend at most half again its own time on the
+/// layer's checks (name, inputs, closure, parameters), the cheapest (L(θ)) its own time
+/// again, a numeric path 15 %.
+struct EvalPath {
+    name: &'static str,
+    /// Criterion's function names: `eval_path/{id}/eval` and `…/direct`.
+    id: &'static str,
+    limit: f64,
+    eval: Call,
+    direct: Call,
+}
+
+/// The five quantities of the front-door issue, both ways.
+fn eval_paths() -> Vec<EvalPath> {
+    let p = Params::default();
+    let closure = PaperClosure::new(p).unwrap();
+    let theta = 25f64.to_radians();
+    let prepared = |quantity: &str, pairs: &[(&str, f64)], numeric: bool| {
+        let mut settings = Settings::new();
+        for (name, value) in pairs {
+            settings.set(name, (*value).into()).unwrap();
+        }
+        if numeric {
+            settings.set("method", "numeric".into()).unwrap();
+        }
+        PreparedEval::new(quantity, &settings).unwrap()
+    };
+    let eval = |request: PreparedEval| -> Call { Box::new(move || black_box(&request).evaluate().is_ok()) };
+    let row = |name, id, limit, eval, direct| EvalPath { name, id, limit, eval, direct };
+    vec![
+        row(
+            "heap-flux (closed form)",
+            "heap_flux",
+            1.5,
+            eval(prepared("heap-flux", &[("theta", 25.0)], false)),
+            Box::new(move || Heap::new(&p, black_box(theta)).map(|h| h.flux()).is_ok()),
+        ),
+        // L(θ) costs ~130 ns, and the layer's checks a fixed ~50–70 ns of it: a ratio of 2 still
+        // catches a quantity that computes more than it returns.
+        row(
+            "heap-thickness",
+            "heap_thickness",
+            2.0,
+            eval(prepared("heap-thickness", &[("theta", 25.0)], false)),
+            Box::new(move || Heap::new(&p, black_box(theta)).map(|h| h.thickness()).is_ok()),
+        ),
+        row(
+            "gravity-phi-top (closed form)",
+            "gravity_phi_top",
+            1.5,
+            eval(prepared("gravity-phi-top", &[("h", 60.0), ("phi0", 0.6), ("s", 0.9)], false)),
+            Box::new(move || gravity::layer(&p, black_box(60.0), 0.6, 0.9).map(|l| l.phi_top.phi).is_ok()),
+        ),
+        row(
+            "heap-flux, numeric",
+            "heap_flux_numeric",
+            1.15,
+            eval(prepared("heap-flux", &[("theta", 25.0)], true)),
+            Box::new(move || FreeSurface::new(&closure, black_box(theta)).map(|f| f.flux()).is_ok()),
+        ),
+        row(
+            "chute-velocity-jump (numeric)",
+            "chute_velocity_jump",
+            1.15,
+            eval(prepared("chute-velocity-jump", &[("p", 3.0), ("phi_w", 0.55)], false)),
+            Box::new(move || {
+                ChuteSolver::new(&closure, black_box(3.0)).and_then(|c| c.velocity_jump(0.55)).is_ok()
+            }),
+        ),
+    ]
+}
+
+/// Criterion's medians of every eval-path pair.
+fn eval_path(c: &mut criterion::Criterion) -> Vec<(&'static str, f64, f64, f64)> {
+    let mut g = c.benchmark_group("eval_path");
+    let mut rows = Vec::new();
+    for mut pair in eval_paths() {
+        g.bench_function(format!("{}/eval", pair.id), |b| b.iter(&mut pair.eval));
+        g.bench_function(format!("{}/direct", pair.id), |b| b.iter(&mut pair.direct));
+        rows.push(pair);
+    }
+    g.finish();
+    rows.iter()
+        .map(|r| {
+            let eval = median_seconds(&format!("eval_path/{}_eval", r.id));
+            let direct = median_seconds(&format!("eval_path/{}_direct", r.id));
+            (r.name, r.limit, eval, direct)
+        })
+        .collect()
+}
+
+/// The eval-path table: each ratio beside its limit; and whether every limit is met.
+fn eval_path_table(rows: &[(&str, f64, f64, f64)], how: &str) -> (String, bool) {
+    let mut all_met = true;
+    let mut s = format!(
+        "| quantity | eval path | direct library call (same run) | ratio ({how}) | limit | met |\n|---|---|---|---|---|---|\n"
+    );
+    for &(name, limit, eval, direct) in rows {
+        let ratio = eval / direct;
+        let met = ratio <= limit;
+        all_met &= met;
+        let _ = writeln!(
+            s,
+            "| {name} | {} | {} | {ratio:.2} | ≤ {limit} | {} |",
+            human(eval),
+            human(direct),
+            if met { "yes" } else { "**no**" }
+        );
+    }
+    (s, all_met)
+}
+
+/// Seconds per call of `f`, timed in a batch of `n` calls.
+fn batch_seconds(n: u32, f: &mut Call) -> f64 {
+    let start = std::time::Instant::now();
+    for _ in 0..n {
+        black_box(f());
+    }
+    start.elapsed().as_secs_f64() / f64::from(n)
+}
+
+/// The quick check CI runs: for each pair, 31 rounds of one batch (~5 ms) of each side in
+/// turn, so that a drift of the machine's speed hits both sides of a round alike; the
+/// median of the rounds' ratios against its limit.
+fn quick_check() -> bool {
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let mut rows = Vec::new();
+    for mut pair in eval_paths() {
+        let once = batch_seconds(20, &mut pair.direct).max(1e-9);
+        let n = ((5e-3 / once) as u32).clamp(1, 100_000);
+        let (mut ratios, mut directs) = (Vec::new(), Vec::new());
+        for _ in 0..31 {
+            let e = batch_seconds(n, &mut pair.eval);
+            let d = batch_seconds(n, &mut pair.direct);
+            ratios.push(e / d);
+            directs.push(d);
+        }
+        // The table shows the median ratio, and the eval time as that ratio of the direct call's median.
+        let ratio = median(ratios);
+        let direct = median(directs);
+        rows.push((pair.name, pair.limit, ratio * direct, direct));
+    }
+    let (table, met) = eval_path_table(&rows, "median of 31 interleaved rounds");
+    println!("{table}");
+    met
+}
+
 fn main() {
+    if std::env::var_os("GRANSHEAR_BENCH_QUICK").is_some() {
+        if !quick_check() {
+            eprintln!("the eval path is slower than its limit against the direct call (above)");
+            std::process::exit(1);
+        }
+        return;
+    }
     let mut c = criterion();
+    let eval_rows = eval_path(&mut c);
     let p = Params::default();
     let closure = PaperClosure::new(p).unwrap();
     let mut targets = Vec::new();
@@ -233,7 +402,22 @@ fn main() {
     });
     c.final_summary();
 
-    std::fs::write(reports_dir().join("targets.md"), table(&targets)).unwrap();
+    let commit = std::process::Command::new("git")
+        .args(["rev-parse", "--short", "HEAD"])
+        .output()
+        .ok()
+        .and_then(|o| String::from_utf8(o.stdout).ok())
+        .map_or_else(|| "unknown".to_string(), |s| s.trim().to_string());
+    let (eval_table, _) = eval_path_table(&eval_rows, "criterion medians");
+    let text = format!(
+        "{}\nMeasured on commit {commit} (plus any uncommitted change).\n\n#### The eval path against the engine\n\n\
+         What `granshear eval`, the Python package and the explorer run ([`granshear::api::PreparedEval::evaluate`]) \
+         beside the library's direct call for the same value, in the same run. \
+         CI runs this part in a quick mode (`GRANSHEAR_BENCH_QUICK=1 cargo bench --bench hot`) and fails when a ratio is \
+         above its limit.\n\n{eval_table}",
+        table(&targets)
+    );
+    std::fs::write(reports_dir().join("targets.md"), text).unwrap();
     println!("wrote reports/targets.md");
 }
 

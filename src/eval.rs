@@ -68,7 +68,7 @@ pub fn evaluate_with(
     options: &Options,
 ) -> Result<Evaluation> {
     params.validate()?;
-    refuse_unused(quantity.name().to_string(), inputs, quantity.inputs())?;
+    refuse_unused(quantity.name(), inputs, quantity.inputs())?;
     let spec = options.closure_spec()?;
     let flow = quantity.flow();
     let request = Request::new(quantity.name(), params, &options.mu_i, inputs);

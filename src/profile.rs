@@ -168,7 +168,7 @@ pub fn flow_profile(
 ) -> Result<Profile> {
     params.validate()?;
     let consumer = format!("profile {}", flow.name());
-    refuse_unused(consumer.clone(), inputs, flow.inputs())?;
+    refuse_unused(&consumer, inputs, flow.inputs())?;
     check("points", points as f64, Range::closed(2.0, 1e7), "")?;
     let spec = options.closure_spec()?;
     let request = Request::new(&consumer, params, &options.mu_i, inputs);

@@ -102,6 +102,6 @@ pub fn fit<'py>(
         dict.set_item(key, count)?;
     }
     dict.set_item("weighted", result.weighted)?;
-    dict.set_item("termination", &result.termination)?;
+    dict.set_item("termination", result.termination.to_string())?;
     Ok(dict)
 }

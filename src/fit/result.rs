@@ -4,6 +4,74 @@
 use nalgebra::DMatrix;
 use serde::Serialize;
 
+/// Why Levenberg–Marquardt stopped on a fit that succeeded (its failures are errors:
+/// [`crate::Error::NoConvergence`] and the model's own refusals).
+///
+/// Serialised as the sentence [`Termination`]'s `Display` gives, as `granshear fit --json`
+/// always printed it.
+///
+/// ```
+/// use granshear::fit::result::Termination;
+/// let t = Termination::Converged { ftol: true, xtol: false };
+/// assert_eq!(t.to_string(), "converged: relative change of chi2 (ftol)");
+/// assert!(t.is_converged() && !Termination::RoundingLimit { what: "ftol".into() }.is_converged());
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Termination {
+    /// The residuals are exactly zero.
+    ResidualsZero,
+    /// The residuals are orthogonal to the Jacobian's columns (gtol).
+    Orthogonal,
+    /// The relative change of χ² (ftol), of the parameters (xtol), or both fell below tolerance.
+    Converged {
+        /// χ²'s relative change fell below ftol.
+        ftol: bool,
+        /// The parameters' relative change fell below xtol.
+        xtol: bool,
+    },
+    /// No further improvement is possible in floating point.
+    RoundingLimit {
+        /// In what (the solver's word: ftol, xtol or gtol).
+        what: String,
+    },
+}
+
+impl Termination {
+    /// Whether the solver met a tolerance (or zero residuals), rather than stopping at the
+    /// rounding limit.
+    pub fn is_converged(&self) -> bool {
+        !matches!(self, Termination::RoundingLimit { .. })
+    }
+}
+
+impl std::fmt::Display for Termination {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Termination::ResidualsZero => write!(f, "residuals exactly zero"),
+            Termination::Orthogonal => write!(f, "converged: residuals orthogonal to the Jacobian (gtol)"),
+            Termination::Converged { ftol, xtol } => write!(
+                f,
+                "converged: {}",
+                match (ftol, xtol) {
+                    (true, true) => "relative change of chi2 and of the parameters (ftol, xtol)",
+                    (true, false) => "relative change of chi2 (ftol)",
+                    _ => "relative change of the parameters (xtol)",
+                }
+            ),
+            Termination::RoundingLimit { what } => {
+                write!(f, "converged to rounding: no further improvement possible in {what}")
+            }
+        }
+    }
+}
+
+impl Serialize for Termination {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_str(self)
+    }
+}
+
 /// The outcome of a successful fit.
 ///
 /// Standard errors come from the covariance C = s²(JᵀJ)⁻¹ of the linearised problem at the
@@ -12,11 +80,11 @@ use serde::Serialize;
 /// (the scatter of the residuals then estimates σ). Correlations are Cᵢⱼ/√(CᵢᵢCⱼⱼ).
 ///
 /// ```
-/// # use granshear::fit::result::FitResult;
+/// # use granshear::fit::result::{FitResult, Termination};
 /// let r = FitResult { names: vec!["mu".into()], values: vec![0.36], standard_errors: vec![0.01],
 ///     correlation: nalgebra::DMatrix::identity(1, 1), chi2: 9.0, dof: 9, reduced_chi2: 1.0,
 ///     residual_rms: 0.95, weighted: false, iterations: 4, evaluations: 12,
-///     termination: "converged".into(), warnings: vec![] };
+///     termination: Termination::ResidualsZero, warnings: vec![] };
 /// assert_eq!(r.value("mu"), Some(0.36));
 /// assert!(serde_json::to_string(&r).unwrap().contains("\"correlation\":[[1.0]]"));
 /// ```
@@ -47,7 +115,7 @@ pub struct FitResult {
     /// Residual-vector evaluations by the solver (the final Jacobian's not counted).
     pub evaluations: usize,
     /// Why the solver stopped.
-    pub termination: String,
+    pub termination: Termination,
     /// Anything the user should know (e.g. steps rejected at a validity boundary).
     pub warnings: Vec<String>,
 }
@@ -56,11 +124,11 @@ impl FitResult {
     /// The best-fit value of a parameter by name.
     ///
     /// ```
-    /// # use granshear::fit::result::FitResult;
+    /// # use granshear::fit::result::{FitResult, Termination};
     /// # let r = FitResult { names: vec!["f0".into()], values: vec![1.5], standard_errors: vec![0.1],
     /// #     correlation: nalgebra::DMatrix::identity(1, 1), chi2: 1.0, dof: 1, reduced_chi2: 1.0,
     /// #     residual_rms: 1.0, weighted: true, iterations: 1, evaluations: 2,
-    /// #     termination: "converged".into(), warnings: vec![] };
+    /// #     termination: Termination::ResidualsZero, warnings: vec![] };
     /// assert_eq!(r.value("f0"), Some(1.5));
     /// assert_eq!(r.value("mu"), None);
     /// ```
@@ -71,11 +139,11 @@ impl FitResult {
     /// The standard error of a parameter by name.
     ///
     /// ```
-    /// # use granshear::fit::result::FitResult;
+    /// # use granshear::fit::result::{FitResult, Termination};
     /// # let r = FitResult { names: vec!["f0".into()], values: vec![1.5], standard_errors: vec![0.1],
     /// #     correlation: nalgebra::DMatrix::identity(1, 1), chi2: 1.0, dof: 1, reduced_chi2: 1.0,
     /// #     residual_rms: 1.0, weighted: true, iterations: 1, evaluations: 2,
-    /// #     termination: "converged".into(), warnings: vec![] };
+    /// #     termination: Termination::ResidualsZero, warnings: vec![] };
     /// assert_eq!(r.standard_error("f0"), Some(0.1));
     /// ```
     pub fn standard_error(&self, name: &str) -> Option<f64> {
@@ -86,11 +154,11 @@ impl FitResult {
     /// matrix and the goodness of fit.
     ///
     /// ```
-    /// # use granshear::fit::result::FitResult;
+    /// # use granshear::fit::result::{FitResult, Termination};
     /// # let r = FitResult { names: vec!["f0".into()], values: vec![1.5], standard_errors: vec![0.1],
     /// #     correlation: nalgebra::DMatrix::identity(1, 1), chi2: 1.0, dof: 1, reduced_chi2: 1.0,
     /// #     residual_rms: 1.0, weighted: true, iterations: 1, evaluations: 2,
-    /// #     termination: "converged".into(), warnings: vec![] };
+    /// #     termination: Termination::ResidualsZero, warnings: vec![] };
     /// assert!(r.to_text().starts_with("f0"));
     /// ```
     pub fn to_text(&self) -> String {

@@ -39,7 +39,7 @@
 //! Tested in `tests/fit.rs` (recovery, Monte-Carlo standard errors, every error path).
 
 use super::problem::FitProblem;
-use super::result::FitResult;
+use super::result::{FitResult, Termination};
 use super::transform::Bound;
 use crate::error::{Error, Result};
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt, TerminationReason};
@@ -189,18 +189,11 @@ pub fn fit<P: FitProblem + ?Sized>(problem: &P, start: &[f64]) -> Result<FitResu
         LevenbergMarquardt::new().with_ftol(1e-14).with_xtol(1e-12).with_gtol(1e-14).with_patience(200);
     let (adapter, report) = solver.minimize(adapter);
     let termination = match &report.termination {
-        TerminationReason::ResidualsZero => "residuals exactly zero".to_string(),
-        TerminationReason::Orthogonal => "converged: residuals orthogonal to the Jacobian (gtol)".to_string(),
-        TerminationReason::Converged { ftol, xtol } => format!(
-            "converged: {}",
-            match (ftol, xtol) {
-                (true, true) => "relative change of chi2 and of the parameters (ftol, xtol)",
-                (true, false) => "relative change of chi2 (ftol)",
-                _ => "relative change of the parameters (xtol)",
-            }
-        ),
+        TerminationReason::ResidualsZero => Termination::ResidualsZero,
+        TerminationReason::Orthogonal => Termination::Orthogonal,
+        TerminationReason::Converged { ftol, xtol } => Termination::Converged { ftol: *ftol, xtol: *xtol },
         TerminationReason::NoImprovementPossible(what) => {
-            format!("converged to rounding: no further improvement possible in {what}")
+            Termination::RoundingLimit { what: what.to_string() }
         }
         TerminationReason::User(_) => {
             let error = adapter

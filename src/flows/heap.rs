@@ -160,7 +160,6 @@ fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
 fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
     let theta = || request.need(Input::Theta);
     let surface = || FreeSurface::new(closure, theta()?);
-    let heap = || HeapFlow::with_closure(closure, theta()?)?.solve();
     Ok(match quantity {
         // atan of the closure's bounds on tanθ (no root): the rounding of the bound carried
         // through atan (d atanx = dx/(1 + x²)) and of atan itself.
@@ -186,10 +185,13 @@ fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Re
             surface()?.velocity_at_depth(request.need(Input::Z)?)?.into(),
             "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo",
         ),
+        // One solver, one integral: HeapFlow::solve would validate twice and give both.
         Quantity::HeapSurfaceVelocity => {
-            Evaluation::estimated(heap()?.surface_velocity, "numeric: tanh-sinh on eq. vheap")
+            Evaluation::estimated(surface()?.surface_velocity().into(), "numeric: tanh-sinh on eq. vheap")
         }
-        Quantity::HeapFlux => Evaluation::estimated(heap()?.flux, "numeric: tanh-sinh on eq. qheap"),
+        Quantity::HeapFlux => {
+            Evaluation::estimated(surface()?.flux().into(), "numeric: tanh-sinh on eq. qheap")
+        }
         _ => return Err(no_general_path(quantity)),
     })
 }

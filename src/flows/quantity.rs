@@ -233,10 +233,11 @@ impl Quantity {
 /// ```
 /// use granshear::{Error, eval::{refuse_unused, Input, Inputs}};
 /// let inputs = Inputs { theta: Some(0.4), p: Some(3.0), z: Some(9.0), ..Inputs::default() };
-/// let err = refuse_unused("heap-thickness".into(), &inputs, &[Input::Theta]).unwrap_err();
+/// let err = refuse_unused("heap-thickness", &inputs, &[Input::Theta]).unwrap_err();
 /// assert!(matches!(err, Error::UnusedInput { ref unused, .. } if unused == &["z", "p"]));
 /// ```
-pub fn refuse_unused(consumer: String, inputs: &Inputs, reads: &[Input]) -> Result<()> {
+pub fn refuse_unused(consumer: &str, inputs: &Inputs, reads: &[Input]) -> Result<()> {
+    // The consumer's name is copied only for an error: eval calls this on every evaluation.
     let unused: Vec<&'static str> =
         inputs.given().filter(|(i, _)| !reads.contains(i)).map(|(i, _)| i.name()).collect();
     if unused.is_empty() {
@@ -244,5 +245,5 @@ pub fn refuse_unused(consumer: String, inputs: &Inputs, reads: &[Input]) -> Resu
     }
     let names: Vec<&str> = reads.iter().map(|i| i.name()).collect();
     let reads = if names.is_empty() { "nothing".to_string() } else { names.join(", ") };
-    Err(Error::UnusedInput { consumer, unused, reads })
+    Err(Error::UnusedInput { consumer: consumer.to_string(), unused, reads })
 }

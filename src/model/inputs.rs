@@ -336,18 +336,6 @@ pub struct Inputs {
 }
 
 impl Inputs {
-    /// The value of one input, if given.
-    ///
-    /// ```
-    /// use granshear::eval::{Input, Inputs};
-    /// assert_eq!(Inputs::default().get(Input::Theta), None);
-    /// ```
-    pub fn get(&self, input: Input) -> Option<f64> {
-        // Read through the one match of `slot_mut`, on a copy (twelve `Option<f64>`s).
-        let mut copy = *self;
-        *copy.slot_mut(input)
-    }
-
     /// Gives one input a value.
     ///
     /// ```
@@ -358,31 +346,6 @@ impl Inputs {
     /// ```
     pub fn set(&mut self, input: Input, value: f64) {
         *self.slot_mut(input) = Some(value);
-    }
-
-    /// The slot of one input, to give, change or remove its value.
-    ///
-    /// ```
-    /// use granshear::eval::{Input, Inputs};
-    /// let mut inputs = Inputs { h: Some(2.0), ..Inputs::default() };
-    /// *inputs.slot_mut(Input::H) = None;
-    /// assert_eq!(inputs, Inputs::default());
-    /// ```
-    pub fn slot_mut(&mut self, input: Input) -> &mut Option<f64> {
-        match input {
-            Input::Theta => &mut self.theta,
-            Input::Z => &mut self.z,
-            Input::H => &mut self.h,
-            Input::Vs => &mut self.vs,
-            Input::Phi0 => &mut self.phi0,
-            Input::S => &mut self.s,
-            Input::P => &mut self.p,
-            Input::PhiW => &mut self.phi_w,
-            Input::Q => &mut self.q,
-            Input::PhiTop => &mut self.phi_top,
-            Input::InertialNumber => &mut self.inertial_number,
-            Input::HalfWidth => &mut self.half_width,
-        }
     }
 
     /// The given inputs and their values, in the order of [`INPUTS`].
@@ -397,6 +360,57 @@ impl Inputs {
         Input::ALL.into_iter().filter_map(|i| self.get(i).map(|v| (i, v)))
     }
 }
+
+/// [`Inputs::get`] and [`Inputs::slot_mut`] from one list of (variant, field), so that the
+/// two matches cannot drift apart. `get` reads the field by value: eval reads every input of
+/// a request (to refuse those a quantity does not read), and reading through `slot_mut` on
+/// a copy of all twelve was most of that cost.
+macro_rules! input_slots {
+    ($($variant:ident => $field:ident),* $(,)?) => {
+        impl Inputs {
+            /// The value of one input, if given.
+            ///
+            /// ```
+            /// use granshear::eval::{Input, Inputs};
+            /// assert_eq!(Inputs::default().get(Input::Theta), None);
+            /// ```
+            pub fn get(&self, input: Input) -> Option<f64> {
+                match input {
+                    $(Input::$variant => self.$field,)*
+                }
+            }
+
+            /// The slot of one input, to give, change or remove its value.
+            ///
+            /// ```
+            /// use granshear::eval::{Input, Inputs};
+            /// let mut inputs = Inputs { h: Some(2.0), ..Inputs::default() };
+            /// *inputs.slot_mut(Input::H) = None;
+            /// assert_eq!(inputs, Inputs::default());
+            /// ```
+            pub fn slot_mut(&mut self, input: Input) -> &mut Option<f64> {
+                match input {
+                    $(Input::$variant => &mut self.$field,)*
+                }
+            }
+        }
+    };
+}
+
+input_slots!(
+    Theta => theta,
+    Z => z,
+    H => h,
+    Vs => vs,
+    Phi0 => phi0,
+    S => s,
+    P => p,
+    PhiW => phi_w,
+    Q => q,
+    PhiTop => phi_top,
+    InertialNumber => inertial_number,
+    HalfWidth => half_width,
+);
 
 /// One row of a parameter table: a field of [`Params`] (the paper's closure, the default
 /// `T`) or of [`MuIParams`] (the μ(I) rheology).

@@ -364,7 +364,7 @@ impl Scene {
             return Err(fail("outputs", message));
         }
         let consumer = format!("scene {:?}", scene.title);
-        if let Err(e) = refuse_unused(consumer, &scene.inputs, spec.reads) {
+        if let Err(e) = refuse_unused(&consumer, &scene.inputs, spec.reads) {
             let key = match &e {
                 Error::UnusedInput { unused, .. } => unused[0],
                 _ => "[inputs]",
