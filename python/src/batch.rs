@@ -1,22 +1,34 @@
 //! `granshear.eval`: one quantity over NumPy-broadcast inputs and parameters.
 //!
-//! Every keyword argument is a scalar or an array; the arrays broadcast together by NumPy's
-//! rules (shapes aligned on the right, each axis equal or 1) and the quantity is evaluated
-//! once per element of the broadcast shape, in C order, with the GIL released. Parameter
-//! sets are validated once when the parameters are scalars, and per element only where an
-//! array parameter changes the set. The first element that fails raises, naming its index.
+//! Why: the package used to parse its keywords itself and disagreed with the CLI (it
+//! refused `mu_s`). Now every keyword — inputs, the paper's parameters, μ(I)'s, `method`,
+//! `closure`, `mu_loose` — is resolved by the request layer ([`Name::resolve`]) into one
+//! [`Settings`], checked by [`PreparedEval::new`] as the CLI's are, and evaluated by the
+//! library's `evaluate_with` ([`PreparedEval::evaluate`]) and [`PreparedEval::outcome`]
+//! per element, so a scalar call gives the CLI's value, unit, error and warnings by
+//! construction.
+//!
+//! What: every input or parameter is a scalar or an array; the arrays broadcast together by
+//! NumPy's rules (shapes aligned on the right, each axis equal or 1) and the quantity is
+//! evaluated once per element of the broadcast shape, in C order, with the GIL released in
+//! chunks ([`chunks`]) between which Ctrl-C is honoured. The settings are prepared from the
+//! first element; an array parameter changes the request's fields per element. The first
+//! element that fails raises, naming its index. Tested by `python/tests/` (broadcasting,
+//! errors, agreement with `granshear eval --json` over the whole quantity table).
 
-use crate::errors::{to_py_error, GranshearWarning};
-use crate::heap_kernel::HeapKernel;
-use crate::library::{self, ClosureChoice, INPUTS, PARAM_NAMES};
-use granshear::eval::{Input, Inputs, Options, Quantity};
+use crate::chunks::for_each_chunk;
+use crate::errors::{emit_warnings, to_py_error, Stack};
+use crate::heap_kernel::{HeapColumn, HeapKernel};
+use granshear::api::{Name, PreparedEval, Settings, Value};
+use granshear::eval::{refuse_unused, Input, Quantity, Unit};
+use granshear::model::inputs::ParamSpec;
+use granshear::model::mu_i::MuIParams;
 use granshear::{Error, Params};
 use numpy::ndarray::IxDyn;
 use numpy::{AllowTypeChange, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyBytes, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
-use std::ffi::CString;
 
 /// One argument's values over the broadcast shape.
 enum Column<'a> {
@@ -36,52 +48,73 @@ impl Column<'_> {
             Column::Owned(v) => v[i],
         }
     }
-
-    fn is_scalar(&self) -> bool {
-        matches!(self, Column::Scalar(_))
-    }
 }
 
-/// A keyword argument as given: a number, or an array converted to float64.
-enum Given<'py> {
+/// A numeric keyword as given: a number, or an array converted to float64.
+pub enum Given<'py> {
     Number(f64),
     Array(PyArrayLikeDyn<'py, f64, AllowTypeChange>),
 }
 
-/// Which field a keyword names.
-#[derive(Clone, Copy)]
-enum Slot {
-    Input(Input),
-    Param(usize),
-}
-
-fn slot_of(name: &str) -> Option<Slot> {
-    if let Some(input) = INPUTS.iter().find(|i| i.name() == name) {
-        return Some(Slot::Input(*input));
+/// A number or an array of numbers; bools and strings are refused (`TypeError`).
+pub fn given<'py>(name: &str, value: &Bound<'py, PyAny>) -> PyResult<Given<'py>> {
+    if value.is_instance_of::<PyFloat>() {
+        return Ok(Given::Number(value.extract::<f64>()?));
     }
-    PARAM_NAMES.iter().position(|p| *p == name).map(Slot::Param)
-}
-
-fn given<'py>(name: &str, value: &Bound<'py, PyAny>) -> PyResult<Given<'py>> {
     if value.is_instance_of::<PyBool>() {
         return Err(PyTypeError::new_err(format!(
             "{name} must be a number or an array of numbers, not bool"
         )));
+    }
+    if value.is_instance_of::<PyInt>() {
+        return Ok(Given::Number(value.extract::<f64>()?));
     }
     if value.is_instance_of::<PyString>() || value.is_instance_of::<PyBytes>() {
         return Err(PyTypeError::new_err(format!(
             "{name} must be a number or an array of numbers, not a string"
         )));
     }
-    if value.is_instance_of::<PyFloat>() || value.is_instance_of::<PyInt>() {
-        return Ok(Given::Number(value.extract::<f64>()?));
-    }
     value.extract::<PyArrayLikeDyn<'py, f64, AllowTypeChange>>().map(Given::Array).map_err(|_| {
         PyTypeError::new_err(format!(
             "{name} must be a number or an array of numbers, not {}",
-            value.get_type().name().map_or_else(|_| "this type".to_string(), |n| n.to_string())
+            type_name(value)
         ))
     })
+}
+
+fn type_name(value: &Bound<'_, PyAny>) -> String {
+    value.get_type().name().map_or_else(|_| "this type".to_string(), |n| n.to_string())
+}
+
+/// The name of a keyword, by the request layer's resolver; an unknown one is Python's
+/// `TypeError` for an unexpected keyword, with the layer's list of known names.
+pub fn resolve(function: &str, key: &str) -> PyResult<Name> {
+    Name::resolve(key).map_err(|e| {
+        PyTypeError::new_err(format!("{function}() got an unexpected keyword argument '{key}': {e}"))
+    })
+}
+
+/// Sets an option (`closure`, `method`: text; `mu_loose`, `points`, `depth`: a number) from
+/// a Python value; `None` leaves it unset.
+pub fn set_option(settings: &mut Settings, name: Name, key: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+    if value.is_none() {
+        return Ok(());
+    }
+    let set =
+        |settings: &mut Settings, v: Value| settings.set_name(name, v).map_err(|e| to_py_error(&e, None));
+    if let Ok(text) = value.cast::<PyString>() {
+        return set(settings, Value::Text(&text.to_cow()?));
+    }
+    if value.is_instance_of::<PyBool>() {
+        return Err(PyTypeError::new_err(format!("{key} must be a number or a name, not bool")));
+    }
+    match value.extract::<f64>() {
+        Ok(v) => set(settings, Value::Number(v)),
+        Err(_) => Err(PyTypeError::new_err(format!(
+            "{key} must be a number or a name (one value per call), not {}",
+            type_name(value)
+        ))),
+    }
 }
 
 /// NumPy's broadcast shape of `shapes`, or a `ValueError` naming the two that clash.
@@ -134,6 +167,7 @@ pub fn index_text(i: usize, shape: &[usize]) -> String {
 }
 
 /// What the element loop produced.
+#[derive(Default)]
 struct Outcome {
     values: Vec<f64>,
     errors: Vec<f64>,
@@ -143,291 +177,265 @@ struct Outcome {
     warnings: Vec<(usize, String)>,
 }
 
-/// The evaluation of one quantity over `n` elements.
+/// The evaluation of one quantity over `n` elements: the request prepared from element 0,
+/// and the columns that change it per element.
 struct Batch<'a> {
-    quantity: Quantity,
-    options: Options,
-    paper_analytic: bool,
-    inputs: Vec<(Input, Column<'a>)>,
-    params: [Column<'a>; 6],
+    request: PreparedEval,
+    /// Inputs that are arrays, with whether they are angles (degrees to radians).
+    inputs: Vec<(Input, bool, Column<'a>)>,
+    params: Vec<(&'static ParamSpec<Params>, Column<'a>)>,
+    mu_i: Vec<(&'static ParamSpec<MuIParams>, Column<'a>)>,
     n: usize,
     full: bool,
 }
 
 impl Batch<'_> {
-    fn params_vary(&self) -> bool {
-        self.params.iter().any(|c| !c.is_scalar())
-    }
-
-    fn params_at(&self, i: usize) -> Params {
-        let mut v = [0.0; 6];
-        for (slot, column) in v.iter_mut().zip(&self.params) {
-            *slot = column.at(i);
-        }
-        library::params_from(&v)
-    }
-
-    /// The heap kernel when it applies (an array of angles, one parameter set, default
-    /// method, paper's closure, `full=False`): the angle-free parts once, three libm calls an
-    /// angle. `None` when it does not apply or an angle is out of range (the general loop
-    /// then names it). A scalar call stays one library evaluation, the CLI's bits.
-    fn heap_fast_path(&self) -> Option<Vec<f64>> {
-        let column = library::heap_column(self.quantity)?;
-        if self.n < 2 || self.full || !self.paper_analytic || self.params_vary() {
+    /// The heap kernel when it applies (an array of angles, one parameter set, the
+    /// default method and the paper's closure, `full=False`): the angle-free parts once,
+    /// three libm calls an angle. `None` when it does not apply or an angle is out of range
+    /// (the general loop then names it). A scalar call stays one library evaluation.
+    fn heap_kernel(&self) -> Option<HeapKernel> {
+        let column = match self.request.quantity {
+            Quantity::HeapThickness => HeapColumn::Thickness,
+            Quantity::HeapSurfaceVelocity => HeapColumn::SurfaceVelocity,
+            Quantity::HeapFlux => HeapColumn::Flux,
+            _ => return None,
+        };
+        let default = granshear::eval::Options::default();
+        let options = &self.request.options;
+        let plain = options.method == default.method
+            && options.closure == default.closure
+            && options.mu_loose.is_none();
+        if self.n < 2 || self.full || !plain || !self.params.is_empty() || self.inputs.len() != 1 {
             return None;
         }
-        let theta = &self.inputs.iter().find(|(i, _)| *i == Input::Theta)?.1;
-        let kernel = HeapKernel::new(&self.params_at(0), column).ok()?;
-        (0..self.n).map(|i| kernel.at(theta.at(i).to_radians())).collect()
+        HeapKernel::new(&self.request.params, column).ok()
     }
 
-    fn run(&self) -> Result<Outcome, (Option<usize>, Error)> {
-        let mut outcome = Outcome {
-            values: Vec::with_capacity(self.n),
-            errors: Vec::new(),
-            exists: Vec::new(),
-            methods: Vec::new(),
-            warnings: Vec::new(),
-        };
-        if let Some(values) = self.heap_fast_path() {
-            outcome.values = values;
-            return Ok(outcome);
+    /// Elements `range` by the heap kernel; `false` if one is outside its range.
+    fn kernel_chunk(
+        &self,
+        kernel: &HeapKernel,
+        range: std::ops::Range<usize>,
+        values: &mut Vec<f64>,
+    ) -> bool {
+        let theta = &self.inputs[0].2;
+        for i in range {
+            match kernel.at(theta.at(i).to_radians()) {
+                Some(v) => values.push(v),
+                None => return false,
+            }
         }
-        let vary = self.params_vary();
-        let mut params = self.params_at(0);
-        // One parameter set: validated once, and a bad one names no element.
-        params.validate().map_err(|e| (if vary { Some(0) } else { None }, e))?;
-        let angle = self.quantity.is_angle();
-        let to_output = |v: f64| if angle { v.to_degrees() } else { v };
-        for i in 0..self.n {
-            if vary && i > 0 {
-                let here = self.params_at(i);
-                if library::params_values(&here).map(f64::to_bits)
-                    != library::params_values(&params).map(f64::to_bits)
-                {
-                    here.validate().map_err(|e| (Some(i), e))?;
-                    params = here;
+        true
+    }
+
+    /// Elements `range`, one library evaluation each, into `outcome`.
+    fn chunk(
+        &self,
+        request: &mut PreparedEval,
+        range: std::ops::Range<usize>,
+        outcome: &mut Outcome,
+    ) -> Result<(), (usize, Error)> {
+        for i in range {
+            for (spec, column) in &self.params {
+                (spec.set)(&mut request.params, column.at(i));
+            }
+            if !self.mu_i.is_empty() {
+                for (spec, column) in &self.mu_i {
+                    (spec.set)(&mut request.options.mu_i, column.at(i));
                 }
+                request.options.mu_i.validate().map_err(|e| (i, e))?;
             }
-            let mut inputs = Inputs::default();
-            for (input, column) in &self.inputs {
-                library::set_input(&mut inputs, *input, column.at(i));
+            for (input, angle, column) in &self.inputs {
+                let v = column.at(i);
+                request.inputs.set(*input, if *angle { v.to_radians() } else { v });
             }
-            let evaluation = library::evaluate(self.quantity, &params, &inputs, &self.options)
-                .map_err(|e| (Some(i), e))?;
-            outcome.values.push(evaluation.value.map_or(f64::NAN, to_output));
+            let evaluation = request.evaluate().map_err(|e| (i, e))?;
+            let exists = evaluation.value.is_some();
+            let method = evaluation.method;
+            let element = request.outcome(evaluation).map_err(|e| (i, e))?;
+            outcome.values.push(element.value.unwrap_or(f64::NAN));
             if self.full {
-                outcome.errors.push(evaluation.error_estimate.map_or(f64::NAN, to_output));
-                outcome.exists.push(evaluation.value.is_some());
-                outcome.methods.push(evaluation.method);
+                outcome.errors.push(element.error_estimate.unwrap_or(f64::NAN));
+                outcome.exists.push(exists);
+                outcome.methods.push(method);
             }
-            outcome.warnings.extend(evaluation.warnings.into_iter().map(|w| (i, w)));
+            outcome.warnings.extend(element.warnings.into_iter().map(|w| (i, w)));
         }
-        Ok(outcome)
+        Ok(())
     }
 }
 
-/// Parses `method=` and `closure=`/`mu_loose=` into the library's options.
-pub fn parse_options(
-    method: Option<&str>,
-    closure: Option<&str>,
-    mu_loose: Option<f64>,
-) -> PyResult<(Options, bool)> {
-    let numeric = match method {
-        None | Some("analytic") => false,
-        Some("numeric") => true,
-        Some(other) => {
-            return Err(PyValueError::new_err(format!(
-                "method must be 'analytic' or 'numeric', not {other:?}"
-            )))
-        }
-    };
-    let choice = match (closure, mu_loose) {
-        (None | Some("paper"), None) => ClosureChoice::Paper,
-        (None | Some("linear-friction"), Some(mu_loose)) => ClosureChoice::LinearFriction { mu_loose },
-        (Some("paper"), Some(_)) => {
-            return Err(PyValueError::new_err(
-                "mu_loose sets the linear-friction closure; it does not apply to closure='paper'",
-            ))
-        }
-        (Some("linear-friction"), None) => {
-            return Err(PyValueError::new_err(
-                "closure='linear-friction' needs mu_loose, the friction μ(φm) at the loosest compaction",
-            ))
-        }
-        (Some(other), _) => {
-            return Err(PyValueError::new_err(format!(
-                "closure must be 'paper' or 'linear-friction', not {other:?}"
-            )))
-        }
-    };
-    Ok((library::options(numeric, choice), !numeric && choice == ClosureChoice::Paper))
-}
-
-/// At most this many distinct warning messages are issued by one call; the rest are
-/// counted in one last warning (`full=True` lists them all).
-const DISTINCT_WARNINGS: usize = 5;
-
-/// Issues the warnings of an evaluation through Python's `warnings` module, one per
-/// distinct message (with how many elements and the first index, for arrays).
-pub fn emit_warnings(
-    py: Python<'_>,
-    warnings: &[(usize, String)],
-    shape: &[usize],
-    n: usize,
-) -> PyResult<()> {
-    let mut distinct: Vec<(&str, usize, usize)> = Vec::new();
-    for (i, message) in warnings {
-        match distinct.iter_mut().find(|(m, _, _)| m == message) {
-            Some(entry) => entry.1 += 1,
-            None => distinct.push((message, 1, *i)),
-        }
+/// Runs the batch: one call for a scalar, else chunks with the GIL released and Ctrl-C
+/// checked between them.
+fn run(py: Python<'_>, batch: &Batch<'_>) -> PyResult<Result<Outcome, (usize, Error)>> {
+    let mut outcome = Outcome { values: Vec::with_capacity(batch.n), ..Outcome::default() };
+    let mut request = batch.request.clone();
+    if batch.n <= 1 {
+        return Ok(batch.chunk(&mut request, 0..batch.n, &mut outcome).map(|()| outcome));
     }
-    let category = py.get_type::<GranshearWarning>();
-    let more = distinct.len().saturating_sub(DISTINCT_WARNINGS);
-    let left_out: usize = distinct.iter().skip(DISTINCT_WARNINGS).map(|d| d.1).sum();
-    for (message, count, first) in distinct.into_iter().take(DISTINCT_WARNINGS) {
-        let text = if shape.is_empty() {
-            message.to_string()
-        } else {
-            format!("{message} (at {count} of {n} elements, first at index {})", index_text(first, shape))
-        };
-        let text = CString::new(text.replace('\0', " ")).map_err(|e| PyValueError::new_err(e.to_string()))?;
-        PyErr::warn(py, category.as_any(), &text, 2)?;
+    if let Some(kernel) = batch.heap_kernel() {
+        let mut inside = true;
+        for_each_chunk(py, batch.n, |range| {
+            inside = batch.kernel_chunk(&kernel, range, &mut outcome.values);
+            inside
+        })?;
+        if inside {
+            return Ok(Ok(outcome));
+        }
+        outcome.values.clear(); // an angle out of range: the general loop names it
     }
-    if more > 0 {
-        let text = format!(
-            "and {more} more distinct warnings at {left_out} elements; full=True lists every warning"
-        );
-        let text = CString::new(text).map_err(|e| PyValueError::new_err(e.to_string()))?;
-        PyErr::warn(py, category.as_any(), &text, 2)?;
-    }
-    Ok(())
+    let mut failed = None;
+    for_each_chunk(py, batch.n, |range| match batch.chunk(&mut request, range, &mut outcome) {
+        Ok(()) => true,
+        Err(e) => {
+            failed = Some(e);
+            false
+        }
+    })?;
+    Ok(match failed {
+        Some(e) => Err(e),
+        None => Ok(outcome),
+    })
 }
 
 /// Evaluates a quantity of the model over scalars or NumPy arrays.
 ///
-/// `granshear.eval(quantity, *, method=None, closure=None, mu_loose=None, full=False,
-/// **inputs_and_params)`: see the package's documentation and `granshear.pyi`.
+/// `granshear.eval(quantity, *, full=False, **inputs_params_and_options)`: see the
+/// package's documentation and `_granshear.pyi`.
 #[pyfunction]
-#[pyo3(signature = (quantity, *, method=None, closure=None, mu_loose=None, full=false, **kwargs))]
+#[pyo3(signature = (quantity, *, full=false, **kwargs))]
 pub fn eval<'py>(
     py: Python<'py>,
     quantity: &str,
-    method: Option<&str>,
-    closure: Option<&str>,
-    mu_loose: Option<f64>,
     full: bool,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let q = Quantity::from_name(quantity).map_err(|e| to_py_error(&e, None))?;
-    let (options, paper_analytic) = parse_options(method, closure, mu_loose)?;
-    let mut given_args: Vec<(String, Slot, Given<'py>)> = Vec::new();
+    let mut settings = Settings::new();
+    let mut arrays: Vec<(Name, String, PyArrayLikeDyn<'py, f64, AllowTypeChange>)> = Vec::new();
     if let Some(kwargs) = kwargs {
         for (key, value) in kwargs.iter() {
-            let name: String = key.extract()?;
-            let slot = slot_of(&name).ok_or_else(|| {
-                PyTypeError::new_err(format!(
-                    "eval() got an unexpected keyword argument '{name}'; inputs are {}, parameters {}",
-                    INPUTS.iter().map(|i| i.name()).collect::<Vec<_>>().join(", "),
-                    PARAM_NAMES.join(", ")
-                ))
-            })?;
-            if let Slot::Input(input) = slot {
-                if !q.inputs().contains(&input) {
-                    return Err(PyValueError::new_err(format!(
-                        "{} does not use the input {name}; it reads {}",
-                        q.name(),
-                        uses(q)
-                    )));
+            let key = key.cast::<PyString>()?.to_cow()?;
+            let key: &str = &key;
+            let name = resolve("eval", key)?;
+            match name {
+                Name::Input(_) | Name::Param(_) | Name::MuIParam(_) => match given(key, &value)? {
+                    Given::Number(v) => {
+                        settings.set_name(name, Value::Number(v)).map_err(|e| to_py_error(&e, None))?
+                    }
+                    Given::Array(a) => arrays.push((name, key.to_string(), a)),
+                },
+                Name::Points | Name::Depth => {
+                    let q = Quantity::from_name(quantity).map_err(|e| to_py_error(&e, None))?;
+                    let error = Error::UnusedInput {
+                        consumer: q.name().to_string(),
+                        unused: vec![name.code_name()],
+                        reads: "inputs, parameters, method and closure (points and depth are a profile's)"
+                            .into(),
+                    };
+                    return Err(to_py_error(&error, None));
                 }
+                _ => set_option(&mut settings, name, key, &value)?,
             }
-            given_args.push((name, slot, given(key.extract::<String>()?.as_str(), &value)?));
         }
     }
-    for input in q.inputs() {
-        if !given_args.iter().any(|(_, s, _)| matches!(s, Slot::Input(i) if i == input)) {
-            return Err(to_py_error(&library::missing_input(q, *input), None));
-        }
-    }
-    let shapes: Vec<(&str, Vec<usize>)> = given_args
-        .iter()
-        .filter_map(|(name, _, g)| match g {
-            Given::Array(a) => Some((name.as_str(), a.shape().to_vec())),
-            Given::Number(_) => None,
-        })
-        .collect();
+    let shapes: Vec<(&str, Vec<usize>)> =
+        arrays.iter().map(|(_, key, a)| (key.as_str(), a.shape().to_vec())).collect();
     let shape = broadcast_shape(&shapes)?;
     let n: usize = shape.iter().product();
-    let any_array = !shapes.is_empty();
-
-    let mut params: [Column; 6] = library::params_values(&Params::default()).map(Column::Scalar);
-    let mut inputs: Vec<(Input, Column)> = Vec::new();
-    for (name, slot, g) in &given_args {
-        let column = match g {
-            Given::Number(v) => Column::Scalar(*v),
-            Given::Array(a) if a.len() == 1 => {
-                Column::Scalar(a.as_array().iter().copied().next().unwrap_or(f64::NAN))
-            }
-            Given::Array(a) if a.shape() == shape.as_slice() && a.is_c_contiguous() => {
-                Column::Slice(a.as_slice().map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?)
-            }
-            Given::Array(a) => {
-                let view = a.as_array();
-                let broadcast = view.broadcast(IxDyn(&shape)).ok_or_else(|| {
-                    PyValueError::new_err(format!(
-                        "{name} of shape {:?} does not broadcast to {shape:?}",
-                        a.shape()
-                    ))
-                })?;
-                Column::Owned(broadcast.iter().copied().collect())
-            }
+    let mut columns: Vec<(Name, Column)> = Vec::with_capacity(arrays.len());
+    for (name, key, a) in &arrays {
+        let column = if a.len() == 1 {
+            Column::Scalar(a.as_array().iter().copied().next().unwrap_or(f64::NAN))
+        } else if a.shape() == shape.as_slice() && a.is_c_contiguous() {
+            Column::Slice(a.as_slice().map_err(|e| PyValueError::new_err(format!("{key}: {e}")))?)
+        } else {
+            let view = a.as_array();
+            let broadcast = view.broadcast(IxDyn(&shape)).ok_or_else(|| {
+                PyValueError::new_err(format!(
+                    "{key} of shape {:?} does not broadcast to {shape:?}",
+                    a.shape()
+                ))
+            })?;
+            Column::Owned(broadcast.iter().copied().collect())
         };
-        match slot {
-            Slot::Input(input) => inputs.push((*input, column)),
-            Slot::Param(k) => params[*k] = column,
+        // The request is prepared from the first element (an empty broadcast evaluates
+        // nothing, so its names are checked at a placeholder).
+        let first = if n == 0 { 1.0 } else { column.at(0) };
+        settings.set_name(*name, Value::Number(first)).map_err(|e| to_py_error(&e, None))?;
+        columns.push((*name, column));
+    }
+    let any_array = !shape.is_empty();
+    let at = |i: usize| any_array.then(|| index_text(i, &shape));
+    let vary =
+        columns.iter().any(|(name, c)| !matches!(name, Name::Input(_)) && !matches!(c, Column::Scalar(_)));
+    let request = PreparedEval::new(quantity, &settings).map_err(|e| {
+        // A bad parameter set from an array names its element; a bad name names none.
+        let bad_set =
+            Some(&e) == settings.params().err().as_ref() || Some(&e) == settings.mu_i().err().as_ref();
+        to_py_error(&e, at(0).filter(|_| vary && bad_set && n > 0))
+    })?;
+    let q = request.quantity;
+    refuse_unused(q.name().to_string(), &request.inputs, q.inputs()).map_err(|e| to_py_error(&e, None))?;
+    if let Some(missing) = q.inputs().iter().find(|i| request.inputs.get(**i).is_none()) {
+        let error = Error::MissingInput { quantity: q.name().to_string(), name: missing.name() };
+        return Err(to_py_error(&error, None));
+    }
+    let mut batch = Batch { request, inputs: Vec::new(), params: Vec::new(), mu_i: Vec::new(), n, full };
+    for (name, column) in columns {
+        if matches!(column, Column::Scalar(_)) {
+            continue; // set once in the request
+        }
+        match name {
+            Name::Input(input) => batch.inputs.push((input, input.spec().unit == Unit::Angle, column)),
+            Name::Param(spec) => batch.params.push((spec, column)),
+            Name::MuIParam(spec) => batch.mu_i.push((spec, column)),
+            _ => {}
         }
     }
-    let batch = Batch { quantity: q, options, paper_analytic, inputs, params, n, full };
-    let outcome = if any_array && n > 1 { py.detach(|| batch.run()) } else { batch.run() };
-    let outcome =
-        outcome.map_err(|(i, e)| to_py_error(&e, i.filter(|_| any_array).map(|i| index_text(i, &shape))))?;
-    emit_warnings(py, &outcome.warnings, &shape, n)?;
+    if shape.is_empty() {
+        return scalar(py, &batch.request, full);
+    }
+    let outcome = run(py, &batch)?.map_err(|(i, e)| to_py_error(&e, at(i)))?;
+    emit_warnings(py, &outcome.warnings, &shape, n, Stack::Direct)?;
     if !full {
         return float_or_array(py, outcome.values, &shape);
     }
     let dict = PyDict::new(py);
     dict.set_item("value", float_or_array(py, outcome.values, &shape)?)?;
+    dict.set_item("unit", q.unit().cli())?;
     dict.set_item("error_estimate", float_or_array(py, outcome.errors, &shape)?)?;
     let method = methods(py, &outcome.methods, &shape)?;
-    if shape.is_empty() {
-        dict.set_item("exists", outcome.exists.first().copied().unwrap_or(false))?;
-        let messages: Vec<&str> = outcome.warnings.iter().map(|(_, m)| m.as_str()).collect();
-        dict.set_item("warnings", messages)?;
-    } else {
-        let exists = numpy::PyArray1::from_vec(py, outcome.exists).reshape(shape.clone())?;
-        dict.set_item("exists", exists)?;
-        let list = PyList::empty(py);
-        for (i, message) in &outcome.warnings {
-            list.append((index_tuple(py, *i, &shape)?, message))?;
-        }
-        dict.set_item("warnings", list)?;
+    let exists = numpy::PyArray1::from_vec(py, outcome.exists).reshape(shape.clone())?;
+    dict.set_item("exists", exists)?;
+    let list = PyList::empty(py);
+    for (i, message) in &outcome.warnings {
+        list.append((PyTuple::new(py, unravel(*i, &shape))?, message))?;
     }
+    dict.set_item("warnings", list)?;
     dict.set_item("method", method)?;
+    dict.set_item("quantity", q.name())?;
     Ok(dict.into_any())
 }
 
-/// "theta, z" or "no inputs".
-fn uses(q: Quantity) -> String {
-    if q.inputs().is_empty() {
-        "no inputs (only parameters)".to_string()
-    } else {
-        q.inputs().iter().map(|i| i.name()).collect::<Vec<_>>().join(", ")
+/// One element: the library's evaluation and the request layer's outcome. The value as a
+/// float (NaN where the quantity does not exist); with `full`, the outcome's JSON object
+/// (`granshear eval --json`'s fields) with `value` and `error_estimate` NaN for `null` and
+/// `exists` added.
+fn scalar<'py>(py: Python<'py>, request: &PreparedEval, full: bool) -> PyResult<Bound<'py, PyAny>> {
+    let evaluation = request.evaluate().map_err(|e| to_py_error(&e, None))?;
+    let outcome = request.outcome(evaluation).map_err(|e| to_py_error(&e, None))?;
+    let warnings: Vec<(usize, String)> = outcome.warnings.iter().map(|w| (0, w.clone())).collect();
+    emit_warnings(py, &warnings, &[], 1, Stack::Direct)?;
+    let value = PyFloat::new(py, outcome.value.unwrap_or(f64::NAN));
+    if !full {
+        return Ok(value.into_any());
     }
-}
-
-fn index_tuple<'py>(py: Python<'py>, i: usize, shape: &[usize]) -> PyResult<Bound<'py, PyTuple>> {
-    PyTuple::new(py, unravel(i, shape))
+    let dict = crate::from_json(py, &outcome)?.cast_into::<PyDict>()?;
+    dict.set_item("exists", outcome.value.is_some())?;
+    dict.set_item("value", value)?;
+    dict.set_item("error_estimate", outcome.error_estimate.unwrap_or(f64::NAN))?;
+    Ok(dict.into_any())
 }
 
 /// A Python float for the empty shape, else a float64 array of the shape.
@@ -442,7 +450,7 @@ fn float_or_array<'py>(py: Python<'py>, values: Vec<f64>, shape: &[usize]) -> Py
 fn methods<'py>(py: Python<'py>, methods: &[&'static str], shape: &[usize]) -> PyResult<Bound<'py, PyAny>> {
     let first = methods.first().copied().unwrap_or("");
     if methods.iter().all(|m| *m == first) {
-        return Ok(pyo3::types::PyString::new(py, first).into_any());
+        return Ok(PyString::new(py, first).into_any());
     }
     let numpy = py.import("numpy")?;
     let kwargs = PyDict::new(py);

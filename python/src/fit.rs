@@ -1,24 +1,28 @@
 //! `granshear.fit`: the CLI's `granshear fit` on data from NumPy or pandas.
 //!
 //! The Python wrapper (`granshear/__init__.py`) turns a DataFrame or a dict of arrays into
-//! named float64 columns; this function hands them, with the CLI's arguments, to
-//! [`library::fit_columns`] (the library's `fit::cli::fit_columns`, the code path of
-//! `granshear fit`), with the GIL released, and returns the result as a dict. Every
-//! error is the CLI's, as a `ValueError` (bad input, a fit that leaves the valid range,
-//! a singular Jacobian) or a `ConvergenceError`.
+//! named float64 columns; this function reads the fixed parameters, inputs, closure and
+//! method through the request layer ([`scalar_settings`], `api::Settings`, the CLI's
+//! rules), hands them with the columns to [`library::fit_columns`] (the library's
+//! `fit::cli::fit_columns`, the code path of `granshear fit`), with the GIL released, and
+//! returns the result as a dict. Every error is the CLI's, as a `ValueError` (bad input, a
+//! fit that leaves the valid range, a singular Jacobian) or a `ConvergenceError`.
 
-use crate::batch::{emit_warnings, parse_options};
-use crate::errors::to_py_error;
-use crate::library::{self, PARAM_NAMES};
-use granshear::eval::{Input, Inputs};
+use crate::errors::{emit_warnings, to_py_error, Stack};
+use crate::library;
+use crate::scalar_settings;
+use granshear::api::Name;
+use granshear::eval::Method;
+use granshear::model::ClosureSpec;
 use numpy::{PyArray2, PyReadonlyArray1};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict};
+use pyo3::types::PyDict;
 
 /// The fit of `quantity` (or of a `profile` column) to `columns`; see `granshear.fit`.
 #[pyfunction]
-#[pyo3(signature = (quantity, columns, *, free, start=None, closure=None, mu_loose=None, method=None, profile=None, column=None, **fixed))]
+#[pyo3(signature = (quantity, columns, *, free, start=None, profile=None, column=None, **fixed))]
+// The arguments are the Python signature's, one each.
 #[allow(clippy::too_many_arguments)]
 pub fn fit<'py>(
     py: Python<'py>,
@@ -26,44 +30,27 @@ pub fn fit<'py>(
     columns: Vec<(String, PyReadonlyArray1<'py, f64>)>,
     free: Vec<String>,
     start: Option<Vec<(String, f64)>>,
-    closure: Option<&str>,
-    mu_loose: Option<f64>,
-    method: Option<&str>,
     profile: Option<String>,
     column: Option<String>,
     fixed: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (options, _) = parse_options(method, closure, mu_loose)?;
+    let settings = scalar_settings("fit", fixed, &[Name::Points, Name::Depth])?;
+    let model = |e: granshear::Error| to_py_error(&e, None);
+    let (_, mu_i) = settings.given_parameters();
+    if !mu_i.is_empty() {
+        return Err(model(granshear::Error::UnusedInput {
+            consumer: "fit".into(),
+            unused: mu_i,
+            reads: "the paper's parameters, the inputs, closure and method (as granshear fit)".into(),
+        }));
+    }
     if column.is_some() && profile.is_none() {
         return Err(PyValueError::new_err("column= selects a profile column; give profile= too"));
     }
-    let mut values = library::params_values(&granshear::Params::default());
-    let mut inputs = Inputs::default();
-    if let Some(fixed) = fixed {
-        for (key, value) in fixed.iter() {
-            let name: String = key.extract()?;
-            if value.is_instance_of::<PyBool>() {
-                return Err(PyTypeError::new_err(format!("{name} must be a number, not bool")));
-            }
-            let number = value.extract::<f64>().map_err(|_| {
-                PyTypeError::new_err(format!(
-                    "{name} must be a number (fixed parameters and inputs are scalars)"
-                ))
-            })?;
-            if let Some(k) = PARAM_NAMES.iter().position(|p| *p == name) {
-                values[k] = number;
-            } else if let Some(input) = Input::from_name(&name) {
-                // θ stays in degrees: the CLI's arguments (FitArgs) take it so.
-                inputs.set(input, number);
-            } else {
-                return Err(PyTypeError::new_err(format!(
-                    "fit() got an unexpected keyword argument '{name}'; fixed values are parameters ({}) or inputs ({})",
-                    PARAM_NAMES.join(", "),
-                    Input::ALL.iter().map(|i| i.name()).collect::<Vec<_>>().join(", ")
-                )));
-            }
-        }
-    }
+    let mu_loose = match settings.closure().map_err(model)? {
+        ClosureSpec::LinearFriction { mu_loose } => Some(mu_loose),
+        _ => None,
+    };
     let data: Vec<(String, Vec<f64>)> =
         columns.iter().map(|(name, array)| (name.clone(), array.as_array().to_vec())).collect();
     let args = library::FitRequest {
@@ -72,13 +59,15 @@ pub fn fit<'py>(
         column,
         free,
         start: start.unwrap_or_default(),
-        params: library::params_from(&values),
-        inputs,
-        options,
+        params: settings.params().map_err(model)?,
+        // θ stays in degrees: the CLI's arguments (FitArgs) take it so.
+        inputs: settings.given_inputs(),
+        numeric: settings.method() == Method::Numeric,
+        mu_loose,
     };
-    let result = py.detach(|| library::fit_columns(&args, data)).map_err(|e| to_py_error(&e, None))?;
+    let result = py.detach(|| library::fit_columns(&args, data)).map_err(model)?;
     let warnings: Vec<(usize, String)> = result.warnings.iter().map(|w| (0, w.clone())).collect();
-    emit_warnings(py, &warnings, &[], 1)?;
+    emit_warnings(py, &warnings, &[], 1, Stack::Wrapped)?;
     let n = result.names.len();
     let dict = PyDict::new(py);
     for (key, list) in [("names", &result.names), ("warnings", &result.warnings)] {
@@ -102,6 +91,6 @@ pub fn fit<'py>(
         dict.set_item(key, count)?;
     }
     dict.set_item("weighted", result.weighted)?;
-    dict.set_item("termination", &result.termination)?;
+    dict.set_item("termination", result.termination.to_string())?;
     Ok(dict)
 }

@@ -1,86 +1,112 @@
 //! `granshear._granshear`: the Rust extension behind the `granshear` Python package.
 //!
 //! Why: granular physicists work in notebooks, and a subprocess per value loses the speed
-//! that makes granshear worth having. What: [`batch::eval`] evaluates any quantity of
-//! `granshear quantities` over NumPy-broadcast inputs and parameters with the GIL released;
-//! `_profile` returns a flow profile's columns; `quantities`, `verify`, `scene`,
-//! `reproduce` are the CLI's subcommands. Angles are degrees, as on the CLI. Every call into
-//! the library goes through [`library`]. How it is tested: `python/tests/` (pytest) checks
-//! broadcasting, every error path and bit-for-bit agreement with `granshear eval --json` at
-//! the committed mpmath reference cases of `tests/data/`.
+//! that makes granshear worth having. The package is one more client of the library's
+//! request layer, `granshear::api`: its keywords are resolved by `api::Name`, collected in
+//! one `api::Settings` and answered by the layer's functions, and its dicts are built from
+//! the same serialised outcomes the CLI prints with `--json`, so the two agree by
+//! construction. What: [`batch::eval`] evaluates any quantity over NumPy-broadcast inputs
+//! and parameters; `_profile`, `quantities`, `_verify`, `fit`, `scene`, `reproduce` are the
+//! CLI's subcommands. Angles are degrees, as on the CLI. How it is tested: `python/tests/`
+//! (pytest) checks broadcasting, every error path, warnings and Ctrl-C, and equality with
+//! `granshear … --json` over the whole quantity table and every profile.
 
 mod batch;
+mod chunks;
 mod errors;
 mod fit;
 mod heap_kernel;
 mod library;
 
-use batch::parse_options;
-use errors::{to_py_error, ConvergenceError, GranshearWarning};
-use granshear::eval::{Inputs, Quantity, Rheology};
-use granshear::model::inputs::MU_I_PARAMETERS;
+use batch::{given, resolve, set_option, Given};
+use errors::{emit_warnings, to_py_error, ConvergenceError, GranshearWarning, Stack};
+use granshear::api::{self, Name, Settings, Value};
 use granshear::Params;
-use library::{INPUTS, PARAM_NAMES};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::{PyDict, PyString};
 use std::path::PathBuf;
+
+/// A serialisable outcome as Python objects, through its JSON (`json.loads`), so that the
+/// package's dicts are the CLI's `--json` objects field for field.
+pub fn from_json<'py>(py: Python<'py>, value: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
+    let text = serde_json::to_string(value).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    py.import("json")?.call_method1("loads", (text,))
+}
+
+/// The settings of a call whose keywords are all scalars (profile, verify, fit): numbers
+/// for inputs and parameters, a name or a number for the options; `None` leaves an option
+/// unset. The names in `refuse` are not this call's (a profile has no `method`).
+pub fn scalar_settings(
+    function: &str,
+    kwargs: Option<&Bound<'_, PyDict>>,
+    refuse: &[Name],
+) -> PyResult<Settings> {
+    let mut settings = Settings::new();
+    let Some(kwargs) = kwargs else {
+        return Ok(settings);
+    };
+    for (key, value) in kwargs.iter() {
+        let key = key.cast::<PyString>()?.to_cow()?;
+        let key: &str = &key;
+        let name = resolve(function, key)?;
+        if refuse.contains(&name) {
+            let error = granshear::Error::UnusedInput {
+                consumer: function.to_string(),
+                unused: vec![name.code_name()],
+                reads: format!("no {} (see help(granshear.{function}))", name.code_name()),
+            };
+            return Err(to_py_error(&error, None));
+        }
+        match name {
+            Name::Input(_) | Name::Param(_) | Name::MuIParam(_) => match given(key, &value)? {
+                Given::Number(v) => {
+                    settings.set_name(name, Value::Number(v)).map_err(|e| to_py_error(&e, None))?
+                }
+                Given::Array(_) => {
+                    return Err(PyTypeError::new_err(format!(
+                        "{key} must be a number: {function}() takes scalar inputs and parameters"
+                    )))
+                }
+            },
+            _ => set_option(&mut settings, name, key, &value)?,
+        }
+    }
+    Ok(settings)
+}
 
 /// The default parameters, `granshear::Params::default()`, as a dict of code names.
 #[pyfunction]
-fn default_params(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
-    params_dict(py, &Params::default())
+fn default_params(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    from_json(py, &Params::default())
 }
 
-fn params_dict<'py>(py: Python<'py>, p: &Params) -> PyResult<Bound<'py, PyDict>> {
-    let dict = PyDict::new(py);
-    for (name, value) in PARAM_NAMES.iter().zip(library::params_values(p)) {
-        dict.set_item(name, value)?;
-    }
-    Ok(dict)
-}
-
-/// Raises `ValueError` with the library's message if the parameter set is invalid.
+/// The paper's parameters given (the defaults for the rest), validated by the request
+/// layer: a dict, or `ValueError` naming the first offending parameter.
 #[pyfunction]
-fn validate_params(phi_m: f64, phi_max: f64, f0: f64, mu_t0: f64, mu: f64, dilatancy: f64) -> PyResult<()> {
-    library::params_from(&[phi_m, phi_max, f0, mu_t0, mu, dilatancy])
-        .validate()
-        .map_err(|e| to_py_error(&e, None))
+#[pyo3(signature = (**kwargs))]
+fn validate_params<'py>(py: Python<'py>, kwargs: Option<&Bound<'py, PyDict>>) -> PyResult<Bound<'py, PyAny>> {
+    // Params() passes only its own field names (granshear/__init__.py checks them).
+    let settings = scalar_settings("Params", kwargs, &[])?;
+    from_json(py, &settings.params().map_err(|e| to_py_error(&e, None))?)
 }
 
-/// Every quantity: name, inputs, unit, description, closed_form.
+/// Every quantity, as `granshear quantities --json` lists them.
 #[pyfunction]
-fn quantities(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
-    let list = PyList::empty(py);
-    for q in Quantity::ALL {
-        let dict = PyDict::new(py);
-        dict.set_item("name", q.name())?;
-        dict.set_item("inputs", q.inputs().iter().map(|i| i.name()).collect::<Vec<_>>())?;
-        dict.set_item("unit", if q.is_angle() { "degree" } else { "dimensionless" })?;
-        dict.set_item("description", q.summary())?;
-        dict.set_item("closed_form", q.has_closed_form())?;
-        list.append(dict)?;
-    }
-    Ok(list)
+fn quantities(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    from_json(py, &api::quantities())
 }
 
-/// Every row of `granshear verify`, as dicts.
+/// `granshear verify --json` under the given parameters, and its Markdown table.
 #[pyfunction]
-fn verify(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
-    let rows = py.detach(library::verify).map_err(|e| to_py_error(&e, None))?;
-    let list = PyList::empty(py);
-    for row in rows {
-        let dict = PyDict::new(py);
-        dict.set_item("label", row.label)?;
-        dict.set_item("statement", row.statement)?;
-        dict.set_item("route", row.route)?;
-        dict.set_item("computed", row.computed)?;
-        dict.set_item("status", row.status)?;
-        dict.set_item("holds", row.holds)?;
-        dict.set_item("expected_to_hold", row.expected_to_hold)?;
-        list.append(dict)?;
-    }
-    Ok(list)
+#[pyo3(signature = (**kwargs))]
+fn _verify<'py>(
+    py: Python<'py>,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<(Bound<'py, PyAny>, String)> {
+    let settings = scalar_settings("verify", kwargs, &[])?;
+    let report = py.detach(|| api::verify(&settings)).map_err(|e| to_py_error(&e, None))?;
+    Ok((from_json(py, &report)?, report.to_markdown()))
 }
 
 fn paths(files: Vec<PathBuf>) -> Vec<String> {
@@ -100,82 +126,22 @@ fn reproduce(py: Python<'_>, out: PathBuf, scenes: PathBuf) -> PyResult<Vec<Stri
     py.detach(|| library::reproduce(&scenes, &out)).map(paths).map_err(|e| to_py_error(&e, None))
 }
 
-/// One flow's profile: (columns, meta), scalars only.
+/// One flow's profile by the request layer (`api::profile`): (columns, meta), the meta
+/// the CLI's `profile --format json` prints.
 #[pyfunction]
-#[pyo3(signature = (flow, *, points=101, depth=None, closure=None, mu_loose=None, **kwargs))]
-fn profile<'py>(
+#[pyo3(signature = (flow, **kwargs))]
+fn _profile<'py>(
     py: Python<'py>,
     flow: &str,
-    points: usize,
-    depth: Option<f64>,
-    closure: Option<&str>,
-    mu_loose: Option<f64>,
     kwargs: Option<&Bound<'py, PyDict>>,
-) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
-    let kind = library::flow_named(flow).ok_or_else(|| {
-        PyValueError::new_err(format!(
-            "unknown flow `{flow}`; known flows: {}",
-            library::flow_names().join(", ")
-        ))
-    })?;
-    let uses = kind.inputs();
-    // Only a profile whose extent is a multiple of its own length scale (the heap's) reads it.
-    let has_depth = kind.has_depth();
-    if depth.is_some() && !has_depth {
-        return Err(PyValueError::new_err(format!("depth applies to the heap profile only, not to {flow}")));
-    }
-    let mu_i_flow = kind.rheology() == Rheology::MuI;
-    if mu_i_flow && (closure.is_some() || mu_loose.is_some()) {
-        return Err(PyValueError::new_err(format!(
-            "the {flow} profile is mu(I)'s: it takes no closure of the paper's model"
-        )));
-    }
-    let (mut options, _) = parse_options(None, closure, mu_loose)?;
-    let mut values = library::params_values(&Params::default());
-    let mut inputs = Inputs::default();
-    let given = PyDict::new(py);
-    if let Some(kwargs) = kwargs {
-        for (key, value) in kwargs.iter() {
-            let name: String = key.extract()?;
-            let number = || {
-                value.extract::<f64>().map_err(|_| {
-                    PyTypeError::new_err(format!("{name} must be a number (profiles take scalar inputs)"))
-                })
-            };
-            let mu_i_spec = MU_I_PARAMETERS.iter().find(|p| p.name == name);
-            if let Some(k) = PARAM_NAMES.iter().position(|p| *p == name) {
-                if mu_i_flow {
-                    return Err(PyValueError::new_err(format!(
-                        "the {flow} profile does not use the parameter {name}; it reads the mu(I) parameters {}",
-                        MU_I_PARAMETERS.iter().map(|p| p.name).collect::<Vec<_>>().join(", ")
-                    )));
-                }
-                values[k] = number()?;
-            } else if let (Some(spec), true) = (mu_i_spec, mu_i_flow) {
-                (spec.set)(&mut options.mu_i, number()?);
-            } else if let Some(input) = INPUTS.iter().find(|i| i.name() == name) {
-                if !uses.contains(input) {
-                    return Err(PyValueError::new_err(format!(
-                        "the {flow} profile does not use the input {name}; it reads {}",
-                        uses.iter().map(|i| i.name()).collect::<Vec<_>>().join(", ")
-                    )));
-                }
-                library::set_input(&mut inputs, *input, number()?);
-                given.set_item(&name, number()?)?;
-            } else {
-                return Err(PyTypeError::new_err(format!(
-                    "profile() got an unexpected keyword argument '{name}'"
-                )));
-            }
-        }
-    }
-    let params = library::params_from(&values);
-    options.mu_i.validate().map_err(|e| to_py_error(&e, None))?;
-    let depth = depth.unwrap_or(5.0);
-    let result = py.detach(|| library::profile(kind, &params, &options, &inputs, points, depth));
-    let profile = result.map_err(|e| to_py_error(&e, None))?;
-    let warnings: Vec<(usize, String)> = profile.warnings.iter().map(|w| (0, w.clone())).collect();
-    batch::emit_warnings(py, &warnings, &[], 1)?;
+) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyAny>)> {
+    let settings = scalar_settings("profile", kwargs, &[Name::Method])?;
+    let outcome = py.detach(|| api::profile(flow, &settings)).map_err(|e| to_py_error(&e, None))?;
+    let warnings: Vec<(usize, String)> = outcome.meta.warnings.iter().map(|w| (0, w.clone())).collect();
+    emit_warnings(py, &warnings, &[], 1, Stack::Wrapped)?;
+    let meta = from_json(py, &outcome.meta)?;
+    let names: Vec<&'static str> = outcome.columns().iter().map(|(name, _)| *name).collect();
+    let profile = outcome.profile;
     let columns = PyDict::new(py);
     for (name, column) in [
         ("z", profile.z),
@@ -185,36 +151,11 @@ fn profile<'py>(
         ("tau_xz", profile.tau_xz),
         ("tau_zz", profile.tau_zz),
     ] {
-        // A column the flow does not fill (mu(I)'s gap) is left out, as on the CLI.
-        if kind.columns().contains(&name) {
+        // A column the flow does not fill (μ(I)'s gap) is left out, as on the CLI.
+        if names.contains(&name) {
             columns.set_item(name, numpy::PyArray1::from_vec(py, column))?;
         }
     }
-    let meta = PyDict::new(py);
-    meta.set_item("flow", flow)?;
-    meta.set_item("method", kind.method())?;
-    meta.set_item("velocity_error", profile.velocity_error)?;
-    meta.set_item("evaluations", profile.evaluations)?;
-    meta.set_item("warnings", profile.warnings)?;
-    if mu_i_flow {
-        let dict = PyDict::new(py);
-        for spec in MU_I_PARAMETERS {
-            dict.set_item(spec.name, (spec.get)(&options.mu_i))?;
-        }
-        meta.set_item("params", dict)?;
-    } else {
-        meta.set_item("params", params_dict(py, &params)?)?;
-    }
-    meta.set_item("inputs", given)?;
-    if has_depth {
-        meta.set_item("depth", depth)?;
-    }
-    if mu_i_flow {
-        meta.set_item("closure", py.None())?;
-    } else {
-        meta.set_item("closure", options.mu_loose.map_or("paper", |_| "linear-friction"))?;
-    }
-    meta.set_item("mu_loose", options.mu_loose)?;
     Ok((columns, meta))
 }
 
@@ -222,17 +163,27 @@ fn profile<'py>(
 #[pymodule]
 fn _granshear(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(batch::eval, m)?)?;
-    m.add_function(wrap_pyfunction!(profile, m)?)?;
+    m.add_function(wrap_pyfunction!(_profile, m)?)?;
     m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     m.add_function(wrap_pyfunction!(quantities, m)?)?;
-    m.add_function(wrap_pyfunction!(verify, m)?)?;
+    m.add_function(wrap_pyfunction!(_verify, m)?)?;
     m.add_function(wrap_pyfunction!(scene, m)?)?;
     m.add_function(wrap_pyfunction!(reproduce, m)?)?;
     m.add_function(wrap_pyfunction!(default_params, m)?)?;
     m.add_function(wrap_pyfunction!(validate_params, m)?)?;
     m.add("ConvergenceError", m.py().get_type::<ConvergenceError>())?;
     m.add("GranshearWarning", m.py().get_type::<GranshearWarning>())?;
-    m.add("PARAM_NAMES", PARAM_NAMES.to_vec())?;
-    m.add("INPUT_NAMES", INPUTS.iter().map(|i| i.name()).collect::<Vec<_>>())?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    let inputs = granshear::eval::Input::ALL.iter().map(|i| i.name()).collect::<Vec<_>>();
+    m.add("INPUT_NAMES", inputs)?;
+    m.add("PARAM_NAMES", granshear::model::inputs::PARAMETERS.iter().map(|p| p.name).collect::<Vec<_>>())?;
+    m.add(
+        "MU_I_PARAM_NAMES",
+        granshear::model::inputs::MU_I_PARAMETERS.iter().map(|p| p.name).collect::<Vec<_>>(),
+    )?;
+    m.add("NAMES", Name::all_code_names())?;
+    m.add("DEFAULT_HEAP_DEPTH", api::DEFAULT_HEAP_DEPTH)?;
+    m.add("DEFAULT_POINTS", api::DEFAULT_POINTS)?;
+    m.add("SCHEMA_VERSION", api::SCHEMA_VERSION)?;
     Ok(())
 }

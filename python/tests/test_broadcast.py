@@ -112,7 +112,8 @@ def test_empty_arrays():
 
 def test_full_returns_arrays_of_the_broadcast_shape():
     result = granshear.eval("heap-flux", theta=[24.0, 25.0], method="numeric", full=True)
-    assert set(result) == {"value", "error_estimate", "exists", "method", "warnings"}
+    assert set(result) == {"quantity", "value", "unit", "error_estimate", "exists", "method", "warnings"}
+    assert (result["quantity"], result["unit"]) == ("heap-flux", "D√(gD)")
     assert result["value"].shape == result["error_estimate"].shape == result["exists"].shape == (2,)
     assert result["exists"].dtype == bool and result["exists"].all()
     assert np.all(result["error_estimate"] > 0) and np.all(result["error_estimate"] < 1e-10)

@@ -97,7 +97,7 @@ def test_python_near_mpmath(file_name, data):
     quantity = data["quantity"]
     if quantity not in {q["name"] for q in granshear.quantities()}:
         pytest.skip(f"{quantity} is a reference of a library function, not a CLI quantity")
-    angle = next(q for q in granshear.quantities() if q["name"] == quantity)["unit"] == "degree"
+    angle = next(q for q in granshear.quantities() if q["name"] == quantity)["unit"] == "deg"
     method = "numeric" if file_name.startswith("numeric-") else "analytic"
     for mu_loose, cases in groups(data):
         kwargs = {name: np.array([c["params"][name] for c in cases]) for name in PARAMS}

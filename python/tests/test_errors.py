@@ -88,14 +88,40 @@ def test_shape_mismatch():
 
 
 def test_bad_method_and_closure():
-    with pytest.raises(ValueError, match="method must be 'analytic' or 'numeric'"):
+    # Worded once, by the request layer (granshear::api::Settings).
+    with pytest.raises(ValueError, match="unknown method `exact`; methods: analytic, numeric"):
         granshear.eval("heap-flux", theta=25.0, method="exact")
-    with pytest.raises(ValueError, match="closure must be 'paper' or 'linear-friction'"):
+    with pytest.raises(ValueError, match="unknown closure `rough`; closures: paper, linear-friction"):
         granshear.eval("heap-flux", theta=25.0, closure="rough")
-    with pytest.raises(ValueError, match="needs mu_loose"):
+    with pytest.raises(ValueError, match="the linear-friction closure needs the input mu_loose"):
         granshear.eval("heap-flux", theta=25.0, closure="linear-friction")
-    with pytest.raises(ValueError, match="does not apply to closure='paper'"):
+    with pytest.raises(ValueError, match="mu_loose is a parameter of the linear-friction closure"):
         granshear.eval("heap-flux", theta=25.0, closure="paper", mu_loose=0.3)
+    with pytest.raises(TypeError, match="method must be a number or a name"):
+        granshear.eval("heap-flux", theta=25.0, method=["numeric"])
+    with pytest.raises(ValueError, match="points"):
+        granshear.eval("heap-flux", theta=25.0, points=11)
+
+
+def test_the_other_models_parameters_are_refused():
+    with pytest.raises(ValueError, match="heap-flux does not use the input mu_s"):
+        granshear.eval("heap-flux", theta=25.0, mu_s=0.4)
+    with pytest.raises(ValueError, match="mui-plate-flux does not use the input mu_t0"):
+        granshear.eval("mui-plate-flux", theta=25.0, h=10.0, mu_t0=[1.0, 2.0])
+
+
+def test_a_bad_mu_i_parameter_in_an_array_names_its_index():
+    with pytest.raises(ValueError, match=r"mu_s.*first offending element at index \(1,\)"):
+        granshear.eval("mui-plate-flux", theta=25.0, h=10.0, mu_s=[0.4, -1.0])
+    with pytest.raises(ValueError, match=r"mu_s.*first offending element at index \(0,\)"):
+        granshear.eval("mui-plate-flux", theta=25.0, h=10.0, mu_s=[-1.0, 0.4])
+
+
+def test_unknown_names_list_the_known_ones():
+    with pytest.raises(TypeError) as raised:
+        granshear.eval("heap-flux", theta=25.0, mu_n=1.0)
+    assert "unexpected keyword argument 'mu_n'" in str(raised.value)
+    assert "i0" in str(raised.value) and "phi_top" in str(raised.value)
 
 
 def test_bad_mu_loose(cli):
@@ -124,12 +150,13 @@ def test_params_validation():
 
 
 def test_profile_errors(cli):
-    with pytest.raises(ValueError, match="unknown flow"):
+    with pytest.raises(ValueError, match="profile heep is not available: no such flow; flows: heap, plate"):
         granshear.profile("heep", theta=25.0)
-    with pytest.raises(ValueError, match="does not use the input z"):
+    with pytest.raises(ValueError, match=r"profile heap does not use the input z \(it reads: theta\)"):
         granshear.profile("heap", theta=25.0, z=3.0)
-    with pytest.raises(ValueError, match="depth applies to the heap profile only"):
+    with pytest.raises(ValueError) as raised:
         granshear.profile("chute", p=3.0, phi_w=0.55, depth=2.0)
+    assert str(raised.value) == cli_message(cli, "profile", "chute", "--p", "3", "--phi-w", "0.55", "--depth", "2")
     with pytest.raises(TypeError, match="scalar inputs"):
         granshear.profile("heap", theta=[25.0, 26.0])
     with pytest.raises(ValueError) as raised:

@@ -122,7 +122,7 @@ def test_unknown_names_are_refused():
                 data={"z": [0.0, 1.0], "value": [1.0, 0.5]}, theta=25.0)
     value_error("profile heaps is not available: no such flow", quantity=None, profile="heaps", data={"z": [0.0, 1.0], "value": [1.0, 0.5]})
     value_error("give either a QUANTITY or --profile FLOW", quantity=None)
-    value_error("closure must be", closure="pape")
+    value_error("unknown closure `pape`", closure="pape")
     value_error("column= selects a profile column", column="velocity")
 
 

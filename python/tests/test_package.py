@@ -13,17 +13,16 @@ import granshear
 from conftest import REPO
 
 
-def test_quantities_match_the_cli(cli):
+def test_quantities_match_the_cli_listing(cli):
     code, out, _ = cli("quantities")
     assert code == 0
     names = [line.split()[0] for line in out.strip().splitlines()]
     listed = granshear.quantities()
     assert [q["name"] for q in listed] == names
     for q in listed:
-        assert set(q) == {"name", "inputs", "unit", "description", "closed_form"}
-        assert q["unit"] in {"degree", "dimensionless"}
+        assert set(q) == {"name", "flow", "model", "inputs", "unit", "summary", "closed_form", "general_path"}
     heap_phi = next(q for q in listed if q["name"] == "heap-phi")
-    assert heap_phi["inputs"] == ["theta", "z"] and "eq. plog" in heap_phi["description"]
+    assert heap_phi["inputs"] == ["theta", "z"] and "eq. plog" in heap_phi["summary"]
 
 
 def test_params_defaults_are_the_clis(cli):
@@ -57,9 +56,7 @@ def test_profile_matches_the_cli(cli):
         for name in ("z", "phi", "gap", "velocity", "tau_xz", "tau_zz"):
             assert profile[name].dtype == np.float64 and profile[name].shape == (41,)
             assert profile[name].tolist() == columns[name], (flow, name)
-        assert profile.meta["velocity_error"] == expected["velocity_error"]
-        assert profile.meta["evaluations"] == expected["evaluations"]
-        assert profile.meta["warnings"] == expected["warnings"]
+        assert profile.meta == expected
         assert profile.meta["params"] == granshear.Params().to_dict()
         assert profile.meta["inputs"] == args
 
@@ -83,6 +80,10 @@ def test_mu_i_profiles_match_the_cli_without_a_gap_column(cli):
         granshear.profile("mui-plate", theta=25.0, h=10.0, mu_t0=2.0)
     with pytest.raises(ValueError, match="closure"):
         granshear.profile("mui-plate", theta=25.0, h=10.0, mu_loose=0.3)
+    with pytest.raises(ValueError, match="method"):
+        granshear.profile("heap", theta=25.0, method="numeric")
+    with pytest.raises(TypeError, match="scalar"):
+        granshear.profile("heap", theta=[25.0, 26.0])
 
 
 def test_profile_mapping_and_pandas_round_trip():
@@ -104,29 +105,13 @@ def test_profile_mapping_and_pandas_round_trip():
 def test_linear_friction_profile():
     paper = granshear.profile("heap", theta=25.0, points=11)
     linear = granshear.profile("heap", theta=25.0, points=11, mu_loose=0.3)
-    assert linear.meta["closure"] == "linear-friction" and linear.meta["mu_loose"] == 0.3
+    assert linear.meta["closure"] == {"kind": "linear-friction", "mu_loose": 0.3, "mu_dense": 0.36}
     assert not np.array_equal(linear["velocity"], paper["velocity"])
-
-
-def test_warnings_go_through_the_warnings_module(cli):
-    with pytest.warns(granshear.GranshearWarning) as caught:
-        granshear.eval("gravity-phi-top", h=60.0, phi0=0.55, s=0.9)
-    code, _, err = cli("eval", "gravity-phi-top", "--h", "60", "--phi0", "0.55", "--s", "0.9")
-    assert code == 0
-    expected = [line[len("granshear: warning: "):] for line in err.strip().splitlines()]
-    assert [str(w.message) for w in caught] == expected
-    with pytest.warns(granshear.GranshearWarning, match=r"at 2 of 3 elements, first at index \(0,\)"):
-        granshear.eval("gravity-phi-top", h=[60.0, 60.0, 1.0], phi0=0.55, s=0.9)
-
-
-def test_many_distinct_warnings_are_summarized():
-    with pytest.warns(granshear.GranshearWarning) as caught:
-        granshear.eval("gravity-phi-top", h=60.0, phi0=0.55, s=np.linspace(0.85, 0.95, 20))
-    assert len(caught) == 6 and "more distinct warnings" in str(caught[-1].message)
 
 
 def test_verify_rows_match_the_cli(cli):
     rows = granshear.verify()
+    assert rows.failures == 0 and rows.params == granshear.Params().to_dict()
     code, out, _ = cli("verify")
     assert code == 0
     table = [line for line in out.splitlines() if line.startswith("| **")]
