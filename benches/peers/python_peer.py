@@ -5,8 +5,9 @@ against mpmath on a subsample. Writes reports/python-peer.md.
 1. Q_heap over 10⁶ angles from 20° to 29.8° (θmax = 29.80°): `granshear.eval("heap-flux",
    theta=...)` against NumPy's s^{1/2} K^{-5/2} c_Q (eq. qheap) with c_Q computed once
    (from mpmath, to its last digit, so that the NumPy form's error is its own).
-2. The overhead of one scalar call: `granshear.eval("heap-flux", theta=25.0)` against the
-   library's own time per call in-process (`granshear eval ... --repeat N`).
+2. The overhead of one scalar call: `granshear.eval("heap-flux", theta=25.0)` (and two
+   lighter quantities) against the library's own time per call in-process (`granshear eval
+   ... --repeat N`, which times the request layer's `PreparedEval::evaluate`), alternating.
 3. A 10⁴-point heap profile: `granshear.profile("heap", ...)` against the same library call
    timed in Rust (`python/examples/profile_timing.rs`).
 
@@ -99,25 +100,30 @@ def main():
             relative_errors(plain[idx], thetas[idx], c_q_mp),
         )
 
-    # One scalar call against the library's time per call, in-process, same run.
-    scalar_best, scalar_median = best_and_median(lambda: granshear.eval("heap-flux", theta=25.0), 15, 20000)
-    # theta-min is one atan in the library (nanoseconds): its whole call is the overhead.
-    bare_best, bare_median = best_and_median(lambda: granshear.eval("theta-min"), 15, 20000)
+    # One scalar call against the library's time per call, in-process, same run: rounds that
+    # alternate the two so that both see the same load; the library's time is
+    # `granshear eval … --repeat N` (the request layer's PreparedEval::evaluate, median
+    # over batches), the binding's `timeit` of `granshear.eval` (best of each round's batches).
     cli = os.path.join(ROOT, "target", "release", "granshear")
     if not os.path.exists(cli):
         subprocess.run(["cargo", "build", "--release", "--quiet", "--bin", "granshear"], cwd=ROOT, check=True)
 
-    rust_scalar = statistics.median(
-        json.loads(
-            subprocess.run(
-                [cli, "eval", "heap-flux", "--theta", "25", "--json", "--repeat", "200000"],
-                capture_output=True, text=True, check=True,
-            ).stdout
-        )["seconds_per_call"]
-        for _ in range(3)
-    )
-    # Medians on both sides (the CLI's --repeat is a median over batches).
-    overhead = scalar_median - rust_scalar
+    def library_time(args):
+        out = subprocess.run([cli, "eval", *args, "--json", "--repeat", "200000"], capture_output=True, text=True, check=True)
+        return json.loads(out.stdout)["seconds_per_call"]
+
+    scalar_rows = []
+    for label, call, args in (
+        ('eval("heap-flux", theta=25.0)', lambda: granshear.eval("heap-flux", theta=25.0), ["heap-flux", "--theta", "25"]),
+        ('eval("heap-thickness", theta=25.0)', lambda: granshear.eval("heap-thickness", theta=25.0), ["heap-thickness", "--theta", "25"]),
+        ('eval("theta-min")', lambda: granshear.eval("theta-min"), ["theta-min"]),
+    ):
+        ours_rounds, library_rounds = [], []
+        for _ in range(5):
+            ours_rounds.append(best_and_median(call, 5, 20000)[0])
+            library_rounds.append(library_time(args))
+        ours_s, library_s = min(ours_rounds), min(library_rounds)
+        scalar_rows.append((label, ours_s, library_s, ours_s - library_s))
 
     # A 10⁴-point heap profile from Python against the same call timed in Rust.
     python_dir = os.path.join(ROOT, "python")
@@ -144,11 +150,14 @@ def main():
         "|---|---|---|---|---|---|",
         f"| Q_heap, 10⁶ angles 20°–29.8° | {ours_best * 1e3:.1f} ms | NumPy closed form, c_Q once: {numpy_best * 1e3:.1f} ms "
         f"| {ratio:.2f}× | ≤ 1.5× NumPy | {'yes' if ratio <= 1.5 else 'no'} |",
-        f"| one scalar call `eval(\"heap-flux\", theta=25.0)` (median) | {scalar_median * 1e6:.2f} µs | library "
-        f"in-process (`--repeat`, median): {rust_scalar * 1e6:.2f} µs | overhead {overhead * 1e6:.2f} µs "
-        f"| overhead ≤ 2 µs | {'yes' if overhead <= 2e-6 else 'no'} |",
-        f"| one scalar call `eval(\"theta-min\")` (one atan: the call is all overhead) | best {bare_best * 1e6:.2f} µs, "
-        f"median {bare_median * 1e6:.2f} µs | — | — | ≤ 2 µs | {'yes' if bare_median <= 2e-6 else 'no'} |",
+    ]
+    for label, ours_s, library_s, extra in scalar_rows:
+        lines.append(
+            f"| one scalar call `{label}` (best of 5 rounds) | {ours_s * 1e6:.2f} µs | the library in-process "
+            f"(`--repeat`, best round): {library_s * 1e6:.2f} µs | overhead {extra * 1e6:.2f} µs "
+            f"| overhead ≤ 1 µs | {'yes' if extra <= 1e-6 else 'no'} |"
+        )
+    lines += [
         f"| heap profile, 10⁴ points | {profile_py_t * 1e3:.2f} ms | the same `flow_profile` in Rust: "
         f"{profile_rust_t * 1e3:.2f} ms | {profile_py_t / profile_rust_t:.2f}× | ≤ 2× Rust "
         f"| {'yes' if profile_py_t <= 2 * profile_rust_t else 'no'} |",
@@ -166,10 +175,11 @@ def main():
         "(and s = sinθ − μ cosθ as θ → θmin). granshear's array path takes s = sin(θ − θmin)/cosθmin "
         "and K = (μN/μT) sin(θmax − θ)/(cosθ cosθmax) with θmin, θmax in double-double once per "
         "parameter set (`python/src/heap_kernel.rs`): full relative precision up to the edges for "
-        "three libm calls an angle. The scalar overhead is argument parsing and building the float; "
-        "the profile's is moving six 10⁴-arrays into NumPy (no copy) and the metadata dict.",
+        "three libm calls an angle. The scalar overhead is Python's keyword call (vectorcall, abi3 ≥ 3.10), "
+        "matching the keywords against the last request's (a repeat reuses its checked `PreparedEval`, "
+        "`python/src/last_request.rs`), the request layer's outcome and the float; the profile's is moving six 10⁴-arrays into NumPy (no copy) and the metadata dict.",
         "",
-        "Under a heavy shared load the medians move by 3× between runs and the in-process library time moves with them; the `theta-min` row measures the per-call overhead directly (the library's work there is one atan), and its best time is the least disturbed estimate.",
+        "Under a heavy shared load single timings move by 2–3× between runs; each scalar row takes the best of five rounds on each side, alternated, and the `theta-min` row (the library's work there is one atan) measures the per-call overhead most directly.",
         "",
     ]
     text = "\n".join(lines)

@@ -19,7 +19,8 @@
 use crate::chunks::for_each_chunk;
 use crate::errors::{emit_warnings, to_py_error, Stack};
 use crate::heap_kernel::{HeapColumn, HeapKernel};
-use granshear::api::{Name, PreparedEval, Settings, Value};
+use crate::last_request;
+use granshear::api::{EvalOutcome, Name, PreparedEval, Settings, Value};
 use granshear::eval::{refuse_unused, Input, Quantity, Unit};
 use granshear::model::inputs::ParamSpec;
 use granshear::model::mu_i::MuIParams;
@@ -103,7 +104,7 @@ pub fn set_option(settings: &mut Settings, name: Name, key: &str, value: &Bound<
     let set =
         |settings: &mut Settings, v: Value| settings.set_name(name, v).map_err(|e| to_py_error(&e, None));
     if let Ok(text) = value.cast::<PyString>() {
-        return set(settings, Value::Text(&text.to_cow()?));
+        return set(settings, Value::Text(text.to_str()?));
     }
     if value.is_instance_of::<PyBool>() {
         return Err(PyTypeError::new_err(format!("{key} must be a number or a name, not bool")));
@@ -307,16 +308,22 @@ fn run(py: Python<'_>, batch: &Batch<'_>) -> PyResult<Result<Outcome, (usize, Er
 #[pyo3(signature = (quantity, *, full=false, **kwargs))]
 pub fn eval<'py>(
     py: Python<'py>,
-    quantity: &str,
+    quantity: &Bound<'py, PyString>,
     full: bool,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
+    if !full {
+        if let Some(outcome) = last_request::repeat(quantity, kwargs)? {
+            return scalar(py, outcome.map_err(|e| to_py_error(&e, None))?, false);
+        }
+    }
+    let name = quantity;
+    let quantity = quantity.to_str()?;
     let mut settings = Settings::new();
     let mut arrays: Vec<(Name, String, PyArrayLikeDyn<'py, f64, AllowTypeChange>)> = Vec::new();
     if let Some(kwargs) = kwargs {
         for (key, value) in kwargs.iter() {
-            let key = key.cast::<PyString>()?.to_cow()?;
-            let key: &str = &key;
+            let key = key.cast::<PyString>()?.to_str()?;
             let name = resolve("eval", key)?;
             match name {
                 Name::Input(_) | Name::Param(_) | Name::MuIParam(_) => match given(key, &value)? {
@@ -394,7 +401,12 @@ pub fn eval<'py>(
         }
     }
     if shape.is_empty() {
-        return scalar(py, &batch.request, full);
+        let outcome = batch.request.evaluate().and_then(|e| batch.request.outcome(e));
+        let value = scalar(py, outcome.map_err(|e| to_py_error(&e, None))?, full)?;
+        if !full {
+            last_request::remember(name, kwargs, &batch.request)?;
+        }
+        return Ok(value);
     }
     let outcome = run(py, &batch)?.map_err(|(i, e)| to_py_error(&e, at(i)))?;
     emit_warnings(py, &outcome.warnings, &shape, n, Stack::Direct)?;
@@ -418,15 +430,15 @@ pub fn eval<'py>(
     Ok(dict.into_any())
 }
 
-/// One element: the library's evaluation and the request layer's outcome. The value as a
-/// float (NaN where the quantity does not exist); with `full`, the outcome's JSON object
-/// (`granshear eval --json`'s fields) with `value` and `error_estimate` NaN for `null` and
-/// `exists` added.
-fn scalar<'py>(py: Python<'py>, request: &PreparedEval, full: bool) -> PyResult<Bound<'py, PyAny>> {
-    let evaluation = request.evaluate().map_err(|e| to_py_error(&e, None))?;
-    let outcome = request.outcome(evaluation).map_err(|e| to_py_error(&e, None))?;
-    let warnings: Vec<(usize, String)> = outcome.warnings.iter().map(|w| (0, w.clone())).collect();
-    emit_warnings(py, &warnings, &[], 1, Stack::Direct)?;
+/// One element's outcome (the library's evaluation, the request layer's outcome): its
+/// warnings issued, the value as a float (NaN where the quantity does not exist); with
+/// `full`, the outcome's JSON object (`granshear eval --json`'s fields) with `value` and
+/// `error_estimate` NaN for `null`, and `exists`.
+fn scalar<'py>(py: Python<'py>, outcome: EvalOutcome, full: bool) -> PyResult<Bound<'py, PyAny>> {
+    if !outcome.warnings.is_empty() {
+        let warnings: Vec<(usize, String)> = outcome.warnings.iter().map(|w| (0, w.clone())).collect();
+        emit_warnings(py, &warnings, &[], 1, Stack::Direct)?;
+    }
     let value = PyFloat::new(py, outcome.value.unwrap_or(f64::NAN));
     if !full {
         return Ok(value.into_any());

@@ -110,6 +110,9 @@ pub fn emit_warnings(
     n: usize,
     stack: Stack,
 ) -> PyResult<()> {
+    if warnings.is_empty() {
+        return Ok(());
+    }
     let Some(text) = warning_text(warnings, shape, n) else {
         return Ok(());
     };

@@ -16,6 +16,7 @@ mod chunks;
 mod errors;
 mod fit;
 mod heap_kernel;
+mod last_request;
 mod library;
 
 use batch::{given, resolve, set_option, Given};

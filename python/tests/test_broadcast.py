@@ -141,3 +141,53 @@ def test_linear_friction_closure():
     # μ(φm) = μ(φM) is the paper's constant friction again, by the general path.
     same = granshear.eval("heap-flux", theta=25.0, mu_loose=0.36, full=True)
     assert abs(same["value"] / paper - 1) < 1e-13 and same["error_estimate"] > 0
+
+
+def test_repeated_scalar_calls_equal_fresh_ones():
+    # A repeat of the last call's quantity and names reuses its checked request (see
+    # python/src/last_request.rs); values, errors and warnings must be a fresh call's.
+    import warnings
+
+    def fresh(quantity, **kwargs):
+        granshear.eval("theta-max")  # another request in between: the next call is fresh
+        return granshear.eval(quantity, **kwargs)
+
+    for theta in (21.0, 25.0, 29.0, 25):
+        assert granshear.eval("heap-flux", theta=theta) == fresh("heap-flux", theta=theta)
+    for mu_s in (0.35, 0.4, 0.45):
+        got = granshear.eval("mui-plate-flux", theta=25.0, h=10.0, mu_s=mu_s)
+        assert got == fresh("mui-plate-flux", theta=25.0, h=10.0, mu_s=mu_s)
+    # A bad number after a good one: the same error as a fresh request.
+    granshear.eval("heap-flux", theta=25.0, mu=0.36)
+    with pytest.raises(ValueError) as repeated:
+        granshear.eval("heap-flux", theta=25.0, mu=-0.1)
+    with pytest.raises(ValueError) as new:
+        fresh("heap-flux", theta=25.0, mu=-0.1)
+    assert str(repeated.value) == str(new.value)
+    granshear.eval("mui-plate-flux", theta=25.0, h=10.0, mu_s=0.4)
+    with pytest.raises(ValueError) as repeated:
+        granshear.eval("mui-plate-flux", theta=25.0, h=10.0, mu_s=-1.0)
+    with pytest.raises(ValueError) as new:
+        fresh("mui-plate-flux", theta=25.0, h=10.0, mu_s=-1.0)
+    assert str(repeated.value) == str(new.value)
+    granshear.eval("heap-flux", theta=25.0)
+    with pytest.raises(ValueError) as repeated:
+        granshear.eval("heap-flux", theta=40.0)
+    with pytest.raises(ValueError) as new:
+        fresh("heap-flux", theta=40.0)
+    assert str(repeated.value) == str(new.value)
+    # Options are part of the key: another closure is another request.
+    paper = granshear.eval("heap-flux", theta=25.0, mu_loose=None)
+    linear = granshear.eval("heap-flux", theta=25.0, mu_loose=0.3)
+    assert linear != paper and linear == fresh("heap-flux", theta=25.0, mu_loose=0.3)
+    assert granshear.eval("heap-flux", theta=25.0, mu_loose=0.36) != linear
+    # Warnings are issued on repeats too.
+    for _ in range(2):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            granshear.eval("gravity-phi-top", h=60.0, phi0=0.55, s=0.9)
+        assert len(caught) == 1
+    # A bool is not a number, on a repeat as on a first call.
+    granshear.eval("heap-flux", theta=25.0)
+    with pytest.raises(TypeError, match="not bool"):
+        granshear.eval("heap-flux", theta=True)
