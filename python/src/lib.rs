@@ -105,7 +105,7 @@ fn _verify<'py>(
     py: Python<'py>,
     kwargs: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<(Bound<'py, PyAny>, String)> {
-    let settings = scalar_settings("verify", kwargs, &[])?;
+    let settings = scalar_settings("verify", kwargs, &[Name::Points, Name::Depth, Name::Method])?;
     let report = py.detach(|| api::verify(&settings)).map_err(|e| to_py_error(&e, None))?;
     Ok((from_json(py, &report)?, report.to_markdown()))
 }

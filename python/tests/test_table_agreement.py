@@ -200,3 +200,9 @@ def test_verify_refuses_what_it_does_not_read():
         granshear.verify(bogus=1.0)
     with pytest.raises(ValueError, match="mu"):
         granshear.verify(mu=-1.0)
+
+
+def test_verify_refuses_options_it_does_not_read():
+    for option in ({"points": 11}, {"depth": 2.0}, {"method": "numeric"}, {"closure": "paper"}):
+        with pytest.raises(ValueError, match="verify"):
+            granshear.verify(**option)
