@@ -13,7 +13,7 @@ cargo test --release
 echo "== the Python package: pip install ./python into a venv"
 venv="${GRANSHEAR_VENV:-$(mktemp -d)/venv}"
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
-"$venv/bin/python" -m pip install --quiet ./python pytest numpy pandas
+"$venv/bin/python" -m pip install --quiet ./python pytest numpy pandas ipython
 
 echo "== pytest python/tests"
 # The CLI the tests compare against is the one cargo test just built.
