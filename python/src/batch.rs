@@ -317,7 +317,7 @@ pub fn eval<'py>(
             return scalar(py, outcome.map_err(|e| to_py_error(&e, None))?, false);
         }
     }
-    let name = quantity;
+    let quantity_text = quantity;
     let quantity = quantity.to_str()?;
     let mut settings = Settings::new();
     let mut arrays: Vec<(Name, String, PyArrayLikeDyn<'py, f64, AllowTypeChange>)> = Vec::new();
@@ -404,7 +404,7 @@ pub fn eval<'py>(
         let outcome = batch.request.evaluate().and_then(|e| batch.request.outcome(e));
         let value = scalar(py, outcome.map_err(|e| to_py_error(&e, None))?, full)?;
         if !full {
-            last_request::remember(name, kwargs, &batch.request)?;
+            last_request::remember(quantity_text, kwargs, &batch.request)?;
         }
         return Ok(value);
     }
