@@ -181,3 +181,16 @@ def test_type_errors():
         granshear.fit("heap-thickness", data, free=["f0"], dilatancy="high")
     with pytest.raises(TypeError, match="DataFrame or a dict"):
         granshear.fit("heap-thickness", [theta, value], free=["f0"])
+
+
+def test_fit_reads_its_keywords_through_the_request_layer():
+    theta, value = thickness_data()
+    data = {"theta": theta, "value": value}
+    with pytest.raises(ValueError, match="fit does not use the input mu_s"):
+        granshear.fit("heap-thickness", data, free=["f0"], mu_s=0.4)
+    with pytest.raises(ValueError, match="mu_loose is a parameter of the linear-friction closure"):
+        granshear.fit("heap-thickness", data, free=["f0"], closure="paper", mu_loose=0.3)
+    with pytest.raises(ValueError, match="fit does not use the input points"):
+        granshear.fit("heap-thickness", data, free=["f0"], points=11)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'bogus'"):
+        granshear.fit("heap-thickness", data, free=["f0"], bogus=1.0)
