@@ -383,7 +383,7 @@ pub fn eval<'py>(
         to_py_error(&e, at(0).filter(|_| vary && bad_set && n > 0))
     })?;
     let q = request.quantity;
-    refuse_unused(q.name().to_string(), &request.inputs, q.inputs()).map_err(|e| to_py_error(&e, None))?;
+    refuse_unused(q.name(), &request.inputs, q.inputs()).map_err(|e| to_py_error(&e, None))?;
     if let Some(missing) = q.inputs().iter().find(|i| request.inputs.get(**i).is_none()) {
         let error = Error::MissingInput { quantity: q.name().to_string(), name: missing.name() };
         return Err(to_py_error(&error, None));
