@@ -271,3 +271,56 @@ fn limits_at_zero() {
         assert_eq!(polylog_over_x(s, 0.0), 1.0);
     }
 }
+
+#[derive(Deserialize)]
+struct ErrorFunctionCase {
+    function: String,
+    x: String,
+    value: String,
+}
+
+#[derive(Deserialize)]
+struct ErrorFunctionFile {
+    cases: Vec<ErrorFunctionCase>,
+}
+
+/// Range label for the error functions: each branch and both sides of each switch.
+fn error_function_band(x: f64) -> &'static str {
+    match x.abs() {
+        y if y < 0.5 => "|x| < 0.5",
+        y if y < 10.0 => "|x| in [0.5, 10)",
+        y if y < 26.0 => "|x| in [10, 26)",
+        _ => "|x| >= 26",
+    }
+}
+
+#[test]
+fn error_functions_match_mpmath() {
+    use granshear::special::error_function::{dawson, erf, erfc, erfcx};
+    let data: ErrorFunctionFile = load("special_error_function.json");
+    assert!(data.cases.len() > 1000);
+    let mut maxima = Maxima::default();
+    for case in &data.cases {
+        let (x, want) = (num(&case.x), num(&case.value));
+        let got = match case.function.as_str() {
+            "erf" => erf(x),
+            "erfc" => erfc(x),
+            "erfcx" => erfcx(x),
+            "dawson" => dawson(x),
+            other => panic!("unknown function {other}"),
+        };
+        let label = format!("{:<7} {}", case.function, error_function_band(x));
+        maxima.record(label, rel(got, want), format!("x = {x:e}"));
+    }
+    maxima.report("error functions", F64_BOUND);
+}
+
+#[test]
+fn error_functions_edges() {
+    use granshear::special::error_function::{dawson, erfcx};
+    assert!(dawson(f64::NAN).is_nan() && erfcx(f64::NAN).is_nan());
+    assert_eq!(erfcx(f64::INFINITY), 0.0);
+    assert_eq!(erfcx(-30.0), f64::INFINITY); // 2e^{900} overflows: an infinity, not NaN
+    assert_eq!(dawson(f64::INFINITY), 0.0);
+    assert_eq!(dawson(-0.0).to_bits(), (-0.0f64).to_bits());
+}
