@@ -71,7 +71,7 @@ pub fn evaluate_with(
     refuse_unused(quantity.name().to_string(), inputs, quantity.inputs())?;
     let spec = options.closure_spec()?;
     let flow = quantity.flow();
-    let request = Request::new(quantity.name(), params, &options.mu_i, inputs);
+    let request = Request::new(quantity.name(), params, &options.mu_i, inputs).with_ngf(&options.ngf);
     let Some(general) = flow.general else {
         // A model with closed forms only (μ(I), the glass-bead fits) reads no closure.
         if !spec.is_paper() {

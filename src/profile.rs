@@ -87,7 +87,7 @@ impl Flow {
     /// ```
     pub fn columns(self) -> &'static [&'static str] {
         match self.rheology() {
-            Rheology::MuI => &["z", "phi", "velocity", "tau_xz", "tau_zz"],
+            Rheology::MuI | Rheology::Ngf => &["z", "phi", "velocity", "tau_xz", "tau_zz"],
             _ => &["z", "phi", "gap", "velocity", "tau_xz", "tau_zz"],
         }
     }
@@ -171,7 +171,7 @@ pub fn flow_profile(
     refuse_unused(consumer.clone(), inputs, flow.inputs())?;
     check("points", points as f64, Range::closed(2.0, 1e7), "")?;
     let spec = options.closure_spec()?;
-    let request = Request::new(&consumer, params, &options.mu_i, inputs);
+    let request = Request::new(&consumer, params, &options.mu_i, inputs).with_ngf(&options.ngf);
     let grid = ProfileGrid { points, depth };
     match flow.profile.compute {
         ProfileCompute::ClosedForm { compute, refusal } => {

@@ -84,6 +84,10 @@ const AUDITED_ELSEWHERE: &[(&str, &str)] = &[
     ("mui-heap-surface-velocity", "tests/mu_i.rs"),
     ("data-h-stop", "tests/mu_i.rs"),
     ("data-flow-rule-velocity", "tests/mu_i.rs"),
+    ("ngf-plate-velocity", "tests/ngf.rs"),
+    ("ngf-plate-surface-velocity", "tests/ngf.rs"),
+    ("ngf-plate-flux", "tests/ngf.rs"),
+    ("ngf-h-stop", "tests/ngf.rs"),
 ];
 
 /// 2⁻⁵³, the unit roundoff of a double.

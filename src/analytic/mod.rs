@@ -18,6 +18,7 @@ pub mod gravity;
 pub mod heap;
 pub mod logistic;
 pub mod mu_i;
+pub mod ngf;
 pub mod plane;
 pub mod plate;
 

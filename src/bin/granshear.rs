@@ -18,8 +18,9 @@ use clap::{Args, Parser, Subcommand};
 use flags::{EvalReads, InputFlags, ParamFlags, ProfileReads};
 use granshear::eval::{evaluate_with, Input, Method, Options, Quantity, Rheology};
 use granshear::format::shortest;
-use granshear::model::inputs::{MU_I_PARAMETERS, PARAMETERS};
+use granshear::model::inputs::{MU_I_PARAMETERS, NGF_PARAMETERS, PARAMETERS};
 use granshear::model::mu_i::MuIParams;
+use granshear::model::ngf::{NgfForm, NgfParams};
 use granshear::report::profile::{flow_profile, Flow};
 use granshear::report::verify;
 use granshear::{Error, Params};
@@ -147,6 +148,8 @@ struct EvalArgs {
     #[command(flatten)]
     mu_i: ParamFlags<MuIParams>,
     #[command(flatten)]
+    ngf: NgfFlags,
+    #[command(flatten)]
     model: ModelFlags,
     /// Print one JSON object instead of the bare value.
     #[arg(long)]
@@ -194,6 +197,8 @@ struct ProfileArgs {
     params: ParamFlags,
     #[command(flatten)]
     mu_i: ParamFlags<MuIParams>,
+    #[command(flatten)]
+    ngf: NgfFlags,
     #[command(flatten)]
     closure: ClosureFlags,
     #[command(flatten)]
@@ -282,6 +287,40 @@ fn finite(what: impl FnOnce() -> String, value: f64) -> Result<f64, Failure> {
     }
 }
 
+/// The NGF flags: A (`--ngf-a`, from the parameter table) and the form.
+#[derive(Args)]
+struct NgfFlags {
+    #[command(flatten)]
+    amplitude: ParamFlags<NgfParams>,
+    /// The NGF form: steady (Kamrin & Koval 2012) or dynamic (its steady state; flows only
+    /// above h_stop) [default: steady]; read by the ngf- quantities and profiles.
+    #[arg(long, value_parser = ["steady", "dynamic"])]
+    ngf_form: Option<String>,
+}
+
+impl NgfFlags {
+    /// The code names given.
+    fn given_names(&self) -> Vec<&'static str> {
+        let mut names = self.amplitude.given_names();
+        if self.ngf_form.is_some() {
+            names.push("ngf_form");
+        }
+        names
+    }
+
+    /// NGF over the local law `mu_i`, validated.
+    fn params(&self, mu_i: &MuIParams) -> Result<NgfParams, Error> {
+        let own = self.amplitude.params()?;
+        let form = match &self.ngf_form {
+            Some(name) => NgfForm::from_name(name)?,
+            None => NgfForm::default(),
+        };
+        let params = NgfParams::with_local(mu_i, own.ngf_a, form);
+        params.validate()?;
+        Ok(params)
+    }
+}
+
 /// A parameter of another model than the quantity's (or profile's) is refused like an
 /// unused input: the paper's parameters for a μ(I) or data quantity, μ(I)'s for any other.
 fn refuse_other_parameters(
@@ -289,13 +328,19 @@ fn refuse_other_parameters(
     rheology: Rheology,
     params: &ParamFlags,
     mu_i: &ParamFlags<MuIParams>,
+    ngf: &NgfFlags,
 ) -> Result<(), Failure> {
-    let (paper, mu_i) = (params.given_names(), mu_i.given_names());
+    let (paper, mu_i, ngf) = (params.given_names(), mu_i.given_names(), ngf.given_names());
     let names = |table: Vec<&str>| format!("the parameters {}", table.join(", "));
+    let mu_i_names = || MU_I_PARAMETERS.iter().map(|s| s.name).collect::<Vec<_>>();
     let (unused, reads) = match rheology {
-        Rheology::MuI => (paper, names(MU_I_PARAMETERS.iter().map(|s| s.name).collect())),
-        Rheology::Paper => (mu_i, names(PARAMETERS.iter().map(|s| s.name).collect())),
-        _ => ([paper, mu_i].concat(), "no parameter (a fit to glass-bead data)".to_string()),
+        Rheology::MuI => ([paper, ngf].concat(), names(mu_i_names())),
+        Rheology::Ngf => {
+            let all = [mu_i_names(), NGF_PARAMETERS.iter().map(|s| s.name).collect(), vec!["ngf_form"]].concat();
+            (paper, names(all))
+        }
+        Rheology::Paper => ([mu_i, ngf].concat(), names(PARAMETERS.iter().map(|s| s.name).collect())),
+        _ => ([paper, mu_i, ngf].concat(), "no parameter (a fit to glass-bead data)".to_string()),
     };
     if unused.is_empty() {
         return Ok(());
@@ -305,15 +350,16 @@ fn refuse_other_parameters(
 
 fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
     let quantity = Quantity::from_name(&args.quantity)?;
-    refuse_other_parameters(quantity.name(), quantity.rheology(), &args.params, &args.mu_i)?;
+    refuse_other_parameters(quantity.name(), quantity.rheology(), &args.params, &args.mu_i, &args.ngf)?;
     let params = args.params.params()?;
     let mu_i = args.mu_i.params()?;
+    let ngf = args.ngf.params(&mu_i)?;
     let mu_loose = args.model.closure.chosen()?;
     let method = match args.model.method {
         MethodArg::Analytic => Method::Analytic,
         MethodArg::Numeric => Method::Numeric,
     };
-    let options = Options { method, mu_loose, mu_i, ..Options::default() };
+    let options = Options { method, mu_loose, mu_i, ngf, ..Options::default() };
     let inputs = args.model.inputs.library();
     let evaluation = evaluate_with(quantity, &params, &inputs, &options)?;
     let to_cli_units = |v: f64| if quantity.is_angle() { v.to_degrees() } else { v };
@@ -346,6 +392,7 @@ fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
         "params": match quantity.rheology() {
             Rheology::Paper => json!(params),
             Rheology::MuI => json!(mu_i),
+            Rheology::Ngf => json!(ngf),
             _ => json!({}),
         },
         "closure": match quantity.rheology() {
@@ -365,11 +412,13 @@ fn run_eval(args: &EvalArgs) -> Result<String, Failure> {
 
 fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
     let flow = Flow::from_name(&args.flow)?;
-    refuse_other_parameters(&format!("profile {}", flow.name()), flow.rheology(), &args.params, &args.mu_i)?;
+    let consumer = format!("profile {}", flow.name());
+    refuse_other_parameters(&consumer, flow.rheology(), &args.params, &args.mu_i, &args.ngf)?;
     let params = args.params.params()?;
     let mu_i = args.mu_i.params()?;
+    let ngf = args.ngf.params(&mu_i)?;
     let mu_loose = args.closure.chosen()?;
-    let options = Options { mu_loose, mu_i, ..Options::default() };
+    let options = Options { mu_loose, mu_i, ngf, ..Options::default() };
     let depth = match (flow.has_depth(), args.depth) {
         (true, depth) => depth.unwrap_or(DEFAULT_HEAP_DEPTH),
         (false, None) => 0.0,
@@ -411,11 +460,12 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
                 "warnings": profile.warnings,
                 "params": match flow.rheology() {
                     Rheology::MuI => json!(mu_i),
+                    Rheology::Ngf => json!(ngf),
                     _ => json!(params),
                 },
                 "inputs": args.inputs.given,
                 "closure": match flow.rheology() {
-                    Rheology::MuI => Value::Null,
+                    Rheology::MuI | Rheology::Ngf => Value::Null,
                     _ => closure_json(mu_loose, &params),
                 },
                 "points": args.points,

@@ -31,6 +31,7 @@ pub mod glass_beads;
 pub mod gravity;
 pub mod heap;
 pub mod mu_i;
+pub mod ngf;
 pub mod plane;
 pub mod plate;
 pub mod quantity;
@@ -57,6 +58,7 @@ pub static ALL: &[&FlowSpec] = &[
     &mu_i::PLANE,
     &mu_i::CHUTE,
     &mu_i::HEAP,
+    &ngf::PLATE,
     &glass_beads::FLOW,
 ];
 

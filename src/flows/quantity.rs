@@ -198,6 +198,10 @@ quantities! {
     MuIChuteLayerWidth = "mui-chute-layer-width", [P, HalfWidth], Length, closed, "μ(I) W − x*, sheared-layer width of a vertical chute (plane bagnoldtube.c)";
     MuIChutePlugVelocity = "mui-chute-plug-velocity", [P, HalfWidth], Velocity, closed, "μ(I) V_plug − Vw = I0 √P L J(0, s_w), vertical chute (plane bagnoldtube.c)";
     MuIHeapSurfaceVelocity = "mui-heap-surface-velocity", [Theta], Velocity, closed, "μ(I) heap: 0 at rest (tanθ ≤ μs), else no localized stationary state (an error)";
+    NgfPlateVelocity = "ngf-plate-velocity", [Theta, H, Z], Velocity, closed, "NGF V(z) on a rough incline (Kamrin & Koval 2012; steady: erfcx/Dawson closed form, dynamic: BVP)";
+    NgfPlateSurfaceVelocity = "ngf-plate-surface-velocity", [Theta, H], Velocity, closed, "NGF V(0) on a rough incline; → μ(I)'s Bagnold V(0)·(1 − (3/2)ξ/h) as h/ξ → ∞";
+    NgfPlateFlux = "ngf-plate-flux", [Theta, H], Flux, closed, "NGF Q = ∫ φ V dz on a rough incline (Kamrin & Koval 2012)";
+    NgfHStop = "ngf-h-stop", [Theta], Length, closed, "NGF h_stop = (π/2) ξ(tanθ), onset of the dynamic form on a rough incline (Henann & Kamrin 2013, our ξ)";
     DataHStop = "data-h-stop", [Theta], Length, closed, "h_stop(θ) of glass beads, θ1 = 20.9°, θ2 = 32.76°, A = 1.65 (Pouliquen 1999; Forterre & Pouliquen 2003)";
     DataFlowRuleVelocity = "data-flow-rule-velocity", [Theta, H], Velocity, closed, "ū = β (h/h_stop) √(g h cosθ), β = 0.136 (Pouliquen 1999; Forterre & Pouliquen 2003)";
 }

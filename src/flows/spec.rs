@@ -21,6 +21,7 @@ use super::quantity::{Evaluation, Quantity};
 use crate::error::{Error, Result};
 use crate::model::inputs::{Input, Inputs};
 use crate::model::mu_i::MuIParams;
+use crate::model::ngf::NgfParams;
 use crate::model::{AnyClosure, ClosureSpec, PaperClosure, Params};
 use crate::numeric::profile::Profile;
 
@@ -32,6 +33,8 @@ pub enum Rheology {
     Paper,
     /// μ(I) rheology ([`Options::mu_i`]).
     MuI,
+    /// The nonlocal granular fluidity ([`Options::ngf`]: μ(I)'s parameters and A).
+    Ngf,
     /// A fit to glass-bead measurements: reads no parameter.
     Data,
 }
@@ -77,6 +80,8 @@ pub struct Options {
     pub closure: ClosureSpec,
     /// The μ(I) parameters of the `mui-` quantities (default: Jop et al.'s glass beads).
     pub mu_i: MuIParams,
+    /// The NGF parameters of the `ngf-` quantities (default: glass beads, A = 0.48, steady).
+    pub ngf: NgfParams,
 }
 
 impl Options {
@@ -128,14 +133,21 @@ pub struct Request<'a> {
     pub params: &'a Params,
     /// The μ(I) parameters.
     pub mu_i: &'a MuIParams,
+    /// The NGF parameters.
+    pub ngf: &'a NgfParams,
     /// The inputs given.
     pub inputs: &'a Inputs,
 }
 
 impl<'a> Request<'a> {
-    /// A request by `consumer`.
+    /// A request by `consumer`, with the default NGF parameters (see [`Request::with_ngf`]).
     pub fn new(consumer: &'a str, params: &'a Params, mu_i: &'a MuIParams, inputs: &'a Inputs) -> Self {
-        Request { consumer, params, mu_i, inputs }
+        Request { consumer, params, mu_i, ngf: default_ngf(), inputs }
+    }
+
+    /// The same request with the NGF parameters `ngf`.
+    pub fn with_ngf(self, ngf: &'a NgfParams) -> Self {
+        Request { ngf, ..self }
     }
 
     /// The value of `input`, or an [`Error::MissingInput`] naming it and the consumer.
@@ -144,6 +156,12 @@ impl<'a> Request<'a> {
             .get(input)
             .ok_or_else(|| Error::MissingInput { quantity: self.consumer.to_string(), name: input.name() })
     }
+}
+
+/// NGF's default parameters, built once.
+fn default_ngf() -> &'static NgfParams {
+    static DEFAULT: std::sync::OnceLock<NgfParams> = std::sync::OnceLock::new();
+    DEFAULT.get_or_init(NgfParams::default)
 }
 
 /// A flow's quantities on the general path, for the paper's closure and for any closure

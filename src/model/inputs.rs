@@ -26,6 +26,7 @@
 //! ```
 
 use super::mu_i::MuIParams;
+use super::ngf::NgfParams;
 use super::Params;
 use serde::{Deserialize, Serialize};
 
@@ -491,6 +492,12 @@ pub const MU_I_PARAMETERS: &[ParamSpec<MuIParams>] = &[
     param!(phi, "phi", "φ", "(0, 1]", "bulk solid fraction of the incompressible μ(I) medium"),
 ];
 
+/// The parameters NGF adds to μ(I)'s ([`MU_I_PARAMETERS`], which it reads too), one row
+/// each: the nonlocal amplitude A. (The form, steady or dynamic, is a choice, not a number:
+/// `--ngf-form`.)
+pub const NGF_PARAMETERS: &[ParamSpec<NgfParams>] =
+    &[param!(ngf_a, "ngf-a", "A", "(0, ∞)", "NGF nonlocal amplitude in ξ = A √((μ2 − μ)/((μ2 − μs)|μ − μs|))")];
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -537,5 +544,11 @@ mod tests {
     fn parameter_rows_read_and_write_their_own_field() {
         check_parameter_rows(PARAMETERS);
         check_parameter_rows(MU_I_PARAMETERS);
+        for spec in NGF_PARAMETERS {
+            let mut p = NgfParams::default();
+            (spec.set)(&mut p, 123.0);
+            assert_eq!((spec.get)(&p), 123.0);
+            assert_eq!(serde_json::to_value(p).unwrap()[spec.name], 123.0, "{}", spec.name);
+        }
     }
 }

@@ -6,6 +6,7 @@
 //!   packing, u = φM − φ, so that formulas singular at φM keep their digits.
 //! - [`Closure`]: the four functions of φ of eqs. (tzz) and (txz) — F, μ, μT, μN — that the
 //!   general numeric solvers accept; [`PaperClosure`] is the paper's choice (eq. eq:FmuT).
+//! - [`ngf`]: the nonlocal granular fluidity's parameters, ξ(μ) and g_loc.
 //! - [`inputs`]: the table of flow inputs and parameters (name, symbol, unit, range) that
 //!   the CLI, scenes and eval are built from.
 //! - [`ClosureSpec`]: the closure as serialisable data (kind and own parameters), which
@@ -20,6 +21,7 @@ mod closure_spec;
 mod compaction;
 pub mod inputs;
 pub mod mu_i;
+pub mod ngf;
 mod params;
 mod shear_state;
 

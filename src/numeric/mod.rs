@@ -7,6 +7,7 @@
 //! - [`cumulative`]: running integrals at many points from piecewise Chebyshev
 //!   antiderivatives, for profiles.
 //! - [`grid`]: equally spaced grids with exact ends.
+//! - [`bvp`]: two-point boundary-value problems g″ = S(z, g), finite volumes, Newton, Richardson.
 //!
 //! The building blocks know nothing of the model (no `crate::model` import); the flow
 //! solvers of [`flows`] (free surface, gravity shear, chute, and the [`profile::Profile`]
@@ -26,6 +27,7 @@
 //! assert!((i.value - 1f64.sin()).abs() < 1e-15 && (r.value.cos() - r.value).abs() < 1e-15);
 //! ```
 
+pub mod bvp;
 pub mod cumulative;
 pub mod flows;
 pub mod grid;

@@ -39,7 +39,7 @@ pub struct VelocityProfile {
 }
 
 /// `points` (≥ 2) equally spaced values from 0 to `end`, both ends exact.
-fn grid(end: f64, points: usize) -> crate::error::Result<Vec<f64>> {
+pub(crate) fn grid(end: f64, points: usize) -> crate::error::Result<Vec<f64>> {
     use crate::error::{check, Range};
     check("points", points as f64, Range::at_least(2.0), "")?;
     let last = (points - 1) as f64;

@@ -5,8 +5,9 @@
 use clap::{Arg, ArgMatches, Command, FromArgMatches};
 use granshear::eval::{Input, Inputs, Unit};
 use granshear::flows::spec::FlowSpec;
-use granshear::model::inputs::{ParamSpec, MU_I_PARAMETERS, PARAMETERS};
+use granshear::model::inputs::{ParamSpec, MU_I_PARAMETERS, NGF_PARAMETERS, PARAMETERS};
 use granshear::model::mu_i::MuIParams;
+use granshear::model::ngf::NgfParams;
 use granshear::report::profile::Flow;
 use granshear::{Error, Params};
 use std::marker::PhantomData;
@@ -124,6 +125,13 @@ impl ParamTable for Params {
     const TABLE: &'static [ParamSpec<Self>] = PARAMETERS;
     fn validate(&self) -> Result<(), Error> {
         Params::validate(self)
+    }
+}
+
+impl ParamTable for NgfParams {
+    const TABLE: &'static [ParamSpec<Self>] = NGF_PARAMETERS;
+    fn validate(&self) -> Result<(), Error> {
+        NgfParams::validate(self)
     }
 }
 

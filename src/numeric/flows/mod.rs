@@ -5,6 +5,7 @@
 //! - [`free_surface`]: the heap and the rough inclined plate (eqs. vheap, qheap, qplate).
 //! - [`gravity`]: plane shear with gravity, with localization.
 //! - [`chute`]: the vertical chute (section 3).
+//! - [`ngf`]: the nonlocal fluidity's boundary-value problems (incline, steady and dynamic).
 //! - [`profile`]: the [`profile::Profile`] table every solver returns.
 //! - `running` (crate-private): running integrals over the gaps, for the velocity and flux columns.
 //!
@@ -16,5 +17,6 @@ pub mod chute;
 pub mod free_surface;
 pub mod friction_law;
 pub mod gravity;
+pub mod ngf;
 pub mod profile;
 pub(crate) mod running;
