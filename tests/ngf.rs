@@ -64,7 +64,10 @@ fn closed_forms_match_mpmath() {
         // 1e-6 rad of atan μs: tanθ − μs keeps only ten digits of θ's).
         let bound = 1e-12f64.max(8.0 * case.cond * f64::EPSILON);
         if err > bound || err.is_nan() {
-            failures.push(format!("{}: {}: got {got:e}, want {:e} ({err:.1e})", case.quantity, case.note, case.value));
+            failures.push(format!(
+                "{}: {}: got {got:e}, want {:e} ({err:.1e})",
+                case.quantity, case.note, case.value
+            ));
         }
     }
     for (quantity, (err, note)) in &worst {
@@ -94,7 +97,10 @@ fn general_solver_matches_closed_form_within_its_estimate() {
                     estimate / exact[k],
                     solved.nodes
                 );
-                assert!(err <= estimate + 1e-13 * exact[k], "θ {theta_deg} h/ξ {ratio} value {k}: {err:e} > {estimate:e}");
+                assert!(
+                    err <= estimate + 1e-13 * exact[k],
+                    "θ {theta_deg} h/ξ {ratio} value {k}: {err:e} > {estimate:e}"
+                );
                 assert!(err <= 1e-9 * exact[k]);
             }
         }
@@ -163,5 +169,8 @@ fn the_edges_are_typed_errors() {
     out_of_range(eval(Quantity::NgfPlateFlux, NgfParams { ngf_a: -1.0, ..p }, 25.0, 10.0), "ngf_a");
     out_of_range(eval(Quantity::NgfPlateFlux, p, 25.0, 0.0), "h");
     let inputs = Inputs { theta: Some(0.2), ..Inputs::default() };
-    out_of_range(evaluate_with(Quantity::NgfHStop, &Params::default(), &inputs, &Options::default()), "theta");
+    out_of_range(
+        evaluate_with(Quantity::NgfHStop, &Params::default(), &inputs, &Options::default()),
+        "theta",
+    );
 }

@@ -336,7 +336,8 @@ fn refuse_other_parameters(
     let (unused, reads) = match rheology {
         Rheology::MuI => ([paper, ngf].concat(), names(mu_i_names())),
         Rheology::Ngf => {
-            let all = [mu_i_names(), NGF_PARAMETERS.iter().map(|s| s.name).collect(), vec!["ngf_form"]].concat();
+            let all =
+                [mu_i_names(), NGF_PARAMETERS.iter().map(|s| s.name).collect(), vec!["ngf_form"]].concat();
             (paper, names(all))
         }
         Rheology::Paper => ([mu_i, ngf].concat(), names(PARAMETERS.iter().map(|s| s.name).collect())),

@@ -32,7 +32,10 @@ pub static PLATE: FlowSpec = FlowSpec {
         inputs: &[Input::Theta, Input::H],
         method: "NGF incline: steady form in closed form (erfcx/Dawson), dynamic form by finite volumes",
         depth: false,
-        compute: ProfileCompute::ClosedForm { compute: plate_profile, refusal: "NGF takes no closure of the paper's model" },
+        compute: ProfileCompute::ClosedForm {
+            compute: plate_profile,
+            refusal: "NGF takes no closure of the paper's model",
+        },
     }),
 };
 
@@ -62,7 +65,10 @@ fn plate(quantity: Quantity, request: &Request) -> Result<Evaluation> {
         Quantity::NgfHStop => {
             // h_stop needs θ only: the layer's thickness is what it bounds.
             let flow = Incline::new(request.ngf, request.need(Input::Theta)?, 1.0)?;
-            Evaluation::closed_form(h_stop(&flow), "closed form: h_stop = (pi/2) xi(tan theta) (dynamic form's onset)")
+            Evaluation::closed_form(
+                h_stop(&flow),
+                "closed form: h_stop = (pi/2) xi(tan theta) (dynamic form's onset)",
+            )
         }
         Quantity::NgfPlateSurfaceVelocity if steady => Evaluation::closed_form(
             incline(request)?.surface_velocity(),
@@ -86,7 +92,12 @@ fn plate(quantity: Quantity, request: &Request) -> Result<Evaluation> {
         }
         Quantity::NgfPlateVelocity => {
             let flow = incline(request)?;
-            let z = crate::error::check("z", request.need(Input::Z)?, crate::error::Range::closed(0.0, flow.h()), "(0 <= z <= h)")?;
+            let z = crate::error::check(
+                "z",
+                request.need(Input::Z)?,
+                crate::error::Range::closed(0.0, flow.h()),
+                "(0 <= z <= h)",
+            )?;
             let s = dynamic_incline(&flow, Some(z))?;
             dynamic(&s, s.velocity.unwrap_or(0.0), s.error_estimates.last().copied().unwrap_or(0.0), &flow)
         }

@@ -495,8 +495,13 @@ pub const MU_I_PARAMETERS: &[ParamSpec<MuIParams>] = &[
 /// The parameters NGF adds to μ(I)'s ([`MU_I_PARAMETERS`], which it reads too), one row
 /// each: the nonlocal amplitude A. (The form, steady or dynamic, is a choice, not a number:
 /// `--ngf-form`.)
-pub const NGF_PARAMETERS: &[ParamSpec<NgfParams>] =
-    &[param!(ngf_a, "ngf-a", "A", "(0, ∞)", "NGF nonlocal amplitude in ξ = A √((μ2 − μ)/((μ2 − μs)|μ − μs|))")];
+pub const NGF_PARAMETERS: &[ParamSpec<NgfParams>] = &[param!(
+    ngf_a,
+    "ngf-a",
+    "A",
+    "(0, ∞)",
+    "NGF nonlocal amplitude in ξ = A √((μ2 − μ)/((μ2 − μs)|μ − μs|))"
+)];
 
 #[cfg(test)]
 mod tests {

@@ -137,7 +137,12 @@ const MAX_NEWTON: usize = 60;
 /// assert!((s.g[0] - 1.0).abs() < 1e-3);
 /// # Ok::<(), granshear::Error>(())
 /// ```
-pub fn solve(source: &impl Source, mesh: &Mesh, ends: (Boundary, Boundary), guess: &[f64]) -> Result<Solution> {
+pub fn solve(
+    source: &impl Source,
+    mesh: &Mesh,
+    ends: (Boundary, Boundary),
+    guess: &[f64],
+) -> Result<Solution> {
     let mut g = guess.to_vec();
     let mut system = assemble(source, &mesh.z, ends, &g);
     let mut previous_size = f64::INFINITY;
@@ -208,7 +213,8 @@ fn assemble(source: &impl Source, z: &[f64], ends: (Boundary, Boundary), g: &[f6
             d -= w;
             lower[i] = w;
         }
-        let dirichlet = (i == 0 && ends.0 == Boundary::Dirichlet) || (i + 1 == n && ends.1 == Boundary::Dirichlet);
+        let dirichlet =
+            (i == 0 && ends.0 == Boundary::Dirichlet) || (i + 1 == n && ends.1 == Boundary::Dirichlet);
         if dirichlet {
             (f, d, lower[i], upper[i]) = (g[i], 1.0, 0.0, 0.0);
         }
@@ -283,9 +289,14 @@ pub fn refine(values: impl Fn(usize) -> Result<Vec<f64>>, tolerance: f64, floor:
         let extrapolated: Vec<f64> = fine.iter().zip(&coarse).map(|(f, c)| (4.0 * f - c) / 3.0).collect();
         if let Some(prev) = &previous {
             let estimates: Vec<f64> = extrapolated.iter().zip(prev).map(|(r, p)| (r - p).abs()).collect();
-            let done = extrapolated.iter().zip(&estimates).all(|(r, e)| *e <= tolerance * r.abs() || *e <= floor);
+            let done =
+                extrapolated.iter().zip(&estimates).all(|(r, e)| *e <= tolerance * r.abs() || *e <= floor);
             if done {
-                return Ok(Refined { values: extrapolated, error_estimates: estimates, nodes: intervals + 1 });
+                return Ok(Refined {
+                    values: extrapolated,
+                    error_estimates: estimates,
+                    nodes: intervals + 1,
+                });
             }
         }
         previous = Some(extrapolated);

@@ -234,7 +234,8 @@ pub(crate) fn flux_bracket(big: f64) -> f64 {
         let (mut sum, mut factorial) = (0.0, 1.0);
         for n in 1..200 {
             factorial *= (2 * n - 1) as f64 * (2 * n) as f64;
-            let coefficient = (8 * n - 4) as f64 / (5 * (4 * n + 3)) as f64 / factorial + gamma_ratio(2 * n + 1);
+            let coefficient =
+                (8 * n - 4) as f64 / (5 * (4 * n + 3)) as f64 / factorial + gamma_ratio(2 * n + 1);
             let term = big.powf(2.0 * n as f64 + 2.5) * coefficient;
             sum += term;
             if term <= 1e-18 * sum {
@@ -258,13 +259,11 @@ pub(crate) fn velocity_bracket(x: f64, big: f64) -> f64 {
     let q = 1.0 / (1.0 + (-2.0 * big).exp());
     let (m_big, e_big, g_big) = (dawson_part(big), lower_gamma(big), upper_gamma_scaled(big));
     let (up, down) = ((x - big).exp(), (-x - big).exp()); // e^{x−X}, e^{−x−X}
-    // 2v = 2P − G(x) + M(x) + G(X)e^{x−X} − 2q M(X)(1 − e^{−X} sinh x)
-    //      + 2q E(X) e^{−X}(cosh(X − x) − 1), with P = ⅔(X^{3/2} − x^{3/2}).
+                                                          // 2v = 2P − G(x) + M(x) + G(X)e^{x−X} − 2q M(X)(1 − e^{−X} sinh x)
+                                                          //      + 2q E(X) e^{−X}(cosh(X − x) − 1), with P = ⅔(X^{3/2} − x^{3/2}).
     let sinh_part = 0.5 * (up - down); // e^{−X} sinh x
     let cosh_part = 0.5 * ((-x).exp() + (x - 2.0 * big).exp()) - (-big).exp(); // e^{−X}(cosh(X−x) − 1)
-    let twice = 2.0 * power_gap(x, big) - upper_gamma_scaled(x)
-        + dawson_part(x)
-        + g_big * up
+    let twice = 2.0 * power_gap(x, big) - upper_gamma_scaled(x) + dawson_part(x) + g_big * up
         - 2.0 * q * m_big * (1.0 - sinh_part)
         + 2.0 * q * e_big * cosh_part;
     0.5 * twice
