@@ -51,6 +51,7 @@ fn closed_forms_match_mpmath() {
     assert!(cases.len() >= 300);
     let mut worst: BTreeMap<String, (f64, String)> = BTreeMap::new();
     let mut failures = Vec::new();
+    let mut well_conditioned = 0.0f64; // over the cases whose 8κε is below 1e-12
     for case in &cases {
         let quantity = Quantity::from_name(&case.quantity).unwrap();
         let options = Options { ngf: case.params, ..Options::default() };
@@ -63,6 +64,9 @@ fn closed_forms_match_mpmath() {
         // 1e-12, or 8κε where rounding the inputs already moves the value more (θ within
         // 1e-6 rad of atan μs: tanθ − μs keeps only ten digits of θ's).
         let bound = 1e-12f64.max(8.0 * case.cond * f64::EPSILON);
+        if 8.0 * case.cond * f64::EPSILON <= 1e-12 {
+            well_conditioned = well_conditioned.max(err);
+        }
         if err > bound || err.is_nan() {
             failures.push(format!(
                 "{}: {}: got {got:e}, want {:e} ({err:.1e})",
@@ -73,6 +77,7 @@ fn closed_forms_match_mpmath() {
     for (quantity, (err, note)) in &worst {
         println!("{quantity:<28} max rel err {err:.2e}  at {note}");
     }
+    println!("max rel err over the well-conditioned cases (8κε ≤ 1e-12): {well_conditioned:.2e}");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 

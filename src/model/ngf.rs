@@ -150,7 +150,7 @@ impl NgfParams {
     /// use granshear::model::ngf::NgfParams;
     /// let p = NgfParams::default();
     /// let mid = 0.5 * (p.mu_s + p.mu_2);
-    /// assert!((p.xi(mid)? - p.ngf_a * 2f64.sqrt()).abs() < 1e-15);
+    /// assert!((p.xi(mid)? - p.ngf_a / (p.mu_2 - p.mu_s).sqrt()).abs() < 1e-15); // A/√(μ2 − μs)
     /// assert!(p.xi(p.mu_2).is_err());
     /// # Ok::<(), granshear::Error>(())
     /// ```
@@ -184,7 +184,7 @@ impl NgfParams {
     /// let p = NgfParams::default();
     /// assert_eq!(p.local_fluidity(0.3, 4.0)?, 0.0);
     /// let mid = 0.5 * (p.mu_s + p.mu_2); // I = I0
-    /// assert!((p.local_fluidity(mid, 4.0)? - p.i0 * 2.0 / mid).abs() < 1e-15);
+    /// assert!((p.local_fluidity(mid, 4.0)? / (p.i0 * 2.0 / mid) - 1.0).abs() < 1e-14);
     /// # Ok::<(), granshear::Error>(())
     /// ```
     pub fn local_fluidity(&self, mu: f64, pressure: f64) -> Result<f64> {

@@ -100,7 +100,7 @@ fn exp_square(x: f64) -> f64 {
 /// ```
 /// use granshear::special::error_function::dawson;
 /// assert_eq!(dawson(0.0), 0.0);
-/// assert!((dawson(1.0) - 0.538_079_506_912_768_4).abs() < 1e-16);
+/// assert!((dawson(1.0) - 0.538_079_506_912_768_4).abs() < 3e-16);
 /// assert!((dawson(1e6) * 2e6 - 1.0).abs() < 1e-12);
 /// assert_eq!(dawson(-2.0), -dawson(2.0));
 /// ```

@@ -57,7 +57,8 @@ impl Incline {
     /// ```
     /// use granshear::{analytic::ngf::incline::Incline, model::ngf::NgfParams};
     /// let p = NgfParams::default();
-    /// assert!(Incline::new(&p, 20f64.to_radians(), 10.0).unwrap_err().to_string().starts_with("theta = 20°"));
+    /// let err = Incline::new(&p, 20f64.to_radians(), 10.0).unwrap_err();
+    /// assert!(matches!(err, granshear::Error::OutOfRange { name: "theta", .. }));
     /// assert!(Incline::new(&p, 25f64.to_radians(), 0.0).is_err());
     /// ```
     pub fn new(params: &NgfParams, theta: f64, h: f64) -> Result<Self> {
