@@ -22,8 +22,9 @@ PARAMS = ("phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy")
 
 # The μ(I), glass-bead and friction-law quantities have their mpmath references in
 # tests/data/mu_i_*.json, checked by the Rust tests (tests/mu_i.rs), not in the
-# one-file-per-quantity layout this module reads.
-REFERENCED_BY_MU_I = ("mui-", "data-", "plane-effective-", "plane-max-inertial-number")
+# one-file-per-quantity layout this module reads; the NGF quantities likewise in
+# tests/data/ngf_incline.json (tests/ngf.rs).
+REFERENCED_BY_MU_I = ("mui-", "data-", "plane-effective-", "plane-max-inertial-number", "ngf-")
 
 
 def test_every_quantity_has_reference_cases():
