@@ -7,7 +7,7 @@
 //! P = φ cosθ z, so ξ = ξ(tanθ) is constant and g_loc = c √z with
 //! c = I_θ (φ cosθ)^{1/2}/tanθ. The fluidity solves
 //!
-//! $$ \xi^2 g'' = g - c\sqrt z, \qquad g'(0) = 0, \quad g(h) = 0, $$
+//! $$ \xi^2 g^{\prime\prime} = g - c\sqrt z, \qquad g^{\prime}(0) = 0, \quad g(h) = 0, $$
 //!
 //! and γ̇ = μ g, V(z) = μ ∫_z^h g. With x = z/ξ, X = h/ξ and
 //! S_s(x) = ∫_0^x sinh(x − u)√u du, variation of parameters gives
