@@ -36,11 +36,11 @@ pub fn fit<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let settings = scalar_settings("fit", fixed, &[Name::Points, Name::Depth])?;
     let model = |e: granshear::Error| to_py_error(&e, None);
-    let (_, mu_i) = settings.given_parameters();
-    if !mu_i.is_empty() {
+    let (_, mu_i, ngf) = settings.given_parameters();
+    if !mu_i.is_empty() || !ngf.is_empty() {
         return Err(model(granshear::Error::UnusedInput {
             consumer: "fit".into(),
-            unused: mu_i,
+            unused: [mu_i, ngf].concat(),
             reads: "the paper's parameters, the inputs, closure and method (as granshear fit)".into(),
         }));
     }

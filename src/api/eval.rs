@@ -84,7 +84,7 @@ impl PreparedEval {
             value,
             unit: q.unit().cli(),
             inputs: self.given,
-            params: ModelParams::of(rheology, &self.params, &self.options.mu_i),
+            params: ModelParams::of(rheology, &self.params, &self.options),
             closure: match rheology {
                 Rheology::Paper => Some(ClosureMeta::of(&self.options.closure, &self.params)),
                 _ => None,

@@ -1,8 +1,8 @@
 //! The parts every outcome's JSON shares: the parameters of the model asked, the closure
 //! and the schema version.
 
-use crate::flows::spec::Rheology;
-use crate::model::mu_i::MuIParams;
+use crate::flows::spec::{Options, Rheology};
+use crate::model::ngf::NgfParams;
 use crate::model::{ClosureSpec, Params};
 use serde::Serialize;
 
@@ -14,8 +14,8 @@ pub const SCHEMA_VERSION: u32 = 1;
 /// The parameters of one model, as the JSON's `params` object.
 ///
 /// ```
-/// use granshear::{api::ModelParams, eval::Rheology, model::mu_i::MuIParams, Params};
-/// let p = ModelParams::of(Rheology::Data, &Params::default(), &MuIParams::default());
+/// use granshear::{api::ModelParams, eval::{Options, Rheology}, Params};
+/// let p = ModelParams::of(Rheology::Data, &Params::default(), &Options::default());
 /// assert_eq!(p, ModelParams::None {});
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -24,17 +24,20 @@ pub enum ModelParams {
     /// The paper's closure's parameters.
     Paper(Params),
     /// μ(I)'s parameters.
-    MuI(MuIParams),
+    MuI(crate::model::mu_i::MuIParams),
+    /// The nonlocal fluidity's: its local law, A and the form.
+    Ngf(NgfParams),
     /// No parameter (a fit to glass-bead data): `{}`.
     None {},
 }
 
 impl ModelParams {
     /// The parameters `rheology` reads.
-    pub fn of(rheology: Rheology, params: &Params, mu_i: &MuIParams) -> ModelParams {
+    pub fn of(rheology: Rheology, params: &Params, options: &Options) -> ModelParams {
         match rheology {
             Rheology::Paper => ModelParams::Paper(*params),
-            Rheology::MuI => ModelParams::MuI(*mu_i),
+            Rheology::MuI => ModelParams::MuI(options.mu_i),
+            Rheology::Ngf => ModelParams::Ngf(options.ngf),
             _ => ModelParams::None {},
         }
     }

@@ -114,7 +114,7 @@ pub fn profile(flow: &str, settings: &Settings) -> Result<ProfileOutcome> {
         velocity_error: profile.velocity_error,
         evaluations: profile.evaluations,
         warnings: profile.warnings.clone(),
-        params: ModelParams::of(rheology, &params, &options.mu_i),
+        params: ModelParams::of(rheology, &params, &options),
         inputs: settings.given_inputs(),
         closure: match rheology {
             Rheology::Paper => Some(ClosureMeta::of(&options.closure, &params)),

@@ -13,8 +13,9 @@
 use super::names::Name;
 use crate::error::{Error, Result};
 use crate::flows::spec::{Method, Options, Rheology};
-use crate::model::inputs::{Input, Inputs, ParamSpec, Unit, MU_I_PARAMETERS, PARAMETERS};
+use crate::model::inputs::{Input, Inputs, ParamSpec, Unit, MU_I_PARAMETERS, NGF_PARAMETERS, PARAMETERS};
 use crate::model::mu_i::MuIParams;
+use crate::model::ngf::{NgfForm, NgfParams};
 use crate::model::{ClosureSpec, Params};
 
 /// A value as a client hands it: a number, or text (a closure's kind, a method, or a
@@ -65,6 +66,8 @@ enum ClosureKind {
 pub struct Settings {
     params: Vec<(&'static ParamSpec<Params>, f64)>,
     mu_i: Vec<(&'static ParamSpec<MuIParams>, f64)>,
+    ngf: Vec<(&'static ParamSpec<NgfParams>, f64)>,
+    ngf_form: Option<NgfForm>,
     inputs: Inputs,
     closure: Option<ClosureKind>,
     mu_loose: Option<f64>,
@@ -136,6 +139,18 @@ impl Settings {
                     return Err(twice());
                 }
                 self.mu_i.push((spec, number(name, value)?));
+            }
+            Name::NgfParam(spec) => {
+                if self.ngf.iter().any(|(s, _)| *s == spec) {
+                    return Err(twice());
+                }
+                self.ngf.push((spec, number(name, value)?));
+            }
+            Name::NgfForm => {
+                let form = NgfForm::from_name(text(name, value)?)?;
+                if self.ngf_form.replace(form).is_some() {
+                    return Err(twice());
+                }
             }
             Name::MuLoose => {
                 if self.mu_loose.replace(number(name, value)?).is_some() {
@@ -221,6 +236,18 @@ impl Settings {
         Ok(mu_i)
     }
 
+    /// The nonlocal fluidity's parameters: its local law from the μ(I) parameters, A and the
+    /// form set here (defaults otherwise), validated.
+    pub fn ngf(&self) -> Result<NgfParams> {
+        let mut own = NgfParams::default();
+        for (spec, value) in &self.ngf {
+            (spec.set)(&mut own, *value);
+        }
+        let params = NgfParams::with_local(&self.mu_i()?, own.ngf_a, self.ngf_form.unwrap_or_default());
+        params.validate()?;
+        Ok(params)
+    }
+
     /// The closure: `mu_loose` alone chooses the linear-friction closure; `closure =
     /// linear-friction` needs it; `closure = paper` refuses it.
     pub fn closure(&self) -> Result<ClosureSpec> {
@@ -291,21 +318,35 @@ impl Settings {
         self.depth
     }
 
-    /// The code names of the paper's and μ(I)'s parameters that were set.
-    pub fn given_parameters(&self) -> (Vec<&'static str>, Vec<&'static str>) {
-        (self.params.iter().map(|(s, _)| s.name).collect(), self.mu_i.iter().map(|(s, _)| s.name).collect())
+    /// The code names of the paper's, μ(I)'s and the nonlocal fluidity's own parameters
+    /// (A, the form) that were set.
+    pub fn given_parameters(&self) -> (Vec<&'static str>, Vec<&'static str>, Vec<&'static str>) {
+        let mut ngf: Vec<&'static str> = self.ngf.iter().map(|(s, _)| s.name).collect();
+        if self.ngf_form.is_some() {
+            ngf.push("ngf_form");
+        }
+        (
+            self.params.iter().map(|(s, _)| s.name).collect(),
+            self.mu_i.iter().map(|(s, _)| s.name).collect(),
+            ngf,
+        )
     }
 
-    /// Refuses the parameters of a model other than `rheology` (the paper's for a μ(I) or
-    /// data quantity, μ(I)'s for the paper's), like an unused input, and a closure for a
-    /// model that reads none.
+    /// Refuses the parameters of a model other than `rheology` (the paper's for a μ(I),
+    /// NGF or data quantity; μ(I)'s and NGF's for the paper's; NGF's own for μ(I)), like an
+    /// unused input, and a closure for a model that reads none.
     pub(crate) fn refuse_other_model(&self, consumer: &str, rheology: Rheology) -> Result<()> {
-        let (paper, mu_i) = self.given_parameters();
+        let (paper, mu_i, ngf) = self.given_parameters();
         let names = |table: Vec<&str>| format!("the parameters {}", table.join(", "));
+        let mu_i_names = || MU_I_PARAMETERS.iter().map(|s| s.name).collect::<Vec<_>>();
         let (unused, reads) = match rheology {
-            Rheology::MuI => (paper, names(MU_I_PARAMETERS.iter().map(|s| s.name).collect())),
-            Rheology::Paper => (mu_i, names(PARAMETERS.iter().map(|s| s.name).collect())),
-            _ => ([paper, mu_i].concat(), "no parameter (a fit to glass-bead data)".to_string()),
+            Rheology::MuI => ([paper, ngf].concat(), names(mu_i_names())),
+            Rheology::Ngf => {
+                let own = NGF_PARAMETERS.iter().map(|s| s.name).chain(["ngf_form"]);
+                (paper, names(mu_i_names().into_iter().chain(own).collect()))
+            }
+            Rheology::Paper => ([mu_i, ngf].concat(), names(PARAMETERS.iter().map(|s| s.name).collect())),
+            _ => ([paper, mu_i, ngf].concat(), "no parameter (a fit to glass-bead data)".to_string()),
         };
         if !unused.is_empty() {
             return Err(Error::UnusedInput { consumer: consumer.to_string(), unused, reads });

@@ -24,6 +24,7 @@ fn model_name(rheology: Rheology) -> &'static str {
     match rheology {
         Rheology::Paper => "paper",
         Rheology::MuI => "mu(I)",
+        Rheology::Ngf => "ngf",
         _ => "data",
     }
 }
@@ -35,7 +36,7 @@ pub struct QuantityRow {
     pub name: &'static str,
     /// The flow that computes it.
     pub flow: &'static str,
-    /// Its model: `paper`, `mu(I)` or `data`.
+    /// Its model: `paper`, `mu(I)`, `ngf` or `data`.
     pub model: &'static str,
     /// The code names of the inputs it needs.
     pub inputs: Vec<&'static str>,
@@ -179,7 +180,7 @@ fn input_range(
             let (low, high) = (angle_of(Quantity::ThetaMin)?, angle_of(Quantity::ThetaMax)?);
             open(low, high)
         }
-        (Input::Theta, Rheology::MuI) => {
+        (Input::Theta, Rheology::MuI | Rheology::Ngf) => {
             open(options.mu_i.mu_s.atan().to_degrees(), options.mu_i.mu_2.atan().to_degrees())
         }
         (Input::Theta, _) => {

@@ -52,8 +52,8 @@ pub struct VerifyOutcome {
 /// ```
 pub fn verify(settings: &Settings) -> Result<VerifyOutcome> {
     let given: Vec<&'static str> = settings.given_inputs().given().map(|(i, _)| i.name()).collect();
-    let (_, mu_i) = settings.given_parameters();
-    let unused: Vec<&'static str> = given.into_iter().chain(mu_i).collect();
+    let (_, mu_i, ngf) = settings.given_parameters();
+    let unused: Vec<&'static str> = given.into_iter().chain(mu_i).chain(ngf).collect();
     if !unused.is_empty() || settings.closure_given() {
         let unused = if unused.is_empty() { vec!["closure"] } else { unused };
         return Err(Error::UnusedInput {
