@@ -24,6 +24,7 @@ use granshear::api::{EvalOutcome, Name, PreparedEval, Settings, Value};
 use granshear::eval::{refuse_unused, Input, Quantity, Unit};
 use granshear::model::inputs::ParamSpec;
 use granshear::model::mu_i::MuIParams;
+use granshear::model::ngf::NgfParams;
 use granshear::{Error, Params};
 use numpy::ndarray::IxDyn;
 use numpy::{AllowTypeChange, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods};
@@ -246,6 +247,9 @@ impl Batch<'_> {
                     (spec.set)(&mut request.options.mu_i, column.at(i));
                 }
                 request.options.mu_i.validate().map_err(|e| (i, e))?;
+                // The nonlocal fluidity carries its own copy of the local law.
+                let ngf = request.options.ngf;
+                request.options.ngf = NgfParams::with_local(&request.options.mu_i, ngf.ngf_a, ngf.ngf_form);
             }
             for (input, angle, column) in &self.inputs {
                 let v = column.at(i);

@@ -191,3 +191,17 @@ def test_repeated_scalar_calls_equal_fresh_ones():
     granshear.eval("heap-flux", theta=25.0)
     with pytest.raises(TypeError, match="not bool"):
         granshear.eval("heap-flux", theta=True)
+
+
+def test_ngf_reads_its_local_law_per_element():
+    # The nonlocal fluidity keeps its own copy of the local law: an array of mu_s must reach
+    # every element, not only the first.
+    import numpy as np
+
+    mu_s = np.array([0.35, 0.38, 0.41])
+    batch = granshear.eval("ngf-plate-flux", theta=25.0, h=20.0, mu_s=mu_s, ngf_a=0.3)
+    one_by_one = [granshear.eval("ngf-plate-flux", theta=25.0, h=20.0, mu_s=m, ngf_a=0.3) for m in mu_s]
+    assert np.array_equal(batch, np.array(one_by_one))
+    assert len(set(one_by_one)) == 3
+    dynamic = granshear.eval("ngf-plate-flux", theta=25.0, h=20.0, ngf_form="dynamic")
+    assert dynamic != granshear.eval("ngf-plate-flux", theta=25.0, h=20.0)

@@ -219,6 +219,8 @@ def profile(
     mu_2: "Optional[float]" = None,
     i0: "Optional[float]" = None,
     phi: "Optional[float]" = None,
+    ngf_a: "Optional[float]" = None,
+    ngf_form: "Optional[str]" = None,
     **other: "Any",
 ) -> Profile:
     """The profile of ``flow`` (a flow of ``granshear profile``: heap, plate, plane,
@@ -228,7 +230,8 @@ def profile(
 
     Keywords (scalars, by code name; θ in degrees): the flow's inputs; the parameters of its
     model (the paper's ``phi_m``, ``phi_max``, ``f0``, ``mu_t0``, ``mu``, ``dilatancy``, or
-    μ(I)'s ``mu_s``, ``mu_2``, ``i0``, ``phi``; the other model's are refused);
+    μ(I)'s ``mu_s``, ``mu_2``, ``i0``, ``phi``, with NGF's ``ngf_a`` and ``ngf_form`` for
+    the ``ngf-`` flows; the other model's are refused);
     ``closure`` / ``mu_loose`` as in ``eval``; ``points`` (default ``DEFAULT_POINTS``) and
     ``depth``, the heap's extent in units of L(θ) (default ``DEFAULT_HEAP_DEPTH``).
 

@@ -52,6 +52,8 @@ def eval(
     mu_2: ArrayLike = ...,
     i0: ArrayLike = ...,
     phi: ArrayLike = ...,
+    ngf_a: float = ...,
+    ngf_form: Optional[Literal["steady", "dynamic"]] = None,
 ) -> Union[float, npt.NDArray[np.float64]]:
     """One quantity of ``granshear quantities``, over NumPy-broadcast inputs and parameters.
 
@@ -62,7 +64,9 @@ def eval(
     φ(0), ``inertial_number`` I, ``half_width`` W (D). The paper's parameters: ``phi_m`` φm,
     ``phi_max`` φM, ``f0`` F0, ``mu_t0`` μT0, ``mu`` μ, ``dilatancy`` μN/μT (defaults:
     ``granshear.Params()``); μ(I)'s (the ``mui-`` quantities): ``mu_s`` μs, ``mu_2`` μ2,
-    ``i0`` I0, ``phi`` φ. The parameters of the other model are refused (``ValueError``).
+    ``i0`` I0, ``phi`` φ (also the local law of the ``ngf-`` quantities, which read the
+    nonlocal amplitude ``ngf_a`` A and ``ngf_form``, ``"steady"`` or ``"dynamic"``, as
+    scalars). The parameters of the other model are refused (``ValueError``).
 
     ``method``: ``"analytic"`` (closed forms of the paper's closure where they exist, the
     default) or ``"numeric"`` (the general path). ``closure``: ``"paper"`` (constant μ) or
@@ -116,6 +120,8 @@ def eval(
     mu_2: ArrayLike = ...,
     i0: ArrayLike = ...,
     phi: ArrayLike = ...,
+    ngf_a: float = ...,
+    ngf_form: Optional[Literal["steady", "dynamic"]] = None,
 ) -> Dict[str, Any]: ...
 
 def _profile(
@@ -147,6 +153,8 @@ def _profile(
     mu_2: float = ...,
     i0: float = ...,
     phi: float = ...,
+    ngf_a: float = ...,
+    ngf_form: Optional[Literal["steady", "dynamic"]] = None,
 ) -> Tuple[Dict[str, npt.NDArray[np.float64]], Dict[str, Any]]:
     """(columns, meta) of one flow's profile; use ``granshear.profile``."""
 
