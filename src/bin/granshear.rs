@@ -44,13 +44,16 @@ enum Command {
     Eval(Box<EvalArgs>),
     /// Print a profile z, φ, u = φM − φ, V, τxz, τzz of one flow.
     Profile(Box<ProfileArgs>),
-    /// Compute one scene (TOML) and write its SVG and CSV into --out.
+    /// Compute one scene (TOML) and write its figure, CSV and JSON sidecar into --out.
     Scene {
         /// The scene file.
         file: std::path::PathBuf,
         /// The output folder.
         #[arg(long, default_value = ".")]
         out: std::path::PathBuf,
+        /// The figure's formats, comma separated: svg, pdf (vector, font embedded), png (600 dpi at print size).
+        #[arg(long, default_value = "svg")]
+        format: String,
     },
     /// Run every scene of reports/scenes and write the figures and reports/REPORT.md.
     Reproduce {
@@ -60,6 +63,9 @@ enum Command {
         /// The output folder.
         #[arg(long, default_value = "reports")]
         out: std::path::PathBuf,
+        /// The figures' formats, comma separated: svg, pdf, png (CSV, JSON and REPORT.md always).
+        #[arg(long, default_value = "svg")]
+        format: String,
     },
     /// List every quantity with the inputs it needs and its unit.
     Quantities {
@@ -217,8 +223,9 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Eval(args) => run_eval(&args),
         Command::Profile(args) => run_profile(&args),
-        Command::Scene { file, out } => run_scene(&file, &out),
-        Command::Reproduce { scenes, out } => granshear::report::reproduce::reproduce(&scenes, &out)
+        Command::Scene { file, out, format } => run_scene(&file, &out, &format),
+        Command::Reproduce { scenes, out, format } => formats(&format)
+            .and_then(|f| granshear::report::reproduce::reproduce_as(&scenes, &out, &f))
             .map(|w| listing(&w.files))
             .map_err(Failure::from),
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
@@ -428,10 +435,24 @@ fn run_profile(args: &ProfileArgs) -> Result<String, Failure> {
     })
 }
 
-fn run_scene(file: &std::path::Path, out: &std::path::Path) -> Result<String, Failure> {
+fn run_scene(file: &std::path::Path, out: &std::path::Path, format: &str) -> Result<String, Failure> {
+    let formats = formats(format)?;
     let scene = granshear::report::reproduce::load_scene(file)?;
-    let (_, written) = granshear::report::reproduce::write_scenes(std::slice::from_ref(&scene), out)?;
+    let (_, written) =
+        granshear::report::reproduce::write_scenes_as(std::slice::from_ref(&scene), out, &formats)?;
     Ok(listing(&written.files))
+}
+
+/// `svg,pdf` as formats, each once, in the order given.
+fn formats(list: &str) -> Result<Vec<granshear::report::figure::Format>, granshear::Error> {
+    let mut formats = Vec::new();
+    for name in list.split(',') {
+        let format = granshear::report::figure::Format::from_name(name)?;
+        if !formats.contains(&format) {
+            formats.push(format);
+        }
+    }
+    Ok(formats)
 }
 
 fn listing(files: &[std::path::PathBuf]) -> String {

@@ -111,9 +111,11 @@ fn degrees_to_radians(name: &str, v: f64) -> f64 {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn run(args: &FitArgs) -> Result<String> {
+    // The plot's format comes from its file's extension, checked before any work is done.
+    let format = args.plot.as_deref().map(crate::report::figure::Format::from_path).transpose()?;
     let (problem, mut result) = solve(args, |allowed| Dataset::from_csv_path(&args.data, allowed))?;
-    let svg = match &args.plot {
-        Some(_) => Some(figure(&problem, &result, args)?),
+    let plot = match format {
+        Some(format) => Some(figure(&problem, &result, args)?.render(format)?),
         None => None,
     };
     to_degrees(&mut result);
@@ -137,8 +139,8 @@ pub fn run(args: &FitArgs) -> Result<String> {
         }
         text
     };
-    if let (Some(path), Some(svg)) = (&args.plot, svg) {
-        write_atomically(path, &svg)?;
+    if let (Some(path), Some(bytes)) = (&args.plot, plot) {
+        write_atomically(path, &bytes)?;
     }
     Ok(text)
 }
@@ -225,7 +227,7 @@ fn to_radians(data: Dataset, angle: bool) -> Result<Dataset> {
 
 /// Data, best fit and residuals against the swept input (z for a profile; the point index
 /// when there is no single swept input).
-fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<String> {
+fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<crate::report::figure::Figure> {
     let data = problem.data();
     let angle = matches!(problem, Problem::Quantity(_, true));
     let shown = |v: f64| if angle { v.to_degrees() } else { v };
@@ -250,7 +252,15 @@ fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<Strin
     // depth of a profile, is an input too).
     let x_label = if single {
         match crate::model::inputs::Input::from_name(&data.columns[0]) {
-            Some(input) => format!("{} ({})", input.spec().symbol, input.spec().unit.cli()),
+            // One unit style across the figures: quantity/unit, θ/°, and no unit when none.
+            Some(input) => match input.spec().unit.cli() {
+                "" | "1" | "-" => input.spec().symbol.to_string(),
+                "deg" => format!("{}/°", input.spec().symbol),
+                unit if unit.chars().count() == 1 || unit.starts_with('√') => {
+                    format!("{}/{unit}", input.spec().symbol)
+                }
+                unit => format!("{}/({unit})", input.spec().symbol),
+            },
             None => data.columns[0].clone(),
         }
     } else {
@@ -301,17 +311,18 @@ fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<Strin
             _ => format!("{} = {v:.5}", symbol(n)),
         })
         .collect();
-    plot::two_panels(&plot::FitFigure {
+    Ok(plot::FitFigure {
         title: format!("fit of {what}: {}", fitted.join(", ")),
         x_label,
-        y_label: if angle { format!("{what} (deg)") } else { what.clone() },
+        y_label: if angle { format!("{what}/°") } else { what.clone() },
         data: points,
         fit: curve,
         residuals,
-    })
+    }
+    .figure())
 }
 
-fn write_atomically(path: &std::path::Path, text: &str) -> Result<()> {
+fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> Result<()> {
     let failed = |e: std::io::Error| Error::Input {
         file: path.display().to_string(),
         line: 0,
@@ -320,7 +331,7 @@ fn write_atomically(path: &std::path::Path, text: &str) -> Result<()> {
     let mut temporary = path.as_os_str().to_owned();
     temporary.push(format!(".tmp{}", std::process::id()));
     let temporary = PathBuf::from(temporary);
-    std::fs::write(&temporary, text).map_err(failed)?;
+    std::fs::write(&temporary, bytes).map_err(failed)?;
     std::fs::rename(&temporary, path).map_err(|e| {
         let _ = std::fs::remove_file(&temporary);
         failed(e)

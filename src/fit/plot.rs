@@ -2,13 +2,14 @@
 //! residuals data − fit (dots, about a zero line) on the right.
 //!
 //! Drawn by the project's figure writer, [`crate::report::figure`] (which imports nothing
-//! above the error type and the number format, so this import makes no layer cycle): the
-//! same round ticks, fractional-pixel curves and legend placement (where it covers no
-//! point) as the report's figures. Tested by the doctest below and by `tests/fit.rs`, which
+//! above the model's parameters, the error type and the number format, so this import
+//! makes no layer cycle): the same print size, fonts, palette, round ticks and legend
+//! placement as the report's figures; `granshear fit --plot FILE` writes SVG, PDF or PNG
+//! by the file's extension. Tested by the doctest below and by `tests/fit.rs`, which
 //! writes a `--plot` figure through the CLI.
 
 use crate::error::Result;
-use crate::report::figure::{Figure, Panel, Series};
+use crate::report::figure::{Figure, Panel, Role, Series};
 
 /// What the two panels show.
 ///
@@ -56,9 +57,10 @@ impl FitFigure {
             .map(|p| p.0)
             .filter(|x| x.is_finite())
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
-        let mut residual_series = vec![Series::new("data − fit", self.residuals.clone()).points_only()];
+        let mut residual_series =
+            vec![Series::new("data − fit", self.residuals.clone()).with_role(Role::Data)];
         if low <= high {
-            residual_series.push(Series::new("zero", vec![(low, 0.0), (high, 0.0)]));
+            residual_series.push(Series::new("zero", vec![(low, 0.0), (high, 0.0)]).with_role(Role::Law));
         }
         Figure::new(
             self.title.clone(),
@@ -67,8 +69,8 @@ impl FitFigure {
                     self.x_label.clone(),
                     self.y_label.clone(),
                     vec![
-                        Series::new("data", self.data.clone()).points_only(),
-                        Series::new("best fit", self.fit.clone()),
+                        Series::new("data", self.data.clone()).with_role(Role::Data),
+                        Series::new("best fit", self.fit.clone()).with_role(Role::Fit),
                     ],
                 ),
                 Panel::new(self.x_label.clone(), format!("data − fit, {}", self.y_label), residual_series),
@@ -77,7 +79,8 @@ impl FitFigure {
     }
 }
 
-/// The SVG of a [`FitFigure`], two 640 × 440 px panels below a title band.
+/// The SVG of a [`FitFigure`], two panels side by side at page width (17 cm); for a PDF
+/// or a PNG, [`FitFigure::figure`] and [`Figure::render`].
 ///
 /// Errors if no point is finite ([`crate::Error::Render`], from the figure writer).
 pub fn two_panels(figure: &FitFigure) -> Result<String> {

@@ -24,7 +24,7 @@
 //! μ_eff(I) and ū(h) (exact data, ≤ 1e-8 relative), and recomputes the report's χ² from
 //! the parameters it prints.
 
-use super::figure::{Figure, Panel, Series};
+use super::figure::{Figure, Panel, Role, Series};
 use crate::analytic::glass_beads::GlassBeads;
 use crate::error::{Range, Result};
 use crate::fit::inertial::{effective_friction, fit_inertial_friction};
@@ -283,8 +283,16 @@ pub fn inertial() -> Result<Calibration> {
             sig(result.reduced_chi2),
             result.iterations
         );
-        lines.push(Series::new(format!("fit, P/F_{{0}} = {pi}"), model).with_parameter("P/F_{0}", pi));
-        residuals.push(Series::new(format!("P/F_{{0}} = {pi}"), r).with_parameter("P/F_{0}", pi).marked());
+        lines.push(
+            Series::new(format!("fit, P/(ρgDF_{{0}}) = {pi}"), model)
+                .with_parameter("P/(ρgDF_{0})", pi)
+                .with_role(Role::Fit),
+        );
+        residuals.push(
+            Series::new(format!("P/(ρgDF_{{0}}) = {pi}"), r)
+                .with_parameter("P/(ρgDF_{0})", pi)
+                .with_role(Role::Data),
+        );
         fits.push((pi, result));
     }
     let _ = writeln!(
@@ -297,7 +305,7 @@ pub fn inertial() -> Result<Calibration> {
          μ + μT/μN like μ(I) at μ2, but through x² I² rather than I/(I0 + I).\n",
         small_notes.join(", ")
     );
-    let mut series = vec![Series::new("Jop μ(I), data", data).marked()];
+    let mut series = vec![Series::new("Jop μ(I), data", data).with_role(Role::Data)];
     series.extend(lines);
     let figure = Figure::new(
         "The paper's model calibrated to Jop's μ(I)",
@@ -324,8 +332,12 @@ pub fn flow_rule() -> Result<Calibration> {
         Ok(result) => result,
         Err(e) => {
             let text = format!("The model's plate layer could not be fitted to the flow rule at θ = {FLOW_RULE_ANGLE_DEG}°: {e}.\n");
-            let panel =
-                Panel::new("h (D)", "ū (√(gD))", vec![Series::new("flow rule, data", data).marked()]).log_x();
+            let panel = Panel::new(
+                "h/D",
+                "ū/√(gD)",
+                vec![Series::new("flow rule, data", data).with_role(Role::Data)],
+            )
+            .log_x();
             let figure = Figure::new("The glass-bead flow rule, θ = 25° (no fit)", vec![panel]);
             return Ok(Calibration { figure, fits: vec![], text });
         }
@@ -380,17 +392,19 @@ pub fn flow_rule() -> Result<Calibration> {
         "The paper's model calibrated to the glass-bead flow rule, θ = 25°",
         vec![
             Panel::new(
-                "h (D)",
-                "ū (√(gD))",
+                "h/D",
+                "ū/√(gD)",
                 vec![
-                    Series::new("flow rule, data", data).marked(),
-                    Series::new("model plate layer, fit", model),
+                    Series::new("flow rule, data", data).with_role(Role::Data),
+                    Series::new("model plate layer, fit", model).with_role(Role::Fit),
                 ],
             )
             .log_x(),
-            Panel::new("h (D)", "ū fit − data (√(gD))", vec![Series::new("residual", r).marked()]).log_x(),
+            Panel::new("h/D", "(ū fit − data)/√(gD)", vec![Series::new("residual", r).with_role(Role::Data)])
+                .log_x(),
         ],
     );
+    let figure = figure.with_model(params, "paper");
     Ok(Calibration { figure, fits: vec![(FLOW_RULE_ANGLE_DEG, result)], text })
 }
 

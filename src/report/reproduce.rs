@@ -3,6 +3,7 @@
 //! the paper. Everything is computed before anything is written, and the output is
 //! deterministic, so CI can regenerate it and compare with the committed copy.
 
+use super::figure::{Figure, Format};
 use super::scene::{Computed, Scene, Section};
 use crate::error::{Error, Result};
 use crate::model::mu_i::MuIParams;
@@ -68,7 +69,7 @@ pub type FileText = (PathBuf, String);
 /// error the new files and temporaries are removed and the old files put back, so the
 /// folder is as it was. (A rename is atomic within one folder: a reader sees each file
 /// whole.)
-pub fn write_all(files: &[FileText]) -> Result<Written> {
+pub fn write_all<T: AsRef<[u8]>>(files: &[(PathBuf, T)]) -> Result<Written> {
     let beside = |path: &Path, suffix: &str| {
         let name = path.file_name().map_or_else(|| "out".into(), |n| n.to_string_lossy().to_string());
         path.with_file_name(format!(".{name}.{}.{suffix}", std::process::id()))
@@ -82,7 +83,7 @@ pub fn write_all(files: &[FileText]) -> Result<Written> {
     for (path, text) in files {
         let t = beside(path, "tmp");
         staged.push(t.clone());
-        if let Err(e) = std::fs::write(&t, text) {
+        if let Err(e) = std::fs::write(&t, text.as_ref()) {
             remove(&staged);
             return Err(io_error(path, e));
         }
@@ -127,21 +128,58 @@ pub fn write_all(files: &[FileText]) -> Result<Written> {
     Ok(Written { files: files.iter().map(|(p, _)| p.clone()).collect() })
 }
 
-/// Computes scenes and renders `<stem>.svg` and `<stem>.csv` for each, to go into `out`.
-fn render_scenes(scenes: &[SceneFile], out: &Path) -> Result<(Vec<Computed>, Vec<FileText>)> {
+/// A file to write as bytes (a PDF or a PNG as well as text).
+pub type FileBytes = (PathBuf, Vec<u8>);
+
+/// The files of one figure: `<stem>.<ext>` in each of `formats`, then `<stem>.csv` (the
+/// points) and `<stem>.json` (print size, model, axes' scales, series' roles).
+///
+/// ```
+/// use granshear::report::figure::{Figure, Format, Panel, Series};
+/// use granshear::report::reproduce::figure_files;
+/// let f = Figure::new("t", vec![Panel::new("x", "y", vec![Series::new("V", vec![(0.0, 1.0), (1.0, 0.0)])])]);
+/// let files = figure_files(&f, "fig", std::path::Path::new("out"), &[Format::Svg])?;
+/// let names: Vec<_> = files.iter().map(|(p, _)| p.display().to_string()).collect();
+/// assert_eq!(names, ["out/fig.svg", "out/fig.csv", "out/fig.json"]);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn figure_files(figure: &Figure, stem: &str, out: &Path, formats: &[Format]) -> Result<Vec<FileBytes>> {
+    let mut files = Vec::new();
+    for &format in formats {
+        files.push((out.join(format!("{stem}.{}", format.extension())), figure.render(format)?));
+    }
+    files.push((out.join(format!("{stem}.csv")), figure.to_csv().into_bytes()));
+    files.push((out.join(format!("{stem}.json")), figure.to_json().into_bytes()));
+    Ok(files)
+}
+
+/// Computes scenes and renders each one's [`figure_files`], to go into `out`.
+fn render_scenes(
+    scenes: &[SceneFile],
+    out: &Path,
+    formats: &[Format],
+) -> Result<(Vec<Computed>, Vec<FileBytes>)> {
     let computed = scenes.iter().map(|s| s.scene.compute()).collect::<Result<Vec<_>>>()?;
     let mut files = Vec::new();
     for (file, c) in scenes.iter().zip(&computed) {
-        files.push((out.join(format!("{}.svg", file.stem)), c.figure.to_svg()?));
-        files.push((out.join(format!("{}.csv", file.stem)), c.figure.to_csv()));
+        files.extend(figure_files(&c.figure, &file.stem, out, formats)?);
     }
     Ok((computed, files))
 }
 
-/// Computes scenes and writes `<stem>.svg` and `<stem>.csv` for each into `out`, all or
-/// nothing ([`write_all`]).
+/// Computes scenes and writes `<stem>.svg`, `<stem>.csv` and `<stem>.json` for each into
+/// `out`, all or nothing ([`write_all`]).
 pub fn write_scenes(scenes: &[SceneFile], out: &Path) -> Result<(Vec<Computed>, Written)> {
-    let (computed, files) = render_scenes(scenes, out)?;
+    write_scenes_as(scenes, out, &[Format::Svg])
+}
+
+/// [`write_scenes`] with the figures in each of `formats` (SVG, PDF, PNG).
+pub fn write_scenes_as(
+    scenes: &[SceneFile],
+    out: &Path,
+    formats: &[Format],
+) -> Result<(Vec<Computed>, Written)> {
+    let (computed, files) = render_scenes(scenes, out, formats)?;
     std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
     Ok((computed, write_all(&files)?))
 }
@@ -262,27 +300,37 @@ pub fn performance_section(reports: &Path) -> Result<String> {
 /// directory above `scenes_dir`; everything is computed before anything is written, and
 /// the files are written all or nothing.
 pub fn reproduce(scenes_dir: &Path, out: &Path) -> Result<Written> {
+    reproduce_as(scenes_dir, out, &[Format::Svg])
+}
+
+/// [`reproduce`] with the figures in each of `formats`; the CSVs, JSON sidecars and
+/// REPORT.md are written whatever the formats.
+pub fn reproduce_as(scenes_dir: &Path, out: &Path, formats: &[Format]) -> Result<Written> {
     let scenes = load_scenes(scenes_dir)?;
     let table = super::verify::render_table(&super::verify::run()?);
     let performance = performance_section(scenes_dir.parent().unwrap_or(Path::new(".")))?;
-    let (computed, mut files) = render_scenes(&scenes, out)?;
+    let (computed, mut files) = render_scenes(&scenes, out, formats)?;
     let mapping = super::rheology_panels::parameter_mapping(&Params::default(), &MuIParams::default())?;
     let beyond = format!("{BEYOND_PREAMBLE}\n\n{mapping}");
     let md = report_markdown(&scenes, &computed, Some(&table), Some(&beyond), Some(&performance));
-    let md = with_calibration(md, out, &mut files)?;
-    files.push((out.join("REPORT.md"), md));
+    let md = with_calibration(md, out, formats, &mut files)?;
+    files.push((out.join("REPORT.md"), md.into_bytes()));
     std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
     write_all(&files)
 }
 
 /// The report with its "Calibration" section ([`super::calibration::section`]) inserted
-/// before the performance section (or at the end), and the section's figures, SVG and CSV,
+/// before the performance section (or at the end), and the section's [`figure_files`]
 /// added to `files`.
-fn with_calibration(md: String, out: &Path, files: &mut Vec<FileText>) -> Result<String> {
+fn with_calibration(
+    md: String,
+    out: &Path,
+    formats: &[Format],
+    files: &mut Vec<FileBytes>,
+) -> Result<String> {
     let (section, figures) = super::calibration::section()?;
     for (stem, figure) in figures {
-        files.push((out.join(format!("{stem}.svg")), figure.to_svg()?));
-        files.push((out.join(format!("{stem}.csv")), figure.to_csv()));
+        files.extend(figure_files(&figure, &stem, out, formats)?);
     }
     Ok(match md.find("\n## Performance") {
         Some(at) => format!("{}\n{}{}", &md[..at], section.trim_end(), &md[at..]),

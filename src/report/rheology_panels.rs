@@ -25,7 +25,7 @@
 //! scenes and checks the limits stated here (μ_eff between μ and μ + μT/μN, μ(I) and the
 //! data law at Fr ∝ h, the exponents 5/2), and `reproduce` regenerates them byte for byte.
 
-use super::figure::{Panel, Series};
+use super::figure::{Panel, Role, Series};
 use crate::analytic::chute::{layer_length, VerticalChute};
 use crate::analytic::glass_beads::GlassBeads;
 use crate::analytic::mu_i::{chute::Chute, heap, incline::Incline};
@@ -124,15 +124,18 @@ pub fn friction_law<C: Closure>(
         }
         let law = low_inertia_law(closure, p)?;
         if models.paper {
-            series.push(Series::new(format!("model, {tag}"), model.clone()).with_parameter(P_UNIT, p));
+            series.push(
+                Series::new(format!("model, {tag}"), model.clone()).with_parameter(P_UNIT, p / params.f0),
+            );
         }
         if models.low_inertia {
             let points: Vec<(f64, f64)> =
                 grid.iter().map(|&i| (i, law.friction(i))).take_while(|&(_, m)| m <= top).collect();
             series.push(
-                Series::new(format!("μ + {} I^{{2}}, {tag}", sig(law.coefficient)), points)
+                Series::new(format!("law μ + c I^{{2}}, {tag}"), points)
                     .dashed()
-                    .with_parameter(P_UNIT, p),
+                    .with_parameter(P_UNIT, p / params.f0)
+                    .with_role(Role::Law),
             );
         }
         // Where the small-I law is within 1 % of μ_eff − μ: the first grid point beyond.
@@ -169,10 +172,10 @@ pub fn friction_law<C: Closure>(
     Ok(drawn)
 }
 
-/// The swept pressure's name with its unit, for the figure CSV's `parameter` column.
-const P_UNIT: &str = "P/(ρgD)";
+/// The swept pressure as every figure names it, P/(ρgDF0) (the CSV's `parameter` column).
+const P_UNIT: &str = "P/(ρgDF_{0})";
 /// The swept angle's name with its unit.
-const THETA_UNIT: &str = "θ (deg)";
+const THETA_UNIT: &str = "θ/°";
 
 /// Local exponents d ln y/d ln x of a curve on a log grid, by centred differences (one-sided
 /// at the ends): the curves are smooth, and the grid is the figure's own.
@@ -260,10 +263,10 @@ pub fn flow_rule(
         }
         if models.data {
             series.push(
-                Series::new("data: Fr = β h/h_{stop}".to_string(), data.clone())
-                    .marked()
+                Series::new("bead law Fr = β h/h_{stop}".to_string(), data.clone())
                     .in_own_colour()
-                    .with_parameter(THETA_UNIT, degrees),
+                    .with_parameter(THETA_UNIT, degrees)
+                    .with_role(Role::Law),
             );
         }
         drawn
@@ -348,7 +351,7 @@ pub fn chute_profiles(
         let half_width = profile.z[profile.z.len() - 1];
         if models.paper {
             let curve = profile.z.iter().copied().zip(profile.velocity.iter().copied()).collect();
-            series.push(Series::new(format!("model, {tag}"), curve).with_parameter(P_UNIT, p));
+            series.push(Series::new(format!("model, {tag}"), curve).with_parameter(P_UNIT, p / params.f0));
         }
         let mu_i_text = match mu_i_chute(mu_i, p, half_width)? {
             MuIChute::Flows(chute) => {
@@ -357,8 +360,11 @@ pub fn chute_profiles(
                         .into_iter()
                         .map(|x| Ok((x, chute.velocity(x)? / chute.plug_velocity())))
                         .collect::<Result<Vec<_>>>()?;
-                    series
-                        .push(Series::new(format!("μ(I), {tag}"), curve).dashed().with_parameter(P_UNIT, p));
+                    series.push(
+                        Series::new(format!("μ(I), {tag}"), curve)
+                            .dashed()
+                            .with_parameter(P_UNIT, p / params.f0),
+                    );
                 }
                 format!(
                     "μ(I) in the same chute: plug to x* = {} D, Vplug − Vw = {} √(gD)",
@@ -378,11 +384,7 @@ pub fn chute_profiles(
             sig(jump),
         ));
     }
-    drawn.panels.push(Panel::new(
-        "distance from the mid-plane (D)",
-        "(V − V_{w})/(V_{plug} − V_{w})",
-        series,
-    ));
+    drawn.panels.push(Panel::new("distance from the mid-plane/D", "(V − V_{w})/(V_{plug} − V_{w})", series));
     Ok(drawn)
 }
 
@@ -437,8 +439,8 @@ pub fn chute_widths(
         );
     }
     let x = "P/(ρgDF_{0})";
-    drawn.panels.push(Panel::new(x, "plug half-width (D)", plugs));
-    drawn.panels.push(Panel::new(x, "shear-layer width (D)", layers));
+    drawn.panels.push(Panel::new(x, "plug half-width/D", plugs));
+    drawn.panels.push(Panel::new(x, "shear-layer width/D", layers));
     let ends = |v: &[(f64, f64)]| match (v.first(), v.last()) {
         (Some(a), Some(b)) => {
             format!("from {} D at P/F0 = {} to {} D at {}", sig(a.1), sig(a.0), sig(b.1), sig(b.0))

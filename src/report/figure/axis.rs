@@ -100,7 +100,7 @@ impl Axis {
     /// assert_eq!(labels, ["−0.05", "−0.04", "−0.03", "−0.02", "−0.01", "0"]);
     /// let log: Vec<String> = Axis { low: 0.05, high: 2e5, log: true }
     ///     .ticks().into_iter().map(|t| t.label).filter(|l| !l.is_empty()).collect();
-    /// assert_eq!(log, ["10^{-1}", "10^{0}", "10^{1}", "10^{2}", "10^{3}", "10^{4}", "10^{5}"]);
+    /// assert_eq!(log, ["10^{−1}", "10^{0}", "10^{1}", "10^{2}", "10^{3}", "10^{4}", "10^{5}"]);
     /// assert!(Axis { low: 1.1, high: 1.9, log: true }.ticks().len() >= 3);
     /// ```
     pub fn ticks(&self) -> Vec<Tick> {
@@ -170,7 +170,7 @@ fn scientific(value: f64, step_exponent: i32) -> String {
     let e = value.abs().log10().floor() as i32;
     let digits = (e - step_exponent).max(0) as usize;
     let mantissa = format!("{:.*}", digits, value / 10f64.powi(e));
-    signed(format!("{mantissa}×10^{{{e}}}"))
+    signed(format!("{mantissa}×10^{{{}}}", signed(e.to_string())))
 }
 
 fn log_ticks(low: f64, high: f64) -> Vec<Tick> {
@@ -183,7 +183,7 @@ fn log_ticks(low: f64, high: f64) -> Vec<Tick> {
         for n in (first - 1)..=last {
             let decade = scaled(1, n);
             if n >= first && n.rem_euclid(stride) == 0 {
-                ticks.push(Tick { value: decade, label: format!("10^{{{n}}}") });
+                ticks.push(Tick { value: decade, label: format!("10^{{{}}}", signed(n.to_string())) });
             }
             if stride == 1 && decades <= 6 {
                 ticks.extend(
@@ -220,7 +220,7 @@ fn log_ticks(low: f64, high: f64) -> Vec<Tick> {
             let label = if fixed {
                 format!("{:.*}", (-n).max(0) as usize, value)
             } else {
-                format!("{m}×10^{{{n}}}")
+                format!("{m}×10^{{{}}}", signed(n.to_string()))
             };
             Tick { value, label }
         })

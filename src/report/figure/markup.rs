@@ -98,36 +98,26 @@ pub fn plain(label: &str) -> String {
         .collect()
 }
 
-/// An estimate of the drawn width of a label in pixels at `size` px, from DejaVu Sans
-/// advance widths (scripts are drawn at 70 %), for laying out legends and margins and for
-/// placing centred labels that hold scripts (see [`svg_content`]).
-pub(crate) fn width(label: &str, size: f64) -> f64 {
+/// The drawn width of a label at `size` (in the unit of `size`), from the advance widths
+/// of the shipped font ([`super::font`]), scripts at [`SCRIPT_SCALE`]; for laying out
+/// legends and margins and for placing labels that hold scripts (see [`svg_text`]).
+///
+/// ```
+/// use granshear::report::figure::markup::width;
+/// assert!(width("Q_{heap}", 7.0) < width("Qheap", 7.0));
+/// ```
+pub fn width(label: &str, size: f64) -> f64 {
     runs(label)
         .iter()
         .map(|(text, shift)| {
             let scale = if *shift == Shift::Base { 1.0 } else { SCRIPT_SCALE };
-            text.chars().map(advance).sum::<f64>() * size * scale
+            super::font::advance(text, size * scale)
         })
         .sum()
 }
 
-/// The advance width of a glyph of DejaVu Sans, in em (rounded to the nearest 0.05 and
-/// grouped; the rare glyph not listed counts as 0.62).
-fn advance(c: char) -> f64 {
-    match c {
-        ' ' | '.' | ',' | ':' | ';' | '\'' | '!' | '·' | 'i' | 'j' | 'l' | 'I' | 'J' | '|' => 0.3,
-        '(' | ')' | '[' | ']' | '{' | '}' | '/' | 't' | 'f' | 'r' | '-' => 0.37,
-        's' | 'z' | 'c' | '°' | '"' => 0.53,
-        'm' | 'W' | '—' => 0.95,
-        'w' | 'M' | '%' => 0.85,
-        '=' | '+' | '−' | '×' | '<' | '>' | '≲' | '≈' | '∝' => 0.84,
-        'A'..='Z' => 0.7,
-        _ => 0.62,
-    }
-}
-
-/// The size of a script run relative to the text around it.
-pub(crate) const SCRIPT_SCALE: f64 = 0.7;
+/// The size of a script run relative to the text around it: 7 pt text has 5.25 pt scripts.
+pub const SCRIPT_SCALE: f64 = 0.75;
 
 /// Where a label's anchor point sits along it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -138,7 +128,7 @@ pub(crate) enum Anchor {
 }
 
 /// A `<text>` element at (x, y) of `size` px holding `label`, escaped, each script run a
-/// `<tspan>` at 70 % size shifted by `dy` in px (which every viewer honours, unlike
+/// `<tspan>` at 75 % size shifted by `dy` in px (which every viewer honours, unlike
 /// `baseline-shift`) with the baseline restored after it. A label holding scripts is
 /// placed by its estimated [`width`] rather than by `text-anchor`, because renderers such
 /// as cairosvg anchor each `<tspan>` on its own and scatter a centred label.

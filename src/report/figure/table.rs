@@ -1,13 +1,13 @@
 //! The figure's numbers as CSV (RFC 4180, written by the `csv` crate), in long form: one
-//! row per drawn point, with the panel's axes and the series' swept parameter as columns.
+//! row per drawn point, with the panel's axes, the series' role and its swept parameter as columns.
 
 use super::markup::plain;
 use super::Figure;
 use crate::format::{csv_text, shortest};
 
 /// The header row of [`Figure::to_csv`].
-pub const HEADER: [&str; 8] =
-    ["panel", "x_axis", "y_axis", "series", "parameter", "parameter_value", "x", "y"];
+pub const HEADER: [&str; 9] =
+    ["panel", "x_axis", "y_axis", "series", "role", "parameter", "parameter_value", "x", "y"];
 
 pub(super) fn figure_csv(figure: &Figure) -> String {
     let mut rows = vec![HEADER.iter().map(|h| h.to_string()).collect::<Vec<_>>()];
@@ -25,6 +25,7 @@ pub(super) fn figure_csv(figure: &Figure) -> String {
                     x_axis.clone(),
                     y_axis.clone(),
                     label.clone(),
+                    series.role.name().to_string(),
                     name.clone(),
                     value.clone(),
                     shortest(x),

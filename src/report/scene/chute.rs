@@ -9,7 +9,7 @@ use crate::analytic::chute::{self as closed_chute, VerticalChute};
 use crate::error::Result;
 use crate::model::inputs::Input;
 use crate::numeric::chute::ChuteSolver;
-use crate::report::figure::Panel;
+use crate::report::figure::{Panel, Role};
 
 /// The (flow, layout) rows drawn here.
 pub(super) const LAYOUTS: &[LayoutSpec] = &[
@@ -72,8 +72,9 @@ impl Scene {
                         .map(|(&(x, v), &zz)| Ok((x, fit.velocity_fit(zz)? - v)))
                         .collect::<Result<_>>()?;
                     velocity.push(
-                        series(format!("eq. eq:fit − exact, {tag}"), points, false)
-                            .with_parameter(P, p / params.f0),
+                        series(format!("fit (20) − exact, {tag}"), points, false)
+                            .with_parameter(P, p / params.f0)
+                            .with_role(Role::Fit),
                     );
                     continue;
                 }
@@ -83,7 +84,9 @@ impl Scene {
                 let points =
                     z.iter().map(|&zz| Ok((zz / length, fit.velocity_fit(zz)?))).collect::<Result<_>>()?;
                 velocity.push(
-                    series(format!("fit (eq. eq:fit), {tag}"), points, true).with_parameter(P, p / params.f0),
+                    series(format!("fit, eq. (20), {tag}"), points, true)
+                        .with_parameter(P, p / params.f0)
+                        .with_role(Role::Fit),
                 );
             }
             if self.wants(Output::Compaction) && layout == Layout::Profiles {

@@ -9,7 +9,7 @@ use crate::asymptotics::heap_surface;
 use crate::error::Result;
 use crate::model::inputs::Input;
 use crate::numeric::free_surface::FreeSurface;
-use crate::report::figure::Panel;
+use crate::report::figure::{Panel, Role};
 use crate::report::rheology_panels::heap_statement;
 
 /// The (flow, layout) rows drawn here.
@@ -58,6 +58,7 @@ impl Scene {
     /// θ; the velocity loss near the surface and V/√(gD) against z/D when asked.
     fn heap_profiles(&self, run: &mut Run) -> Result<Vec<Panel>> {
         let mut curves = Vec::new();
+        let mut compaction = Vec::new();
         let mut loss = Vec::new();
         let mut absolute = Vec::new();
         for theta in self.cases(Input::Theta)? {
@@ -108,7 +109,8 @@ impl Scene {
                 );
                 loss.push(
                     series(format!("z^{{3/2}} law (Bagnold layer), {tag}"), law, true)
-                        .with_parameter(THETA, theta),
+                        .with_parameter(THETA, theta)
+                        .with_role(Role::Law),
                 );
             }
             if self.wants(Output::VelocityFit) {
@@ -119,7 +121,9 @@ impl Scene {
                     .map(|(&x, &z)| Ok((x, heap.velocity_fit(z)?)))
                     .collect::<Result<_>>()?;
                 curves.push(
-                    series(format!("fit (eq. vsimpl), {tag}"), points, true).with_parameter(THETA, theta),
+                    series(format!("fit, eq. (12), {tag}"), points, true)
+                        .with_parameter(THETA, theta)
+                        .with_role(Role::Fit),
                 );
             }
             if self.wants(Output::Compaction) {
@@ -129,7 +133,7 @@ impl Scene {
                     .zip(&depths)
                     .map(|(&x, &z)| Ok((x, heap.reduced_compaction(z)?)))
                     .collect::<Result<_>>()?;
-                curves.push(
+                compaction.push(
                     series(format!("(φ − φ_{{m}})/(φ_{{M}} − φ_{{m}}), {tag}"), points, false)
                         .with_parameter(THETA, theta),
                 );
@@ -139,16 +143,19 @@ impl Scene {
             run.notes.push(heap_statement(&self.mu_i.params()?, &self.cases(Input::Theta)?)?);
         }
         let mut panels = Vec::new();
-        if !curves.is_empty() {
-            let y = match (
-                self.wants(Output::Compaction),
-                self.wants(Output::Velocity) || self.wants(Output::VelocityFit),
-            ) {
-                (true, true) => "V/V(0), (φ − φ_{m})/(φ_{M} − φ_{m})",
-                (true, false) => "(φ − φ_{m})/(φ_{M} − φ_{m})",
-                _ => "V/V(0)",
-            };
-            panels.push(panel("z/L(θ)", y, curves));
+        // A zoom near the surface (extent below one L) draws velocity and compaction on
+        // axes of their own, so that each narrows to its range there.
+        let zoom = self.extent.is_some_and(|e| e < 1.0);
+        if zoom || curves.is_empty() || compaction.is_empty() {
+            if !curves.is_empty() {
+                panels.push(panel("z/L(θ)", "V/V(0)", curves));
+            }
+            if !compaction.is_empty() {
+                panels.push(panel("z/L(θ)", "(φ − φ_{m})/(φ_{M} − φ_{m})", compaction));
+            }
+        } else {
+            curves.extend(compaction);
+            panels.push(panel("z/L(θ)", "V/V(0), (φ − φ_{m})/(φ_{M} − φ_{m})", curves));
         }
         if !loss.is_empty() {
             panels.push(panel("z/L(θ)", "(V(0) − V)/V(0)", loss).log_x().log_y());
@@ -171,12 +178,12 @@ impl Scene {
         if self.wants(Output::Thickness) {
             let points =
                 thetas.iter().zip(&heaps).map(|(&t, h)| (t, run.params.phi_max * h.thickness())).collect();
-            curves.push(series("l(θ) = φ_{M} L(θ)/D".to_string(), points, false));
+            curves.push(series("ℓ(θ) = φ_{M} L(θ)/D".to_string(), points, false));
         }
-        Ok(vec![panel("θ (deg)", "Q_{heap}/(D√(gD)), l(θ)", curves).log_y()])
+        Ok(vec![panel("θ/°", "Q_{heap}/(D√(gD)), ℓ(θ)", curves).log_y()])
     }
 
-    /// The fit of eq. vsimpl minus the exact V/V(0), one curve per θ.
+    /// The fit of eq. (12) minus the exact V/V(0), one curve per θ.
     fn heap_fit_error(&self, run: &mut Run) -> Result<Vec<Panel>> {
         let mut curves = Vec::new();
         for theta in self.cases(Input::Theta)? {
@@ -194,8 +201,9 @@ impl Scene {
                 .map(|((&x, &z), &v)| Ok((x, heap.velocity_fit(z)? - v / v0)))
                 .collect::<Result<_>>()?;
             curves.push(
-                series(format!("eq. vsimpl − exact, θ = {theta}°"), points, false)
-                    .with_parameter(THETA, theta),
+                series(format!("fit (12) − exact, θ = {theta}°"), points, false)
+                    .with_parameter(THETA, theta)
+                    .with_role(Role::Fit),
             );
         }
         Ok(vec![panel("z/L(θ)", "V/V(0): fit − exact", curves)])

@@ -275,7 +275,7 @@ pub struct Scene {
 }
 
 /// The swept inputs' names with units, for the figure CSV's `parameter` column.
-const THETA: &str = "θ (deg)";
+const THETA: &str = "θ/°";
 const P: &str = "P/(ρgDF_{0})";
 const S: &str = "S/(ρgD)";
 
@@ -463,11 +463,23 @@ impl Scene {
             None => 0,
         };
         Ok(Computed {
-            figure: Figure::new(self.title.clone(), panels).in_columns(columns),
+            figure: Figure::new(self.title.clone(), panels)
+                .in_columns(columns)
+                .with_model(params, self.closure_name()),
             evaluations: run.evaluations,
             params,
             notes: run.notes,
         })
+    }
+
+    /// The closure as the JSON sidecar names it: its kind, with its parameter if it has one.
+    fn closure_name(&self) -> String {
+        match self.closure {
+            ClosureSpec::LinearFriction { mu_loose } => {
+                format!("{} (mu_loose = {mu_loose})", self.closure.name())
+            }
+            _ => self.closure.name().to_string(),
+        }
     }
 
     fn grid(&self, end: f64) -> Vec<f64> {

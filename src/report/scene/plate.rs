@@ -10,7 +10,7 @@ use crate::error::Result;
 use crate::model::inputs::Input;
 use crate::numeric::free_surface::FreeSurface;
 use crate::numeric::profile::uniform_grid;
-use crate::report::figure::Panel;
+use crate::report::figure::{Panel, Role};
 
 /// The (flow, layout) rows drawn here.
 pub(super) const LAYOUTS: &[LayoutSpec] = &[
@@ -58,8 +58,8 @@ impl Scene {
                 .push((r, Plate::new(&run.params, theta.to_radians(), r * l, 0.0)?.flux_small_h() / q_heap));
         }
         let curves = vec![
-            series("Q_{plate}/Q_{heap}, exact (eq. qplate)".to_string(), exact, false),
-            series("h^{5/2} law (eq. qsimp)".to_string(), small_h, true),
+            series("Q_{plate}/Q_{heap}, exact, eq. (13)".to_string(), exact, false),
+            series("h^{5/2} law, eq. (14)".to_string(), small_h, true).with_role(Role::Law),
         ];
         Ok(vec![panel("h/L(θ)", "Q_{plate}/Q_{heap} (V_{s} = 0)", curves).log_x().log_y()])
     }
