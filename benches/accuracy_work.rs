@@ -1,7 +1,11 @@
 //! Run time against error: every integrator and tolerance on the same scalars,
 //! timed by criterion, its error measured against the mpmath references of `tests/data/`.
-//! Writes `reports/accuracy-work.md` (the table) and `reports/accuracy-work.svg` (error
-//! against time per call, log–log, one curve per method).
+//! Writes `reports/accuracy-work.md` (the table) and two figures of error against time per
+//! call (log–log, one marked curve per method), each with its CSV and JSON sidecar:
+//! `reports/accuracy-work.{svg,csv,json}` for the c_Q integrators and
+//! `reports/accuracy-work-profiles.{svg,csv,json}` for the flux and the profiles (two
+//! figures, so that each has few enough series for colours a colour-blind reader tells
+//! apart).
 //!
 //! Run with `cargo bench --bench accuracy_work` (about one minute). With `-- --replot` it
 //! times nothing: it recomputes the errors (deterministic) and takes each time per call
@@ -15,7 +19,7 @@ use granshear::numeric::free_surface::FreeSurface;
 use granshear::numeric::gravity::GravityShear;
 use granshear::numeric::ode::Dop853;
 use granshear::numeric::quad::TanhSinh;
-use granshear::report::figure::{Figure, Panel, Series};
+use granshear::report::figure::{Figure, Panel, Role, Series};
 use granshear::special::polylog::log_power_integral;
 use granshear::Params;
 use std::fmt::Write as _;
@@ -175,8 +179,29 @@ fn main() {
         };
     }
     std::fs::write(reports.join("accuracy-work.md"), table(&points)).unwrap();
-    std::fs::write(reports.join("accuracy-work.svg"), svg(&points)).unwrap();
-    println!("wrote reports/accuracy-work.md and reports/accuracy-work.svg");
+    let (integrators, profiles): (Vec<&Point>, Vec<&Point>) =
+        points.iter().partition(|p| p.method.starts_with("c_Q"));
+    for (stem, title, points) in [
+        (
+            "accuracy-work",
+            "Run time against error: the integrators of c_Q on the mpmath references",
+            integrators,
+        ),
+        (
+            "accuracy-work-profiles",
+            "Run time against error: flux and profiles on the mpmath references",
+            profiles,
+        ),
+    ] {
+        let figure = figure(title, &points);
+        for (ext, text) in
+            [("svg", figure.to_svg().unwrap()), ("csv", figure.to_csv()), ("json", figure.to_json())]
+        {
+            std::fs::write(reports.join(format!("{stem}.{ext}")), text).unwrap();
+        }
+        println!("wrote reports/{stem}.svg, .csv and .json");
+    }
+    println!("wrote reports/accuracy-work.md");
 }
 
 /// The time per call of `method` at `setting` in a table written by [`table`].
@@ -205,7 +230,7 @@ fn table(points: &[Point]) -> String {
          largest error over its seven depths inside a 10⁴-depth profile, timed per profile). An exact result (error 0) is drawn at the figure's axis floor as an open triangle.\n\n\
          | method | setting | relative error | time per call |\n|---|---|---|---|\n",
     );
-    for m in methods_in_order(points) {
+    for m in methods_in_order_of(&points.iter().collect::<Vec<_>>()) {
         for p in points.iter().filter(|p| p.method == m) {
             let error = if p.error == 0.0 { "0 (exact)".to_string() } else { format!("{:.1e}", p.error) };
             let _ = writeln!(s, "| {} | {} | {error} | {} |", p.method, p.setting, human(p.seconds));
@@ -214,8 +239,26 @@ fn table(points: &[Point]) -> String {
     s
 }
 
+/// Error against time per call on log–log axes, one marked curve per method, drawn by the
+/// library's figure writer; an exact result (error 0) sits at the axis floor as an open
+/// triangle with a legend note. The points are measurements: data, drawn as markers only.
+fn figure(title: &str, points: &[&Point]) -> Figure {
+    let owned: Vec<&Point> = points.to_vec();
+    let series = methods_in_order_of(&owned)
+        .into_iter()
+        .map(|m| {
+            let curve = owned.iter().filter(|p| p.method == m).map(|p| (p.seconds, p.error)).collect();
+            Series::new(m.replace("c_Q", "c_{Q}").replace("1e4", "10^{4}").replace("phi", "φ"), curve)
+                .marked()
+                .with_role(Role::Data)
+        })
+        .collect();
+    let panel = Panel::new("time per call, t/s", "relative error against mpmath", series).log_x().log_y();
+    Figure::new(title, vec![panel])
+}
+
 /// Each method once, in order of first appearance (the crate's two rules alternate).
-fn methods_in_order(points: &[Point]) -> Vec<&'static str> {
+fn methods_in_order_of(points: &[&Point]) -> Vec<&'static str> {
     let mut methods = Vec::new();
     for p in points {
         if !methods.contains(&p.method) {
@@ -223,24 +266,4 @@ fn methods_in_order(points: &[Point]) -> Vec<&'static str> {
         }
     }
     methods
-}
-
-/// Error against time per call on log–log axes, one marked curve per method, drawn by the
-/// library's figure writer; an exact result (error 0) sits at the axis floor as an open
-/// triangle with a legend note.
-fn svg(points: &[Point]) -> String {
-    let series = methods_in_order(points)
-        .into_iter()
-        .map(|m| {
-            let curve = points.iter().filter(|p| p.method == m).map(|p| (p.seconds, p.error)).collect();
-            Series::new(m.replace("c_Q", "c_{Q}").replace("1e4", "10^{4}"), curve).marked()
-        })
-        .collect();
-    let panel = Panel::new("time per call (s)", "relative error against mpmath", series).log_x().log_y();
-    Figure::new(
-        "Run time against error: every integrator and tolerance on the mpmath references",
-        vec![panel],
-    )
-    .to_svg()
-    .unwrap()
 }

@@ -26,7 +26,7 @@ fn run() -> granshear::error::Result<()> {
     let degrees = angles.map(|a| a.to_string()).join(", ");
     let toml = format!(
         r#"title = "Heap profiles for θ = {degrees}°, μ = 0.40"
-caption = "V/V(0) and (φ − φm)/Δ against z/L(θ): in these units the profiles of all angles collapse (eq. vsimpl). Built in code by examples/scene_in_code.rs."
+caption = "V/V(0) and (φ − φm)/Δ against z/L(θ): in these units the profiles of all angles collapse (eq. 12). Built in code by examples/scene_in_code.rs."
 flow = "heap"
 layout = "profiles"
 outputs = ["velocity", "compaction"]

@@ -196,9 +196,9 @@ fn the_friction_law_scene_stays_between_the_model_limits_and_draws_jop_mu_i() {
     }
     // The small-I law of the paper's closure has c = μT0 e^{2P/F0} (μT0 = 1; derived in
     // numeric::flows::friction_law): e = 2.718 at P/F0 = 1/2, e² = 7.389 at 1, to four digits.
-    assert!(
-        series_starting(&c, 0, "μ + 2.718 I").len() == 1 && series_starting(&c, 0, "μ + 7.389 I").len() == 1
-    );
+    // The figure labels the law `law μ + c I²`; the report's notes give each c.
+    assert_eq!(series_starting(&c, 0, "law μ + c I").len(), 4);
+    assert!(c.notes[0].contains("c = 2.718") && c.notes[1].contains("c = 7.389"), "{:?}", c.notes);
     assert_eq!(c.notes.len(), 4);
 }
 
@@ -211,7 +211,7 @@ fn the_incline_scene_draws_the_data_law_and_mu_i_at_their_formulas() {
     for (panel, theta) in [22.0f64, 25.0, 28.0].into_iter().enumerate() {
         let tan = theta.to_radians().tan();
         let h_stop = a * (t2 - tan) / (tan - t1);
-        let data = &series_starting(&c, panel, "data")[0];
+        let data = &series_starting(&c, panel, "bead law")[0];
         assert!((data.points[0].0 - 1.0).abs() < 1e-12 && (data.points[0].1 - beta).abs() < 1e-12);
         let last = data.points[data.points.len() - 1];
         assert!((last.0 * h_stop - 50.0).abs() < 1e-9, "h runs to 50 D");

@@ -258,7 +258,8 @@ fn write_figure(md: &mut String, file: &SceneFile, c: &Computed) {
 
 /// The measurements the benches commit next to the scenes, as REPORT.md's performance
 /// section: the targets of `cargo bench --bench hot` (`targets.md`), the run-time-against-
-/// error plot and table of `cargo bench --bench accuracy_work` (`accuracy-work.{svg,md}`)
+/// error plots and table of `cargo bench --bench accuracy_work` (`accuracy-work.{svg,md}`,
+/// `accuracy-work-profiles.svg`)
 /// and the scipy peer table of `benches/peers/scipy_peer.py` (`peer.md`). Reproduce only
 /// reads them: timings belong to a bench run, not to every regeneration of the report.
 /// A file not yet written is named with the command that writes it.
@@ -284,7 +285,8 @@ pub fn performance_section(reports: &Path) -> Result<String> {
     let _ = writeln!(md, "### Targets\n\n{}\n", read("targets.md", "cargo bench --bench hot")?);
     let _ = writeln!(
         md,
-        "### Run time against error\n\n![error against time per call](accuracy-work.svg)\n\n{}\n",
+        "### Run time against error\n\n![error against time per call, the integrators of c_Q](accuracy-work.svg)\n\n\
+         ![error against time per call, flux and profiles](accuracy-work-profiles.svg)\n\n{}\n",
         read("accuracy-work.md", "cargo bench --bench accuracy_work")?
     );
     let _ = writeln!(
@@ -330,7 +332,7 @@ fn with_calibration(
 ) -> Result<String> {
     let (section, figures) = super::calibration::section()?;
     for (stem, figure) in figures {
-        files.extend(figure_files(&figure, &stem, out, formats)?);
+        files.extend(figure_files(&figure, stem, out, formats)?);
     }
     Ok(match md.find("\n## Performance") {
         Some(at) => format!("{}\n{}{}", &md[..at], section.trim_end(), &md[at..]),

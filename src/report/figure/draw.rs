@@ -22,6 +22,8 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use std::fmt::Write as _;
 
+/// The attribute that marks an axis label (the figure tests read it).
+const AXIS_LABEL: &str = " class=\"axis-label\"";
 /// Canvas units per point: the one scale of every absolute size.
 pub const PT: f64 = 100.0;
 /// Tick labels, pt.
@@ -58,7 +60,7 @@ struct Curve {
 }
 
 /// One panel placed on the page.
-pub(super) struct Placed<'a> {
+struct Placed<'a> {
     panel: &'a Panel,
     x: Axis,
     y: Axis,
@@ -68,10 +70,10 @@ pub(super) struct Placed<'a> {
     /// The cell's left edge (the y label and the letter sit there).
     cell_x: f64,
     curves: Vec<Curve>,
-    pub(super) entries: Vec<Entry>,
+    entries: Vec<Entry>,
     legend: Option<Rect>,
     /// The legend's columns of entries (more than one in a band above the frame).
-    pub(super) legend_columns: usize,
+    legend_columns: usize,
 }
 
 impl Placed<'_> {
@@ -158,7 +160,14 @@ pub(super) fn render(figure: &Figure) -> Result<String> {
     // right margin every panel then shares (so that the frames stay aligned), or, where
     // that would leave the axes too narrow, above the frame in columns, in a top band
     // every panel shares.
-    let mut right = 6.0;
+    // Room on the right for half the widest x tick label, centred on the frame's edge.
+    let widest_x = axes
+        .iter()
+        .flat_map(|(x, _)| x.ticks())
+        .map(|t| markup::width(&t.label, TICK_FONT))
+        .fold(0.0, f64::max);
+    let base_right = f64::max(6.0, widest_x / 2.0 + 1.0);
+    let mut right = base_right;
     // The band above each row's frames that holds the legends placed above them.
     let mut bands = vec![0.0; rows];
     let mut above = false;
@@ -193,7 +202,7 @@ pub(super) fn render(figure: &Figure) -> Result<String> {
         }
         let beside = outside.iter().map(|&i| legend::size(&placed[i].entries, 1).0).fold(0.0, f64::max);
         if cell_w - left - (5.0 + beside) >= 0.55 * cell_w {
-            right = 5.0 + beside;
+            right = f64::max(base_right, 5.0 + beside);
         } else {
             above = true;
             for &i in &outside {
@@ -530,7 +539,7 @@ fn draw(figure: &Figure, placed: &[Placed], width: f64, height: f64, lettered: b
                 c(box_.h)
             );
             for (k, e) in p.entries.iter().enumerate() {
-                let (x, row) = legend::slot(p, box_, k);
+                let (x, row) = legend::slot(&p.entries, p.legend_columns, box_, k);
                 let x = x + legend::SAMPLE + legend::GAP;
                 let _ = writeln!(
                     s,
@@ -561,10 +570,10 @@ fn draw(figure: &Figure, placed: &[Placed], width: f64, height: f64, lettered: b
         let _ = writeln!(
             s,
             "{}",
-            text(f.x + f.w / 2.0, x_label_y, LABEL_FONT, Anchor::Middle, &p.panel.x_label, "")
+            text(f.x + f.w / 2.0, x_label_y, LABEL_FONT, Anchor::Middle, &p.panel.x_label, AXIS_LABEL)
         );
         let (ly, lx) = (f.y + f.h / 2.0, p.cell_x + 1.0 + 0.85 * LABEL_FONT);
-        let rotate = format!(" transform=\"rotate(-90 {} {})\"", c(lx), c(ly));
+        let rotate = format!("{AXIS_LABEL} transform=\"rotate(-90 {} {})\"", c(lx), c(ly));
         let _ = writeln!(s, "{}", text(lx, ly, LABEL_FONT, Anchor::Middle, &p.panel.y_label, &rotate));
         for m in &p.panel.markers {
             let x = p.to_pt((m.x, p.y.low)).0;
@@ -607,7 +616,7 @@ fn draw_legend(area: &DrawingArea<SVGBackend, plotters::coord::Shift>, p: &Place
         ShapeStyle::from(RGBColor(0x99, 0x99, 0x99)).stroke_width(c(THIN) as u32),
     )))?;
     for (k, e) in p.entries.iter().enumerate() {
-        let (a, row) = legend::slot(p, b, k);
+        let (a, row) = legend::slot(&p.entries, p.legend_columns, b, k);
         let z = a + legend::SAMPLE;
         let colour = if e.neutral { RGBColor(0x44, 0x44, 0x44) } else { rgb(e.style.hex()) };
         if e.line {

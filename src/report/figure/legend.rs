@@ -52,10 +52,10 @@ pub(super) struct Entry {
 /// The legend of a panel whose series are kinds (exact, fit, law) times cases (values of
 /// a swept input), with labels `kind, name = value`: one row per case in its colour and
 /// marker, then one row per kind in its dash, in grey — instead of a row per series,
-/// when that is shorter. `None` when the labels do not split so, when some curves were
-/// merged (`distinct` false), or with fewer than two cases.
+/// when that is shorter; with one case, its tag once as a heading. `None` when no label
+/// splits so or when some curves were merged (`distinct` false).
 pub(super) fn factored(panel: &super::Panel, styles: &[(Style, bool)], distinct: bool) -> Option<Vec<Entry>> {
-    if !distinct || panel.series.len() < 3 {
+    if !distinct {
         return None;
     }
     let mut cases: Vec<(String, Style)> = Vec::new();
@@ -81,15 +81,34 @@ pub(super) fn factored(panel: &super::Panel, styles: &[(Style, bool)], distinct:
             }),
         }
     }
-    if cases.len() < 2 {
+    if cases.is_empty() {
         return None;
+    }
+    if cases.len() == 1 {
+        // One case: its tag once, as the legend's heading, and each series by its kind.
+        let (tag, _) = cases.remove(0);
+        let mut entries = vec![Entry {
+            label: tag,
+            style: Style { marker: None, ..styles[0].0 },
+            line: false,
+            zero_marker: false,
+            neutral: true,
+        }];
+        for (series, &(style, joined)) in panel.series.iter().zip(styles) {
+            let label = match series.label.rsplit_once(", ") {
+                Some((kind, tag)) if tag.contains(" = ") && series.parameter.is_some() => kind.to_string(),
+                _ => series.label.clone(),
+            };
+            entries.push(Entry { label, style, line: joined, zero_marker: false, neutral: false });
+        }
+        return Some(entries);
     }
     let mut entries: Vec<Entry> = cases
         .into_iter()
         .map(|(label, style)| Entry { label, style, line: true, zero_marker: false, neutral: false })
         .collect();
     // A single solid kind is what the axis says; it needs no row.
-    if !(kinds.len() == 1 && !kinds[0].1) {
+    if kinds.len() != 1 || kinds[0].1 {
         entries.extend(kinds.into_iter().map(|(label, dashed, joined)| Entry {
             label,
             style: Style { colour: 6, dashed, marker: None, every_point: false },
@@ -120,12 +139,12 @@ pub(super) fn columns_within(entries: &[Entry], width: f64) -> usize {
     fit.clamp(1, entries.len().max(1))
 }
 
-/// Where entry `k` of a placed legend `b` starts: its sample's left end and its row's
+/// Where entry `k` of a legend `b` of `columns` columns starts: its sample's left end and its row's
 /// middle, pt (entries fill the rows first, left to right).
-pub(super) fn slot(p: &super::draw::Placed, b: Rect, k: usize) -> (f64, f64) {
-    let columns = p.legend_columns.max(1);
+pub(super) fn slot(entries: &[Entry], columns: usize, b: Rect, k: usize) -> (f64, f64) {
+    let columns = columns.max(1);
     let (column, row) = (k % columns, k / columns);
-    let x = b.x + PAD + column as f64 * column_width(&p.entries);
+    let x = b.x + PAD + column as f64 * column_width(entries);
     (x, b.y + PAD + ROW * (row as f64 + 0.5))
 }
 

@@ -327,7 +327,7 @@ impl Series {
 /// let panel = Panel::new("z/D", "V", vec![Series::new("V", vec![(0.0, 1.0), (10.0, 0.0)])])
 ///     .with_marker(Marker { x: 3.19, label: "z_{c}".into() });
 /// let svg = Figure::new("t", vec![panel]).to_svg()?;
-/// assert!(svg.contains("stroke-dasharray=\"2 3\""));
+/// assert!(svg.contains(">c</tspan>")); // its label z_c, above the frame
 /// # Ok::<(), granshear::Error>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
