@@ -1,7 +1,9 @@
-//! `granshear reproduce`: every scene of `reports/scenes/` to SVG and CSV, and
+//! `granshear reproduce`: every scene of `reports/scenes/` to its figure (SVG, and PDF or
+//! PNG when asked, [`reproduce_as`]), CSV and JSON sidecar ([`figure_files`]), and
 //! `reports/REPORT.md` with each figure, its caption, the parameters and what departs from
 //! the paper. Everything is computed before anything is written, and the output is
-//! deterministic, so CI can regenerate it and compare with the committed copy.
+//! deterministic, so CI can regenerate it and compare with the committed copy (SVG, CSV
+//! and JSON; PDF and PNG are checked for validity by `tests/export.rs`, not committed).
 
 use super::figure::{Figure, Format};
 use super::scene::{Computed, Scene, Section};
