@@ -163,3 +163,21 @@ fn ranges_follow_the_parameters() {
     assert_eq!(phi_w.high, Some(star));
     assert!(api::ranges("silo", &Settings::new()).is_err());
 }
+
+#[test]
+fn the_nonlocal_fluidity_reads_its_local_law_and_amplitude() {
+    let base = Settings::new().with("theta", 25.0).unwrap().with("h", 20.0).unwrap();
+    let default = api::eval("ngf-plate-flux", &base).unwrap();
+    let set = base.clone().with("mu_s", 0.35).unwrap().with("ngf_a", 0.3).unwrap();
+    let changed = api::eval("ngf-plate-flux", &set).unwrap();
+    assert_ne!(changed.value, default.value);
+    let json = serde_json::to_value(&changed).unwrap();
+    assert_eq!((json["params"]["mu_s"].as_f64(), json["params"]["ngf_a"].as_f64()), (Some(0.35), Some(0.3)));
+    let dynamic = base.clone().with("ngf_form", "dynamic").unwrap();
+    assert_eq!(
+        serde_json::to_value(api::eval("ngf-plate-flux", &dynamic).unwrap()).unwrap()["params"]["ngf_form"],
+        "dynamic"
+    );
+    let on_paper = base.with("mu", 0.4).unwrap();
+    assert!(matches!(api::eval("ngf-plate-flux", &on_paper), Err(Error::UnusedInput { .. })));
+}

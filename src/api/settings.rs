@@ -298,12 +298,13 @@ impl Settings {
         self.inputs.get(input)
     }
 
-    /// The library's options: method, closure and μ(I) parameters.
+    /// The library's options: method, closure, μ(I)'s and the nonlocal fluidity's parameters.
     pub fn options(&self) -> Result<Options> {
         Ok(Options {
             method: self.method(),
             closure: self.closure()?,
             mu_i: self.mu_i()?,
+            ngf: self.ngf()?,
             ..Options::default()
         })
     }
