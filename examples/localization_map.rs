@@ -50,7 +50,7 @@ fn main() -> Result<()> {
         states[0], states[1], states[2]
     );
     match std::io::stdout().lock().write_all(csv_text(&rows).as_bytes()) {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::io("stdout", &e)),
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Error::io_write("stdout", e)),
         _ => Ok(()),
     }
 }

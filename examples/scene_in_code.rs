@@ -45,7 +45,7 @@ values = [{values}]
         (out.join("scene-in-code.svg"), computed.figure.to_svg()?),
         (out.join("scene-in-code.csv"), computed.figure.to_csv()),
     ];
-    std::fs::create_dir_all(&out).map_err(|e| granshear::Error::io(out.display(), &e))?;
+    std::fs::create_dir_all(&out).map_err(|e| granshear::Error::io_write(out.display(), e))?;
     write_all(&files)?;
     println!("{} closure evaluations; wrote {}", computed.evaluations, out.display());
     Ok(())

@@ -6,6 +6,9 @@
 
 use std::fmt;
 
+/// Significant digits of an angle in degrees in a message (the radians follow in full).
+const ANGLE_DIGITS: usize = 8;
+
 /// The bounds of a valid range, printed with the right brackets.
 ///
 /// Angles are stored in radians and printed in degrees, with radians in parentheses,
@@ -59,7 +62,7 @@ impl Range {
         if x.is_infinite() {
             write!(f, "{}", if x > 0.0 { "∞" } else { "-∞" })
         } else if self.angle {
-            write!(f, "{:.6}°", x.to_degrees())
+            write!(f, "{}°", crate::format::rounded(x.to_degrees(), ANGLE_DIGITS))
         } else {
             write!(f, "{}", crate::format::shortest(x))
         }
@@ -135,7 +138,7 @@ pub enum Error {
         reads: String,
     },
     /// A quantity name that granshear does not know.
-    #[error("unknown quantity `{name}`; known quantities: {known}")]
+    #[error("unknown quantity `{name}`{}; known quantities: {known}", did_you_mean(.name, .known))]
     UnknownQuantity {
         /// What was asked for.
         name: String,
@@ -187,13 +190,17 @@ pub enum Error {
         /// Where, with the argument.
         detail: String,
     },
-    /// Reading or writing a file failed.
-    #[error("{path}: {message}")]
+    /// Reading or writing a file failed; the operating system's error is kept as the
+    /// source (its [`std::io::ErrorKind`] by [`Error::io_kind`]).
+    #[error("{path}: {}{source}", if *.writing { "cannot write: " } else { "cannot read: " })]
     Io {
         /// The file or folder.
         path: String,
-        /// The operating system's message.
-        message: String,
+        /// Whether it was being written (created, renamed into place) rather than read.
+        writing: bool,
+        /// The operating system's error.
+        #[source]
+        source: IoError,
     },
     /// Drawing a figure failed.
     #[error("drawing {what}: {message}")]
@@ -213,18 +220,18 @@ pub enum Error {
         /// What each chose.
         detail: String,
     },
-    /// A malformed input file (scene), with where the problem is.
-    #[error("{file}:{line}: {message}")]
+    /// A malformed input file (scene, data), with where the problem is.
+    #[error("{file}{}: {message}", line_suffix(*.line))]
     Input {
         /// The file's path.
         file: String,
-        /// The line (1-based; 0 if unknown).
+        /// The line (1-based, the header counted; 0 if unknown, and then not printed).
         line: usize,
         /// What is wrong, naming the field.
         message: String,
     },
     /// A fit (`granshear fit`) names a free parameter or input that granshear does not know.
-    #[error("unknown fit parameter `{name}`; known: {known}")]
+    #[error("unknown fit parameter `{name}`{}; known: {known}", did_you_mean(.name, .known))]
     UnknownParameter {
         /// What was asked for.
         name: String,
@@ -293,10 +300,19 @@ pub enum Error {
 /// digits), so that a one-line error stays short.
 fn fmt_value(value: f64, angle: bool) -> String {
     if angle {
-        format!("{:.6}° ({} rad)", value.to_degrees(), crate::format::shortest(value))
+        format!(
+            "{}° ({} rad)",
+            crate::format::rounded(value.to_degrees(), ANGLE_DIGITS),
+            crate::format::shortest(value)
+        )
     } else {
         crate::format::shortest(value)
     }
+}
+
+/// The "did you mean" of an unknown name, from the comma-separated `known` names.
+fn did_you_mean(name: &str, known: &str) -> String {
+    crate::format::suggest::did_you_mean(name, known.split(',').map(str::trim))
 }
 
 fn note_suffix(note: &str) -> String {
@@ -307,15 +323,119 @@ fn note_suffix(note: &str) -> String {
     }
 }
 
+fn line_suffix(line: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!(":{line}")
+    }
+}
+
+/// An operating-system I/O error shared by clones of an [`Error`]: comparable by its kind
+/// and message (which is what a user sees), its [`std::io::ErrorKind`] kept.
+#[derive(Debug, Clone)]
+pub struct IoError(std::sync::Arc<std::io::Error>);
+
+impl IoError {
+    /// The kind of the operating system's error.
+    pub fn kind(&self) -> std::io::ErrorKind {
+        self.0.kind()
+    }
+}
+
+impl From<std::io::Error> for IoError {
+    fn from(error: std::io::Error) -> Self {
+        IoError(std::sync::Arc::new(error))
+    }
+}
+
+impl PartialEq for IoError {
+    fn eq(&self, other: &Self) -> bool {
+        self.kind() == other.kind() && self.0.to_string() == other.0.to_string()
+    }
+}
+
+impl fmt::Display for IoError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.0)
+    }
+}
+
+impl std::error::Error for IoError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(self.0.as_ref())
+    }
+}
+
+/// The exit code of a failed write (sysexits.h), the one mapping every front end uses:
+/// `EX_CANTCREAT` (73) when the output cannot be created (a path under a regular file, a
+/// missing or read-only folder, no permission), 141 (128 + SIGPIPE, as a shell reports
+/// it) when the reader closed the pipe, `EX_IOERR` (74) for any other write error (a full
+/// disk, `/dev/full`).
+///
+/// ```
+/// use std::io::ErrorKind;
+/// use granshear::error::write_exit_code;
+/// assert_eq!(write_exit_code(ErrorKind::PermissionDenied), 73);
+/// assert_eq!(write_exit_code(ErrorKind::StorageFull), 74);
+/// ```
+pub fn write_exit_code(kind: std::io::ErrorKind) -> u8 {
+    use std::io::ErrorKind as K;
+    match kind {
+        K::BrokenPipe => 141,
+        K::NotFound
+        | K::NotADirectory
+        | K::IsADirectory
+        | K::PermissionDenied
+        | K::ReadOnlyFilesystem
+        | K::AlreadyExists
+        | K::InvalidFilename
+        | K::DirectoryNotEmpty => 73,
+        _ => 74,
+    }
+}
+
 impl Error {
-    /// An [`Error::Io`] for `path` from an I/O error, keeping its message.
+    /// An [`Error::Io`] for reading `path`, keeping the operating system's error.
     ///
     /// ```
-    /// let e = std::fs::read("/no/such/file").map_err(|e| granshear::Error::io("/no/such/file", &e));
-    /// assert!(matches!(e, Err(granshear::Error::Io { .. })));
+    /// let e = std::fs::read("/no/such/file").map_err(|e| granshear::Error::io("/no/such/file", e));
+    /// assert_eq!(e.unwrap_err().io_kind(), Some(std::io::ErrorKind::NotFound));
     /// ```
-    pub fn io(path: impl std::fmt::Display, source: &std::io::Error) -> Self {
-        Error::Io { path: path.to_string(), message: source.to_string() }
+    pub fn io(path: impl std::fmt::Display, source: std::io::Error) -> Self {
+        Error::Io { path: path.to_string(), writing: false, source: source.into() }
+    }
+
+    /// An [`Error::Io`] for writing (creating, renaming into place) `path`.
+    ///
+    /// ```
+    /// let e = std::fs::write("/dev/full", "x").map_err(|e| granshear::Error::io_write("/dev/full", e));
+    /// assert_eq!(e.unwrap_err().exit_code(), 74);
+    /// ```
+    pub fn io_write(path: impl std::fmt::Display, source: std::io::Error) -> Self {
+        Error::Io { path: path.to_string(), writing: true, source: source.into() }
+    }
+
+    /// The kind of the operating system's error of an [`Error::Io`], else `None`.
+    pub fn io_kind(&self) -> Option<std::io::ErrorKind> {
+        match self {
+            Error::Io { source, .. } => Some(source.kind()),
+            _ => None,
+        }
+    }
+
+    /// The CLI's exit code for this error: [`write_exit_code`] for a failed write, 2 (bad
+    /// input, or a result that cannot be computed at these inputs) for everything else.
+    ///
+    /// ```
+    /// let e = granshear::Error::NoSolution("x".into());
+    /// assert_eq!(e.exit_code(), 2);
+    /// ```
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            Error::Io { writing: true, source, .. } => write_exit_code(source.kind()),
+            _ => 2,
+        }
     }
 
     /// Shorthand for [`Error::OutOfRange`].

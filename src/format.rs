@@ -6,6 +6,10 @@
 //! and parse back bit for bit. Both the profile CSV (`numeric::profile`) and the figure
 //! CSV (`report::figure`) use it, and [`csv_text`], the one CSV writer (the `csv` crate); tested by its doctest and `tests/figures.rs` (round trip
 //! of random bit patterns).
+//!
+//! [`suggest`] finds the names close to a mistyped one, for every unknown-name error.
+
+pub mod suggest;
 
 /// The shorter of `{v}` and `{v:e}`, both shortest round-trip: `0.5`, `1e-3`, `4.9185e-19`,
 /// `100`, `1e20`.
@@ -26,6 +30,22 @@ pub fn shortest(v: f64) -> String {
     } else {
         plain
     }
+}
+
+/// `v` rounded to `digits` significant digits, in the shorter of plain and exponent form
+/// (`29.8`, `1e-7`, `1e308`): the degrees of an angle computed from radians
+/// (`29.799999999999997`) print as the degrees the user typed.
+///
+/// ```
+/// use granshear::format::rounded;
+/// assert_eq!(rounded(29.799999999999997, 7), "29.8");
+/// assert_eq!(rounded(1.0000000000000002e-7, 7), "1e-7");
+/// assert_eq!(rounded(1e308, 7), "1e308");
+/// assert_eq!(rounded(f64::INFINITY, 7), "inf");
+/// ```
+pub fn rounded(v: f64, digits: usize) -> String {
+    let text = format!("{:.*e}", digits.max(1) - 1, v);
+    shortest(text.parse().unwrap_or(v))
 }
 
 /// Rows of text cells as RFC 4180 CSV: a cell holding a comma, a quote or a line break is

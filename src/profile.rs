@@ -104,7 +104,8 @@ impl Flow {
         Flow::all().find(|f| f.name() == name).ok_or_else(|| Error::Unavailable {
             quantity: format!("profile {name}"),
             reason: format!(
-                "no such flow; flows: {}",
+                "no such flow{}; flows: {}",
+                crate::format::suggest::did_you_mean(name, Flow::all().map(Flow::name)),
                 Flow::all().map(Flow::name).collect::<Vec<_>>().join(", ")
             ),
         })

@@ -380,3 +380,62 @@ fn mu_i_profiles_follow_their_closed_forms_and_refuse_the_paper_parameters() {
     assert_one_line_error(&["profile", "heap", "--theta", "25", "--mu-s", "0.3"], "mu_s");
     assert_one_line_error(&["profile", "mui-chute", "--p", "4", "--half-width", "30"], "half_width");
 }
+
+#[test]
+fn suggestions_map_underscores_and_british_spellings_and_rank_by_edits() {
+    for (typed, meant) in [
+        ("heap-fluxx", "did you mean heap-flux"),
+        ("heap_flux", "did you mean heap-flux"),
+        ("gravity-localisation-depth", "did you mean gravity-localization-depth"),
+    ] {
+        assert_one_line_error(&["eval", typed], meant);
+    }
+}
+
+#[test]
+fn huge_and_tiny_angles_keep_the_range_in_the_line() {
+    // Shortest form: 1e308°, not 309 digits cut before the range; 1e-7°, not 0.000000°.
+    assert_one_line_error(&["eval", "heap-flux", "--theta", "1e308"], "theta = 1e308°");
+    assert_one_line_error(&["eval", "heap-flux", "--theta", "1e308"], "29.802613°");
+    assert_one_line_error(&["eval", "heap-flux", "--theta", "1e-7"], "theta = 1e-7°");
+}
+
+/// The exit code and stderr of `args` with stdout sent to `/dev/full`.
+fn into_full_disk(args: &[&str]) -> (Option<i32>, String) {
+    let full = std::fs::File::options().write(true).open("/dev/full").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_granshear")).args(args).stdout(full).output().unwrap();
+    (out.status.code(), stderr_of(&out))
+}
+
+#[test]
+fn write_failures_exit_73_when_the_output_cannot_be_created_and_74_when_it_cannot_be_written() {
+    // A full disk, for a result and for --help alike (clap's own writer is checked too).
+    assert_eq!(into_full_disk(&["eval", "heap-flux", "--theta", "25"]).0, Some(74));
+    assert_eq!(into_full_disk(&["--help"]).0, Some(74));
+    assert_eq!(into_full_disk(&["quantities"]).0, Some(74));
+    // An output folder under a regular file cannot be created.
+    let scene =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("reports/scenes/fig2-heap-profiles.toml");
+    let under_a_file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml/out");
+    let out = granshear(&["scene", scene.to_str().unwrap(), "--out", under_a_file.to_str().unwrap()]);
+    let err = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(73), "{err}");
+    assert!(err.contains("cannot write") && err.trim_end().lines().count() == 1, "{err}");
+}
+
+#[test]
+fn file_errors_name_the_file_without_a_line_zero() {
+    let out = granshear(&["fit", "heap-flux", "--data", "no-such-file.csv", "--free", "mu"]);
+    let err = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("no-such-file.csv: cannot read") && !err.contains(":0:"), "{err}");
+}
+
+#[test]
+fn an_unknown_profile_column_lists_the_columns() {
+    let out =
+        granshear(&["fit", "--profile", "heap", "--column", "bogus", "--data", "x.csv", "--free", "mu"]);
+    let err = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("velocity, phi, gap, tau_xz, tau_zz") && !err.contains("unknown quantity"), "{err}");
+}

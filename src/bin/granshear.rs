@@ -2,7 +2,9 @@
 //!
 //! Every failure is one line on stderr (at most 200 characters) with nothing on stdout:
 //! exit code 2 for invalid or unused inputs, non-finite results and library errors; 1 when
-//! `verify` finds a check that fails; 74 when stdout cannot be written (e.g. `> /dev/full`);
+//! `verify` finds a check that fails; 73 when an output file cannot be created (a path under a
+//! regular file, a read-only folder) and 74 when output cannot be written (e.g. `> /dev/full`),
+//! both by the library's one mapping `granshear::error::write_exit_code`;
 //! 141, quietly, when the reader closes the pipe (`| head`). The input and parameter flags
 //! are built from the library's tables (`granshear::model::inputs`).
 
@@ -213,7 +215,10 @@ struct ProfileArgs {
 const DEFAULT_HEAP_DEPTH: f64 = 5.0;
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return clap_exit(&e),
+    };
     let result = match cli.command {
         Command::Eval(args) => run_eval(&args),
         Command::Profile(args) => run_profile(&args),
@@ -231,10 +236,26 @@ fn main() -> ExitCode {
     }
 }
 
-/// One line on stderr and exit 2.
+/// One line on stderr and exit 2 (73 or 74 for a failed write, by
+/// [`granshear::error::write_exit_code`]).
 fn fail(failure: &Failure) -> ExitCode {
     output::note(&output::one_line(&failure.to_string(), output::MAX_ERROR_CHARS - "granshear: ".len()));
-    ExitCode::from(2)
+    ExitCode::from(match failure {
+        Failure::Model(error) => error.exit_code(),
+        _ => 2,
+    })
+}
+
+/// clap's help, version or usage error, written and flushed here so that a failed write
+/// (`--help > /dev/full`) exits by the same mapping as any other output.
+fn clap_exit(error: &clap::Error) -> ExitCode {
+    use std::io::Write;
+    let code = ExitCode::from(error.exit_code().clamp(0, 255) as u8);
+    let flushed = error.print().and_then(|()| std::io::stdout().flush());
+    match flushed {
+        Ok(()) => code,
+        Err(e) => ExitCode::from(granshear::error::write_exit_code(e.kind())),
+    }
 }
 
 /// Prints `text` and exits with `code`; a closed pipe exits quietly, a failed write with
@@ -245,7 +266,7 @@ fn emit(text: &str, code: ExitCode) -> ExitCode {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::from(output::EXIT_CLOSED_PIPE),
         Err(e) => {
             output::note(&output::one_line(&format!("cannot write the output: {e}"), 180));
-            ExitCode::from(output::EXIT_WRITE_FAILED)
+            ExitCode::from(granshear::error::write_exit_code(e.kind()))
         }
     }
 }

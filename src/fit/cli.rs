@@ -312,11 +312,7 @@ fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<Strin
 }
 
 fn write_atomically(path: &std::path::Path, text: &str) -> Result<()> {
-    let failed = |e: std::io::Error| Error::Input {
-        file: path.display().to_string(),
-        line: 0,
-        message: format!("cannot write: {e}"),
-    };
+    let failed = |e: std::io::Error| Error::io_write(path.display(), e);
     let mut temporary = path.as_os_str().to_owned();
     temporary.push(format!(".tmp{}", std::process::id()));
     let temporary = PathBuf::from(temporary);

@@ -108,11 +108,7 @@ impl Dataset {
     /// ```
     pub fn from_csv_path(path: &Path, allowed: &[&str]) -> Result<Dataset> {
         let name = path.display().to_string();
-        let file = std::fs::File::open(path).map_err(|e| Error::Input {
-            file: name.clone(),
-            line: 0,
-            message: format!("cannot read: {e}"),
-        })?;
+        let file = std::fs::File::open(path).map_err(|e| Error::io(&name, e))?;
         Dataset::from_csv_reader(file, &name, allowed)
     }
 
@@ -169,7 +165,12 @@ fn check_header(header: &[String], allowed: &[&str]) -> std::result::Result<usiz
             return Err(format!("column `{name}` appears twice"));
         }
         if !(name == "value" || name == "sigma" || allowed.contains(&name.as_str())) {
-            return Err(format!("unknown column `{name}`; allowed: {}, value, sigma", allowed.join(", ")));
+            let known = allowed.iter().copied().chain(["value", "sigma"]);
+            return Err(format!(
+                "unknown column `{name}`{}; allowed: {}, value, sigma",
+                crate::format::suggest::did_you_mean(name, known),
+                allowed.join(", ")
+            ));
         }
     }
     header

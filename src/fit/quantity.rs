@@ -406,10 +406,15 @@ impl ProfileColumn {
             "tau_xz" => ProfileColumn::TauXz,
             "tau_zz" => ProfileColumn::TauZz,
             _ => {
-                return Err(Error::UnknownQuantity {
-                    name: format!("profile column {name}"),
-                    known: "velocity, phi, gap, tau_xz, tau_zz".to_string(),
-                })
+                let columns = ["velocity", "phi", "gap", "tau_xz", "tau_zz"];
+                return Err(Error::InvalidInput {
+                    name: "column",
+                    reason: format!(
+                        "unknown profile column `{name}`{}; the columns are {}",
+                        crate::format::suggest::did_you_mean(name, columns),
+                        columns.join(", ")
+                    ),
+                });
             }
         })
     }

@@ -38,7 +38,11 @@ pub struct Written {
 }
 
 fn io_error(path: &Path, e: std::io::Error) -> Error {
-    Error::io(path.display(), &e)
+    Error::io(path.display(), e)
+}
+
+fn write_error(path: &Path, e: std::io::Error) -> Error {
+    Error::io_write(path.display(), e)
 }
 
 /// Reads and validates one scene file.
@@ -84,7 +88,7 @@ pub fn write_all(files: &[FileText]) -> Result<Written> {
         staged.push(t.clone());
         if let Err(e) = std::fs::write(&t, text) {
             remove(&staged);
-            return Err(io_error(path, e));
+            return Err(write_error(path, e));
         }
     }
     // (target, its old file moved aside, if any), for the files renamed so far.
@@ -103,7 +107,7 @@ pub fn write_all(files: &[FileText]) -> Result<Written> {
             if let Err(e) = std::fs::rename(path, &aside) {
                 undo(&placed);
                 remove(&staged);
-                return Err(io_error(path, e));
+                return Err(write_error(path, e));
             }
             Some(aside)
         } else {
@@ -115,7 +119,7 @@ pub fn write_all(files: &[FileText]) -> Result<Written> {
             }
             undo(&placed);
             remove(&staged);
-            return Err(io_error(path, e));
+            return Err(write_error(path, e));
         }
         placed.push((path.clone(), old));
     }
@@ -142,7 +146,7 @@ fn render_scenes(scenes: &[SceneFile], out: &Path) -> Result<(Vec<Computed>, Vec
 /// nothing ([`write_all`]).
 pub fn write_scenes(scenes: &[SceneFile], out: &Path) -> Result<(Vec<Computed>, Written)> {
     let (computed, files) = render_scenes(scenes, out)?;
-    std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
+    std::fs::create_dir_all(out).map_err(|e| write_error(out, e))?;
     Ok((computed, write_all(&files)?))
 }
 
@@ -271,7 +275,7 @@ pub fn reproduce(scenes_dir: &Path, out: &Path) -> Result<Written> {
     let md = report_markdown(&scenes, &computed, Some(&table), Some(&beyond), Some(&performance));
     let md = with_calibration(md, out, &mut files)?;
     files.push((out.join("REPORT.md"), md));
-    std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
+    std::fs::create_dir_all(out).map_err(|e| write_error(out, e))?;
     write_all(&files)
 }
 

@@ -4,16 +4,13 @@
 //! [`granshear::format::shortest`].
 
 use granshear::eval::Quantity;
+use granshear::format::suggest::did_you_mean;
 use granshear::Error;
 use std::fmt;
 use std::io::Write;
 
 /// The longest error line printed (longer messages are cut at a word with `…`).
 pub const MAX_ERROR_CHARS: usize = 200;
-
-/// Exit code of a write to stdout that failed for a reason other than a closed pipe
-/// (`EX_IOERR` of sysexits.h).
-pub const EXIT_WRITE_FAILED: u8 = 74;
 
 /// Exit code when the reader closed the pipe (128 + SIGPIPE, as a shell reports it).
 pub const EXIT_CLOSED_PIPE: u8 = 141;
@@ -45,10 +42,7 @@ impl fmt::Display for Failure {
         match self {
             Failure::Model(Error::UnknownQuantity { name, .. }) => {
                 write!(f, "unknown quantity `{}`", one_line(name, 40))?;
-                let near = similar_quantities(name);
-                if !near.is_empty() {
-                    write!(f, "; did you mean {}?", near.join(", "))?;
-                }
+                write!(f, "{}", did_you_mean(name, Quantity::ALL.iter().map(|q| q.name())))?;
                 write!(f, " (`granshear quantities` lists all {})", Quantity::ALL.len())
             }
             Failure::Model(error) => write!(f, "{error}"),
@@ -60,17 +54,6 @@ impl fmt::Display for Failure {
             ),
         }
     }
-}
-
-/// Up to four quantities whose name shares the first word of `name` or contains it.
-fn similar_quantities(name: &str) -> Vec<&'static str> {
-    let head = name.split('-').next().unwrap_or(name);
-    Quantity::ALL
-        .iter()
-        .map(|q| q.name())
-        .filter(|q| !name.is_empty() && (q.contains(name) || q.split('-').next() == Some(head)))
-        .take(4)
-        .collect()
 }
 
 /// `text` on one line, cut to at most `max` characters at a word boundary, with `…`.

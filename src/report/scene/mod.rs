@@ -313,7 +313,8 @@ impl Scene {
         let scene: Scene = toml::from_str(text).map_err(|e| {
             let line = e.span().map_or(1, |s| text[..s.start.min(text.len())].matches('\n').count() + 1);
             let source = text.lines().nth(line - 1).unwrap_or("").trim();
-            Error::Input { file: file.to_string(), line, message: format!("{} (in `{source}`)", e.message()) }
+            let message = format!("{}{} (in `{source}`)", e.message(), unknown_field_suggestion(e.message()));
+            Error::Input { file: file.to_string(), line, message }
         })?;
         let fail = |key: &str, message: String| Error::Input {
             file: file.to_string(),
@@ -321,7 +322,7 @@ impl Scene {
             message,
         };
         if let Some(unknown) = scene.params.keys().find(|k| ParamSpec::from_name(k).is_none()) {
-            return Err(fail(unknown, format!("params: unknown parameter `{unknown}`")));
+            return Err(fail(unknown, unknown_parameter(unknown)));
         }
         if scene.calibrate_to_mu_i {
             if let Some(set) = ["mu", "dilatancy"].iter().find(|k| scene.params.contains_key(**k)) {
@@ -411,7 +412,7 @@ impl Scene {
             let spec = ParamSpec::from_name(name).ok_or_else(|| Error::Input {
                 file: format!("scene {:?}", self.title),
                 line: 0,
-                message: format!("params: unknown parameter `{name}`"),
+                message: unknown_parameter(name),
             })?;
             (spec.set)(&mut params, value);
         }
@@ -537,4 +538,23 @@ impl Sweep {
 
 fn panel(x: &str, y: &str, series: Vec<Series>) -> Panel {
     Panel::new(x, y, series)
+}
+
+/// The message for a `[params]` key that names no parameter, with the closest names.
+fn unknown_parameter(name: &str) -> String {
+    let names = || crate::model::inputs::PARAMETERS.iter().map(|p| p.name);
+    format!(
+        "params: unknown parameter `{name}`{}; parameters: {}",
+        crate::format::suggest::did_you_mean(name, names()),
+        names().collect::<Vec<_>>().join(", ")
+    )
+}
+
+/// The "did you mean" of serde's `unknown field `x`, expected one of `a`, `b`` (or
+/// `expected `a``), from the names that message lists; empty for any other message.
+fn unknown_field_suggestion(message: &str) -> String {
+    let Some(rest) = message.strip_prefix("unknown field `") else { return String::new() };
+    let Some((name, expected)) = rest.split_once('`') else { return String::new() };
+    let known = expected.split('`').skip(1).step_by(2);
+    crate::format::suggest::did_you_mean(name, known)
 }
