@@ -268,7 +268,7 @@ pub enum Error {
         condition: f64,
     },
     /// A fit driven out of the parameters' valid range: its best fit lies on or beyond a bound.
-    #[error("the fit left the valid range: {name} was driven to {value} at the edge of {range}")]
+    #[error("the fit left the valid range: {name} was driven to {} at the edge of {range}", crate::format::shortest(*.value))]
     FitOutOfRange {
         /// The parameter (or input) that reached the edge.
         name: String,

@@ -439,3 +439,57 @@ fn an_unknown_profile_column_lists_the_columns() {
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("velocity, phi, gap, tau_xz, tau_zz") && !err.contains("unknown quantity"), "{err}");
 }
+
+#[test]
+fn a_deep_heap_velocity_near_theta_max_underflows_to_zero_with_a_covering_estimate() {
+    // z/L ≈ 1000 at θ 0.1° below θmax: mpmath gives V = 2.3e-425 (issue 22), below a double.
+    let out = granshear(&[
+        "eval",
+        "heap-velocity",
+        "--phi-m",
+        "0.4766161",
+        "--phi-max",
+        "0.6179396",
+        "--f0",
+        "0.3181749",
+        "--mu-t0",
+        "3.736838",
+        "--mu",
+        "0.6014018",
+        "--dilatancy",
+        "0.7489789",
+        "--theta",
+        "62.6889556617347",
+        "--z",
+        "156488518.8",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr_of(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["value"], 0.0);
+    let estimate = v["error_estimate"].as_f64().unwrap();
+    assert!(estimate.is_finite() && estimate >= 2.3e-425, "{v}");
+    assert!(v["warnings"][0].as_str().unwrap().starts_with("underflow"), "{v}");
+}
+
+#[test]
+fn angle_limits_are_refused_when_no_stationary_range_is_left() {
+    assert_one_line_error(&["eval", "theta-min", "--mu", "1e308"], "no stationary range");
+    assert_one_line_error(
+        &["eval", "theta-max", "--mu", "1e308", "--mu-loose", "0.5"],
+        "no stationary range",
+    );
+}
+
+#[test]
+fn verify_prints_a_whole_report_where_solvers_do_not_apply() {
+    // Each of these stopped `verify` before (a panic, or a solver's message and no report).
+    for args in [["--mu", "10"], ["--mu", "0"], ["--dilatancy", "1e-300"], ["--f0", "1e3"], ["--mu", "1e308"]]
+    {
+        let out = granshear(&["verify", args[0], args[1]]);
+        let table = String::from_utf8_lossy(&out.stdout);
+        assert!(matches!(out.status.code(), Some(0 | 1)), "{args:?}: {}", stderr_of(&out));
+        assert!(table.contains("**Basilisk bagnold_periodic.c**"), "{args:?}: no whole report");
+        assert!(!table.contains("x_out") && !table.contains("bracket end"), "{args:?}");
+    }
+}

@@ -101,9 +101,17 @@ fn deep_plate_flux_with_slip_matches_mpmath() {
 
 #[test]
 fn theta_max_is_finite_where_mu_plus_inverse_dilatancy_overflows() {
+    // μ + μT/μN = 0.36 + 1/5e-324 overflows; θmax = atan of it is π/2 − 5e-324, whose
+    // nearest double is the one nearest π/2.
+    let p = Params { dilatancy: f64::from_bits(1), ..Params::default() };
+    let e = eval("theta-max", &p, Inputs::default()).unwrap();
+    assert_eq!(e.value, Some(std::f64::consts::FRAC_PI_2));
+    // With μ = 1e308 as well, θmin = atan μ rounds to that same double (mpmath: θmax − θmin
+    // = 1e-308 − 1e-308·… ≪ an ulp of π/2): no stationary range, refused naming μ (issue 22).
     for case in cases("theta-max") {
-        let e = eval("theta-max", &case.params, Inputs::default()).unwrap();
-        assert_eq!(e.value, Some(case.value));
+        let err = eval("theta-max", &case.params, Inputs::default()).unwrap_err().to_string();
+        assert!(case.value == std::f64::consts::FRAC_PI_2 && err.contains("no stationary range"), "{err}");
+        assert!(err.starts_with("mu:"), "{err}");
     }
 }
 

@@ -27,8 +27,41 @@ use crate::special::polylog::log_power_integral;
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn theta_min(p: &Params) -> Result<f64> {
+    Ok(angle_range(p)?.0)
+}
+
+/// (θmin, θmax), refused when no angle lies strictly between them (θmin ≥ θmax in
+/// doubles: μ so large that atan μ and atan(μ + μT/μN) round to one angle), so that no
+/// angle limit is ever printed for parameters that leave no stationary range.
+///
+/// ```
+/// use granshear::{Params, analytic::heap};
+/// let (low, high) = heap::angle_range(&Params::default())?;
+/// assert!(low < high);
+/// assert!(heap::angle_range(&Params { mu: 1e308, ..Params::default() }).is_err());
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn angle_range(p: &Params) -> Result<(f64, f64)> {
     p.validate()?;
-    Ok(p.mu.atan())
+    let (low, high) = (p.mu.atan(), theta_max_unchecked(p));
+    no_stationary_range(low, high)?;
+    Ok((low, high))
+}
+
+/// An error naming μ when θmin ≥ θmax: no angle lies between the two limits.
+pub(crate) fn no_stationary_range(theta_min: f64, theta_max: f64) -> Result<()> {
+    if theta_min < theta_max {
+        return Ok(());
+    }
+    Err(Error::InvalidInput {
+        name: "mu",
+        reason: format!(
+            "no stationary range of angles: θmin = {}° is not below θmax = {}° (tanθmin = sup μ, \
+             tanθmax = inf(μ + μT/μN); lower mu or raise μT/μN = 1/dilatancy)",
+            crate::format::rounded(theta_min.to_degrees(), 8),
+            crate::format::rounded(theta_max.to_degrees(), 8)
+        ),
+    })
 }
 
 /// θmax = atan(μ + μT/μN), the angle above which no stationary flow exists (K ≤ 0).
@@ -40,11 +73,18 @@ pub fn theta_min(p: &Params) -> Result<f64> {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn theta_max(p: &Params) -> Result<f64> {
-    p.validate()?;
+    Ok(angle_range(p)?.1)
+}
+
+fn theta_max_unchecked(p: &Params) -> f64 {
     let tan_max = tan_theta_max(p).to_f64();
     // μ + μT/μN may exceed the largest double while θmax = atan of it is π/2 − (less than
     // 1e-308): the double nearest θmax is the double nearest π/2, which atan(∞) gives.
-    Ok(if tan_max.is_nan() { f64::INFINITY.atan() } else { tan_max.atan() })
+    if tan_max.is_nan() {
+        f64::INFINITY.atan()
+    } else {
+        tan_max.atan()
+    }
 }
 
 /// The largest tanθ of a double angle below π/2, ≈ 1.6e16: a μ at or above it leaves no

@@ -175,6 +175,7 @@ fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Re
             } else {
                 (high, "closed form in the closure: theta_max = atan(inf(mu + muT/muN))")
             };
+            closed_heap::no_stationary_range(low.atan(), high.atan())?;
             let theta = tan.atan();
             // x/(1 + x²) as 1/(1/x + x): finite for x = 0 and x = ∞ (μ + μT/μN overflowing).
             let rounding = 2.0 * f64::EPSILON * (theta + 1.0 / (tan.recip() + tan));

@@ -7,6 +7,7 @@
 pub mod calibration;
 #[cfg(feature = "plots")]
 pub mod figure;
+pub mod model_terms;
 /// Flow profiles by name live one layer down, in [`crate::profile`] (the fit module reads
 /// them too); this path stays for callers of `report::profile`.
 pub use crate::profile;

@@ -403,8 +403,23 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// A bound on the velocity gained below u = e^{−700}, which is given as 0 (heap) or Vs
     /// (plate): twice V_heap there plus its error estimate (the tanh-sinh rule need not
     /// meet a relative tolerance on a value of 1e-302; the bound only needs its size).
+    ///
+    /// V(u) increases with u, so V at any larger gap bounds it too: where the rule's value
+    /// or estimate at e^{−700} is not finite (θ near θmax, where the integrand's scale
+    /// 1/K is large), the gaps e^{−650}, e^{−600}, … up to Δ are tried in turn, and the
+    /// first finite bound is the estimate: looser, never NaN.
     fn deep_velocity_bound(&self) -> f64 {
-        let v = self.velocity_at_gap(LOG_GAP_DEEP.exp());
+        let top = self.delta().ln();
+        let mut log_gap = LOG_GAP_DEEP;
+        while log_gap < top {
+            let v = self.velocity_at_gap(log_gap.exp());
+            let bound = 2.0 * v.value + v.error_estimate;
+            if bound.is_finite() {
+                return bound;
+            }
+            log_gap += 50.0;
+        }
+        let v = self.surface_velocity();
         2.0 * v.value + v.error_estimate
     }
 

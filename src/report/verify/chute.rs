@@ -38,6 +38,19 @@ pub(super) fn chute_layer(p: &Params) -> Result<Vec<Check>> {
     let (mut tzz, mut txz, mut momentum) = (0f64, 0f64, 0f64);
     for fraction in [0.2, 0.35, 0.5, 0.65, 0.8] {
         let i = ((z_star + fraction * width) / dz).round() as usize;
+        if i < 4 || i + 4 >= profile.z.len() {
+            // The layer is too thin against the plug for the nine-point stencil there.
+            return Err(Error::InvalidInput {
+                name: "φw",
+                reason: format!(
+                    "the shear layer at φw = {} (zw − z* = {} against z* = {}) spans fewer than the \
+                     nine points of the derivative stencil on the {points}-point profile",
+                    crate::format::rounded(phi_w, 6),
+                    crate::format::rounded(width, 4),
+                    crate::format::rounded(z_star, 4)
+                ),
+            });
+        }
         let window = |v: &[f64]| v[i - 4..=i + 4].to_vec();
         let velocity: Vec<f64> = window(&profile.velocity).iter().map(|v| v * jump).collect();
         let shear = richardson(&velocity, h);
@@ -161,6 +174,12 @@ pub(super) fn plug_edge(p: &Params) -> Result<Check> {
     let (pressure, _, _) = wall(p)?;
     let plug = chute::plug_compaction(p, pressure)?;
     let friction = closure.friction(plug);
+    if friction * pressure == 0.0 {
+        return Err(Error::InvalidInput {
+            name: "mu",
+            reason: "μ = 0 gives no plug (z* = 0): there is no edge to locate".to_string(),
+        });
+    }
     // τxz = ∫₀ᶻ φ dξ with φ = φ* in the plug, stopped where it reaches μ(φ*) P.
     let rise = Dop853::default().solve_until(
         |_z, _y: &State<1>| State::<1>::new(plug.phi),

@@ -70,6 +70,17 @@ pub(super) fn gravity_lengths(p: &Params) -> Result<Check> {
 /// Mass conservation with gravity: φ(0) < φ0(0), φ(h) > φ0(h), and where φ(0) < φm.
 pub(super) fn mass_conservation(p: &Params) -> Result<Check> {
     let closure = PaperClosure::new(*p)?;
+    if 1.0 + p.mu * p.dilatancy == 1.0 {
+        // L = L0/(1 + μ μN/μT) = L0 in f64: the statement's premise L < L0 fails.
+        return Err(Error::InvalidInput {
+            name: "mu",
+            reason: format!(
+                "μ μN/μT = {} leaves L = L0/(1 + μ μN/μT) = L0, so the premise L < L0 fails \
+                 (it needs μ > 0 and μN/μT > 0 with μ μN/μT above 1e-16)",
+                crate::format::shortest(p.mu * p.dilatancy)
+            ),
+        });
+    }
     let h = 10.0;
     let (phi0, phi0_note) = rest_compaction(p, 0.55, 1.0 / 3.0);
     let (s, s_note) = moving_stress(&closure, h, phi0, 10.0)?;

@@ -78,32 +78,92 @@ pub fn run() -> Result<Vec<Check>> {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn run_with(params: &Params) -> Result<Vec<Check>> {
-    let setting = Setting::new(params)?;
-    let (p, theta) = (&setting.params, setting.theta);
-    let at_theta = |rows: Vec<Check>| rows.into_iter().map(|c| setting.at_theta(c));
-    let mut checks = Vec::new();
-    checks.extend(at_theta(heap::heap_balance(p, theta)?));
-    checks.extend(at_theta(vec![heap::heap_density(p, theta)?]));
-    checks.push(closure::closure_limits(p)?);
-    checks.push(closure::closure_expectation(p)?);
-    checks.extend(at_theta(vec![heap::logistic_residual(p, theta)?]));
-    checks.push(heap::heap_thickness(p)?);
-    checks.extend(at_theta(heap::heap_velocity_and_flux(p, theta)?));
-    checks.extend(at_theta(vec![heap::velocity_fit(p, theta)?]));
-    checks.push(printed::printed_flux_coefficient(p)?);
-    checks.extend(at_theta(vec![plate::plate_flux(p, theta)?, plate::plate_small_h(p, theta)?]));
-    checks.extend(plane::plane_without_gravity(p)?);
-    checks.push(gravity::gravity_lengths(p)?);
-    checks.push(gravity::mass_conservation(p)?);
-    checks.extend(chute::chute_layer(p)?);
-    checks.push(chute::chute_fit(p)?);
-    checks.push(chute::plug_edge(p)?);
-    checks.push(printed::figure_8_wall(p)?);
-    checks.push(scaling::angle_range(p)?);
-    checks.push(scaling::thickness_flux_scaling(p)?);
-    checks.extend(at_theta(vec![scaling::bagnold_region(p, theta)?, scaling::exponential_tail(p, theta)?]));
-    checks.push(external::basilisk_bagnold()?);
-    Ok(checks)
+    params.validate()?;
+    let p = params;
+    let setting = Setting::new(p);
+    let mut report = Report { params: p, checks: Vec::new() };
+    // The free-surface rows need an angle in (θmin, θmax): without one, each says why.
+    let heap = |rows: &dyn Fn(&Setting) -> Result<Vec<Check>>| match &setting {
+        Ok(s) => rows(s).map(|r| r.into_iter().map(|c| s.at_theta(c)).collect()),
+        Err(e) => Err(e.clone()),
+    };
+    report.add(HEAP_BALANCE, heap(&|s| heap::heap_balance(&s.params, s.theta)));
+    report.add(&["eq. dens"], heap(&|s| Ok(vec![heap::heap_density(&s.params, s.theta)?])));
+    report.add(&["eq. eq:FmuT"], closure::closure_limits(p).map(one));
+    report.add(&["μN(φm) = 0 expectation"], closure::closure_expectation(p).map(one));
+    report.add(&["eq. plog"], heap(&|s| Ok(vec![heap::logistic_residual(&s.params, s.theta)?])));
+    report.add(&["eq. ltetha"], heap::heap_thickness(p).map(one));
+    report.add(HEAP_VELOCITY, heap(&|s| heap::heap_velocity_and_flux(&s.params, s.theta)));
+    report.add(&["eq. vsimpl"], heap(&|s| Ok(vec![heap::velocity_fit(&s.params, s.theta)?])));
+    report.add(&["printed 1.4"], printed::printed_flux_coefficient(p).map(one));
+    report.add(&["eq. qplate"], heap(&|s| Ok(vec![plate::plate_flux(&s.params, s.theta)?])));
+    report.add(&["eq. qsimp"], heap(&|s| Ok(vec![plate::plate_small_h(&s.params, s.theta)?])));
+    report.add(PLANE, plane::plane_without_gravity(p));
+    report.add(&["L0 and L"], gravity::gravity_lengths(p).map(one));
+    report.add(&["mass conservation"], gravity::mass_conservation(p).map(one));
+    report.add(CHUTE_LAYER, chute::chute_layer(p));
+    report.add(&["eq. eq:fit"], chute::chute_fit(p).map(one));
+    report.add(&["z*"], chute::plug_edge(p).map(one));
+    report.add(&["Fig. 8 φw/φM = 0.7"], printed::figure_8_wall(p).map(one));
+    report.add(&["angle range"], scaling::angle_range(p).map(one));
+    report.add(&["L ~ Q^(2/5)"], scaling::thickness_flux_scaling(p).map(one));
+    report.add(
+        &["Bagnold region z/L ≲ 0.2"],
+        heap(&|s| Ok(vec![scaling::bagnold_region(&s.params, s.theta)?])),
+    );
+    report.add(
+        &["exponential tail z/L ≳ 2"],
+        heap(&|s| Ok(vec![scaling::exponential_tail(&s.params, s.theta)?])),
+    );
+    report.add(&["Basilisk bagnold_periodic.c"], external::basilisk_bagnold().map(one));
+    Ok(report.checks)
+}
+
+/// The labels of the sections that give several rows, in the order they give them.
+const HEAP_BALANCE: &[&str] = &["eq. stress", "eq. tzz", "eq. txz"];
+const HEAP_VELOCITY: &[&str] = &["eq. velo", "eq. vheap", "eq. qheap", "eq. vprof"];
+const PLANE: &[&str] = &["no-gravity shear rate", "P(S)", "S/P"];
+const CHUTE_LAYER: &[&str] = &["eq. velochute", "eq. denschute", "eq. eq:phic", "shear-layer width"];
+
+fn one(check: Check) -> Vec<Check> {
+    vec![check]
+}
+
+/// The rows computed so far; a section that cannot be computed under the parameters
+/// gives one [`Status::NotApplicable`] row per label, saying why in the model's terms,
+/// and the report goes on.
+struct Report<'a> {
+    params: &'a Params,
+    checks: Vec<Check>,
+}
+
+impl Report<'_> {
+    fn add(&mut self, labels: &[&'static str], rows: Result<Vec<Check>>) {
+        match rows {
+            Ok(rows) => self.checks.extend(rows.into_iter().map(|mut row| {
+                if let Status::NotApplicable { reason } = &mut row.status {
+                    reason.push_str(&format!(
+                        " ({})",
+                        crate::report::model_terms::changed_parameters(self.params)
+                    ));
+                }
+                row
+            })),
+            Err(error) => {
+                let what =
+                    format!("the row{} {}", if labels.len() > 1 { "s" } else { "" }, labels.join(", "));
+                let reason = crate::report::model_terms::in_model_terms(&error, self.params, &what);
+                self.checks.extend(labels.iter().map(|&label| Check {
+                    label,
+                    statement: String::new(),
+                    route: "not computed".to_string(),
+                    computed: String::new(),
+                    status: Status::NotApplicable { reason: reason.clone() },
+                    expected_to_hold: false,
+                }));
+            }
+        }
+    }
 }
 
 /// The report as a Markdown table: statement | we computed | status.
@@ -118,21 +178,22 @@ pub fn run_with(params: &Params) -> Result<Vec<Check>> {
 /// ```
 pub fn render_table(checks: &[Check]) -> String {
     let cell = |s: &str| s.replace('|', "\\|").replace('\n', " ");
+    let with =
+        |head: String, tail: &str| if tail.is_empty() { head } else { format!("{head}: {}", cell(tail)) };
     let mut out = String::from("| statement | we computed | status |\n|---|---|---|\n");
     for c in checks {
         out.push_str(&format!(
-            "| **{}**: {} | {}: {} | {} |\n",
-            cell(c.label),
-            cell(&c.statement),
-            cell(&c.route),
-            cell(&c.computed),
+            "| {} | {} | {} |\n",
+            with(format!("**{}**", cell(c.label)), &c.statement),
+            with(cell(&c.route), &c.computed),
             cell(&c.status.text())
         ));
     }
     out
 }
 
-/// The checks expected to hold whose status is not [`Status::Holds`].
+/// The checks expected to hold whose status is not [`Status::Holds`] (a
+/// [`Status::NotApplicable`] row is never expected to hold: nothing was checked).
 ///
 /// ```
 /// use granshear::report::verify::{failures, Check, Status};
@@ -143,5 +204,10 @@ pub fn render_table(checks: &[Check]) -> String {
 /// assert_eq!(failures(&[row]).len(), 1);
 /// ```
 pub fn failures(checks: &[Check]) -> Vec<&Check> {
-    checks.iter().filter(|c| c.expected_to_hold && !matches!(c.status, Status::Holds { .. })).collect()
+    checks
+        .iter()
+        .filter(|c| {
+            c.expected_to_hold && !matches!(c.status, Status::Holds { .. } | Status::NotApplicable { .. })
+        })
+        .collect()
 }

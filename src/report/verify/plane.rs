@@ -25,7 +25,9 @@ pub(super) fn plane_without_gravity(p: &Params) -> Result<Vec<Check>> {
     let notes = format!("{phi0_note}{s_note}{rest_note}");
     // μT γ̇² = S − μP and μN γ̇² = P − F(φ0): eliminate γ̇², solve for P.
     let residual = |pressure: f64| mu_t * (pressure - f) / mu_n - (s - mu * pressure);
-    let root = Brent::default().find(residual, f, s / mu)?;
+    // The root lies below both s/μ (S − μP ≥ 0) and F + S μN/μT (P − F ≤ S μN/μT), the
+    // second finite at μ = 0.
+    let root = Brent::default().find(residual, f, (s / mu).min(f + s * mu_n / mu_t))?;
     let pressure = root.value;
     let rate = ((pressure - f) / mu_n).sqrt();
     let rate_check = ((s - mu * pressure) / mu_t).sqrt();
@@ -36,6 +38,8 @@ pub(super) fn plane_without_gravity(p: &Params) -> Result<Vec<Check>> {
         at_rest.is_static() && at_rest.shear_rate() == 0.0 && at_rest.pressure() == at_rest.rest_pressure();
     let pressure_error = relative(shear.pressure(), pressure);
     let printed_friction = mu + mu_t / mu_n * (1.0 - f / pressure);
+    // The printed form's rounding error, relative to S/P: (μT/μN) ε F/P.
+    let amplified_rounding = mu_t / mu_n * f64::EPSILON * (f / pressure) / (s / pressure);
     let friction_error =
         relative(shear.friction(), s / pressure).max(relative(printed_friction, s / pressure));
     let route = format!(
@@ -73,7 +77,17 @@ pub(super) fn plane_without_gravity(p: &Params) -> Result<Vec<Check>> {
             "S/P = μ + (μT/μN)(1 − ρgD F(φ0)/P)",
             route,
             format!("{notes}S/P = {:.15} (Brent), {printed_friction:.15} (printed form)", s / pressure),
-            verdict(friction_error, 1e-12, "S/P", &format!("{friction_error:.1e}")),
+            if amplified_rounding > 1e-13 {
+                Status::NotApplicable {
+                    reason: format!(
+                        "μT/μN = {} times the rounding of 1 − F(φ0)/P is {amplified_rounding:.1e} of S/P, \
+                         above the 1e-12 the row checks (dilatancy too small for f64)",
+                        crate::format::rounded(mu_t / mu_n, 4)
+                    ),
+                }
+            } else {
+                verdict(friction_error, 1e-12, "S/P", &format!("{friction_error:.1e}"))
+            },
             true,
         ),
     ])

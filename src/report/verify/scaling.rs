@@ -17,8 +17,9 @@ pub(super) fn angle_range(p: &Params) -> Result<Check> {
     let (low, high) = (heap::theta_min(p)?, heap::theta_max(p)?);
     let s = |t: f64| t.sin() - p.mu * t.cos();
     let k = |t: f64| 1.0 - p.dilatancy * (t.tan() - p.mu);
-    let s_root = Brent::default().find(s, 0.0, 1.0)?.value;
-    let k_root = Brent::default().find(k, low, 1.5)?.value;
+    // Both roots lie in (0, π/2): s(0) = −μ ≤ 0 < s(π/2), K(θmin) = 1 > 0 > K(π/2⁻).
+    let s_root = Brent::default().find(s, 0.0, std::f64::consts::FRAC_PI_2)?.value;
+    let k_root = Brent::default().find(k, low, std::f64::consts::FRAC_PI_2)?.value;
     let d = 1e-9;
     let flows = |t: f64| Heap::new(p, t).is_ok() && FreeSurface::new(&closure, t).is_ok();
     let inside = flows(low + d) && flows(high - d);

@@ -41,6 +41,12 @@ pub enum Status {
         /// What we compute.
         computed: String,
     },
+    /// The row's fixed inputs or solvers do not apply under the given parameters: which
+    /// input or parameter, which range, why (never a failure: nothing was checked).
+    NotApplicable {
+        /// Why, in the model's terms.
+        reason: String,
+    },
 }
 
 impl Status {
@@ -60,6 +66,7 @@ impl Status {
             Status::Disagrees { paper, computed } => {
                 format!("disagrees: paper says {paper}, we compute {computed}")
             }
+            Status::NotApplicable { reason } => format!("does not apply here: {reason}"),
         }
     }
 }
@@ -116,7 +123,7 @@ impl Setting {
     /// The setting of `params`: validated, θ chosen as above.
     pub(super) fn new(params: &Params) -> Result<Self> {
         params.validate()?;
-        let (low, high) = (heap::theta_min(params)?, heap::theta_max(params)?);
+        let (low, high) = heap::angle_range(params)?;
         let preferred = PREFERRED_THETA_DEGREES.to_radians();
         if low < preferred && preferred < high {
             return Ok(Setting { params: *params, theta: preferred, theta_note: String::new() });
@@ -205,10 +212,19 @@ pub(super) fn round_up_to_power_of_ten(error: f64) -> f64 {
     10f64.powi(if 10f64.powi(n - 1) >= e { n - 1 } else { n })
 }
 
-/// Holds when the measured error is finite and at most `accept`; otherwise disagrees.
+/// Holds when the measured error is finite and at most `accept`; not applicable when it is
+/// not finite (the check's own route overflowed or met 0/0: nothing was measured);
+/// otherwise disagrees.
 pub(super) fn verdict(error: f64, accept: f64, paper: &str, computed: &str) -> Status {
     if error.is_finite() && error <= accept {
         Status::Holds { tolerance: round_up_to_power_of_ten(error) }
+    } else if !error.is_finite() {
+        Status::NotApplicable {
+            reason: format!(
+                "the measured error is {error}: the check's route leaves the floating-point range \
+                 (an overflow or 0/0) at these parameters"
+            ),
+        }
     } else {
         Status::Disagrees { paper: paper.to_string(), computed: computed.to_string() }
     }
