@@ -6,7 +6,7 @@
 //! flow, layout, outputs, `[params]`, `[closure]`, `[inputs]`, `[sweep]`. A field the
 //! flow does not read is refused with the line it is on.
 //!
-//!     cargo run --release --example scene_in_code              # into a temp folder
+//!     cargo run --release --example scene_in_code              # into a temporary folder, removed
 //!     cargo run --release --example scene_in_code -- out/dir   # into out/dir
 #[path = "support/exit.rs"]
 mod exit;
@@ -18,9 +18,12 @@ fn main() -> std::process::ExitCode {
 }
 
 fn run() -> granshear::error::Result<()> {
-    let out = std::env::args()
-        .nth(1)
-        .map_or_else(|| std::env::temp_dir().join("granshear-scene-in-code"), std::path::PathBuf::from);
+    // Without a folder argument the figure goes to a temporary folder that is removed at
+    // the end (CI runs the example that way); give a folder to keep it.
+    let kept = std::env::args().nth(1).map(std::path::PathBuf::from);
+    let out = kept.clone().unwrap_or_else(|| {
+        std::env::temp_dir().join(format!("granshear-scene-in-code-{}", std::process::id()))
+    });
     let angles = [23.0, 25.0, 27.0, 29.0]; // inside (θmin, θmax) = (21.8°, 31.5°) at μ = 0.40
     let values = angles.map(|a| format!("{a:.1}")).join(", "); // TOML floats: 23.0, not 23
     let degrees = angles.map(|a| a.to_string()).join(", ");
@@ -46,7 +49,18 @@ values = [{values}]
         (out.join("scene-in-code.csv"), computed.figure.to_csv()),
     ];
     std::fs::create_dir_all(&out).map_err(|e| granshear::Error::io_write(out.display(), e))?;
-    write_all(&files)?;
-    println!("{} closure evaluations; wrote {}", computed.evaluations, out.display());
+    let written = write_all(&files);
+    if kept.is_none() {
+        let _ = std::fs::remove_dir_all(&out);
+    }
+    let written = written?;
+    match kept {
+        Some(_) => println!("{} closure evaluations; wrote {}", computed.evaluations, out.display()),
+        None => println!(
+            "{} closure evaluations; wrote and removed {} files (give a folder to keep them)",
+            computed.evaluations,
+            written.files.len()
+        ),
+    }
     Ok(())
 }

@@ -11,7 +11,14 @@ echo "== cargo test --release"
 cargo test --release
 
 echo "== the Python package: pip install ./python into a venv"
-venv="${GRANSHEAR_VENV:-$(mktemp -d)/venv}"
+if [ -n "${GRANSHEAR_VENV:-}" ]; then
+  venv="$GRANSHEAR_VENV"
+else
+  # A fresh venv (~200 MB) in a temporary folder, removed however the script ends.
+  scratch="$(mktemp -d)"
+  trap 'rm -rf "$scratch"' EXIT
+  venv="$scratch/venv"
+fi
 [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
 "$venv/bin/python" -m pip install --quiet ./python pytest numpy pandas
 

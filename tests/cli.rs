@@ -493,3 +493,16 @@ fn verify_prints_a_whole_report_where_solvers_do_not_apply() {
         assert!(!table.contains("x_out") && !table.contains("bracket end"), "{args:?}");
     }
 }
+
+#[test]
+fn reproduce_outside_a_checkout_names_the_scenes_flag() {
+    let dir = std::env::temp_dir();
+    let out = Command::new(env!("CARGO_BIN_EXE_granshear"))
+        .args(["reproduce", "--scenes", "no-such-scenes-folder"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let err = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--scenes") && err.trim_end().lines().count() == 1, "{err}");
+}

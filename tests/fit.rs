@@ -472,3 +472,21 @@ fn a_profile_column_the_flow_does_not_fill_is_refused() {
     .to_string();
     assert!(e.contains("mui-plate") && e.contains("gap") && e.contains("velocity"), "{e}");
 }
+
+#[test]
+fn csv_errors_carry_the_files_own_line_with_the_header_counted() {
+    use granshear::fit::data::Dataset;
+    // Line 1 is the header; σ = 0 sits on line 4.
+    let text = "theta,value,sigma\n24,1,0.1\n25,2,0.1\n26,3,0\n";
+    let err = Dataset::from_csv_reader(text.as_bytes(), "s.csv", &["theta"]).unwrap_err().to_string();
+    assert!(err.starts_with("s.csv:4: sigma = 0 is not positive"), "{err}");
+    let err = Dataset::from_csv_reader("theta,value\n24,1\n25,nan\n".as_bytes(), "n.csv", &["theta"])
+        .unwrap_err()
+        .to_string();
+    assert!(err.starts_with("n.csv:3: value = NaN is not finite"), "{err}");
+    // Rows built in code name the row, and no `:0:` appears.
+    let err = Dataset::new(vec!["z".into()], vec![vec![0.0]; 2], vec![1.0, f64::NAN], None, "data")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(err, "data: row 2: value = NaN is not finite");
+}

@@ -16,10 +16,33 @@ points = 51
 theta = 25.0
 "#;
 
-fn scratch(name: &str) -> PathBuf {
+/// A scratch folder in the system's temporary folder, removed when dropped (also when the
+/// test fails), so that runs leave nothing behind.
+struct Scratch(PathBuf);
+
+impl std::ops::Deref for Scratch {
+    type Target = std::path::Path;
+    fn deref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl AsRef<std::path::Path> for Scratch {
+    fn as_ref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn scratch(name: &str) -> Scratch {
     let dir = std::env::temp_dir().join(format!("granshear-test-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    dir
+    Scratch(dir)
 }
 
 #[test]
@@ -288,4 +311,28 @@ fn the_report_puts_beyond_scenes_in_their_own_section() {
     assert!(figures.contains("fig3-heap-surface.svg") && !figures.contains("beyond-3-heap.svg"));
     assert!(beyond.contains("preamble") && beyond.contains("beyond-3-heap.svg"));
     assert!(beyond.contains("- μ(I) with the same μs, μ2 has no heap profile"));
+}
+
+/// Words of the solvers' own errors that must never reach a user.
+const SOLVER_WORDS: [&str; 6] =
+    ["x_out", "bracket end", "Brent:", "step size", "is NaN at", "does not change sign"];
+
+#[test]
+fn scenes_under_far_parameters_answer_in_the_models_terms() {
+    // The committed scenes under [params] far from the paper's (issue 22): a figure or an
+    // error naming the model's parameters, never a solver's message or a panic.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("reports/scenes");
+    let sets = ["mu = 10.0", "mu = 0.0", "dilatancy = 1e-300", "f0 = 1e3", "f0 = 1e-3", "mu_t0 = 1e300"];
+    for name in ["fig2-heap-profiles", "fig6-gravity-shear", "beyond-4-chute-profiles"] {
+        let text = std::fs::read_to_string(dir.join(format!("{name}.toml"))).unwrap();
+        let text = text.lines().filter(|l| !l.starts_with("points")).collect::<Vec<_>>().join("\n");
+        for set in sets {
+            let scene_text = format!("points = 9\n{text}\n[params]\n{set}\n");
+            let Ok(scene) = Scene::parse(&scene_text, "far.toml") else { continue };
+            if let Err(e) = scene.compute() {
+                let message = e.to_string();
+                assert!(!SOLVER_WORDS.iter().any(|w| message.contains(w)), "{name}, {set}: {message}");
+            }
+        }
+    }
 }

@@ -144,7 +144,7 @@ def test_malformed_data_are_refused():
     theta, value = thickness_data()
     bad = value.copy()
     bad[2] = np.nan
-    value_error("data:3: value = NaN is not finite", data={"theta": theta, "value": bad})
+    value_error("data: row 3: value = NaN is not finite", data={"theta": theta, "value": bad})
     value_error("missing column `value`", data={"theta": theta})
     value_error("column `theta` has 3 values, `value` has 25", data={"theta": theta[:3], "value": value})
     value_error("sigma = 0 is not positive", sigma=np.zeros(25))

@@ -225,7 +225,18 @@ fn main() -> ExitCode {
         Command::Scene { file, out } => run_scene(&file, &out),
         Command::Reproduce { scenes, out } => granshear::report::reproduce::reproduce(&scenes, &out)
             .map(|w| listing(&w.files))
-            .map_err(Failure::from),
+            .map_err(|e| match e {
+                Error::Io { ref path, writing: false, .. }
+                    if e.io_kind() == Some(std::io::ErrorKind::NotFound)
+                        && *path == scenes.display().to_string() =>
+                {
+                    Failure::Usage(format!(
+                        "{path}: no scenes folder here; run `granshear reproduce` in a granshear checkout, \
+                         or name the folder with --scenes DIR"
+                    ))
+                }
+                e => Failure::from(e),
+            }),
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
         Command::Verify(params) => return run_verify(&params),
         Command::Fit(args) => args.to_library().and_then(|a| Ok(granshear::fit::cli::run(&a)?)),

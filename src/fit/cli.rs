@@ -108,6 +108,7 @@ fn degrees_to_radians(name: &str, v: f64) -> f64 {
 ///     json: true, ..FitArgs::default() };
 /// let out = run(&args)?;
 /// assert!(out.contains("\"names\":[\"mu\"]"));
+/// std::fs::remove_dir_all(&dir).unwrap(); // leave nothing in the temporary folder
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn run(args: &FitArgs) -> Result<String> {

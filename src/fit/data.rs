@@ -49,7 +49,12 @@ impl Dataset {
         sigma: Option<Vec<f64>>,
         source: &str,
     ) -> Result<Dataset> {
-        let error = |line: usize, message: String| Error::Input { file: source.to_string(), line, message };
+        // Rows built in code have no line: the error names the row (from 1) in its message.
+        let error = |row: usize, message: String| Error::Input {
+            file: source.to_string(),
+            line: 0,
+            message: if row == 0 { message } else { format!("row {row}: {message}") },
+        };
         if rows.len() != values.len() || sigma.as_ref().is_some_and(|s| s.len() != values.len()) {
             return Err(error(0, "rows, values and sigma differ in length".to_string()));
         }
@@ -149,7 +154,12 @@ impl Dataset {
             rows.push(input_at.iter().map(|&k| cell(k)).collect::<Result<Vec<f64>>>()?);
             values.push(cell(value_at)?);
             if let Some(k) = sigma_at {
-                sigma.push(cell(k)?);
+                // Checked here, where the file's own line (the header counted) is known.
+                let v = cell(k)?;
+                if v <= 0.0 {
+                    return Err(error(line, format!("sigma = {v} is not positive")));
+                }
+                sigma.push(v);
             }
         }
         let columns = input_at.iter().map(|&k| header[k].clone()).collect();

@@ -458,7 +458,18 @@ impl Scene {
         })?;
         let closure = self.closure.build(&params)?;
         let mut run = Run::new(params, closure);
-        let panels = (spec.draw)(self, &mut run)?;
+        // A solver that has nothing to solve at these parameters (a bracket without a sign
+        // change, a step size that underflows) is said in the model's terms.
+        let panels = (spec.draw)(self, &mut run).map_err(|e| {
+            if crate::report::model_terms::speaks_of_the_model(&e) {
+                e
+            } else {
+                Error::Unavailable {
+                    quantity: format!("scene {:?}", self.title),
+                    reason: crate::report::model_terms::in_model_terms(&e, &params, "its figure"),
+                }
+            }
+        })?;
         let columns = match spec.column_per {
             Some(input) => self.cases(input)?.len(),
             None => 0,
