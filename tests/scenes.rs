@@ -313,10 +313,6 @@ fn the_report_puts_beyond_scenes_in_their_own_section() {
     assert!(beyond.contains("- μ(I) with the same μs, μ2 has no heap profile"));
 }
 
-/// Words of the solvers' own errors that must never reach a user.
-const SOLVER_WORDS: [&str; 6] =
-    ["x_out", "bracket end", "Brent:", "step size", "is NaN at", "does not change sign"];
-
 #[test]
 fn scenes_under_far_parameters_answer_in_the_models_terms() {
     // The committed scenes under [params] far from the paper's (issue 22): a figure or an
@@ -331,7 +327,10 @@ fn scenes_under_far_parameters_answer_in_the_models_terms() {
             let Ok(scene) = Scene::parse(&scene_text, "far.toml") else { continue };
             if let Err(e) = scene.compute() {
                 let message = e.to_string();
-                assert!(!SOLVER_WORDS.iter().any(|w| message.contains(w)), "{name}, {set}: {message}");
+                assert!(
+                    !granshear::report::model_terms::SOLVER_WORDS.iter().any(|w| message.contains(w)),
+                    "{name}, {set}: {message}"
+                );
             }
         }
     }

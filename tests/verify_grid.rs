@@ -7,21 +7,9 @@
 //! Bounded: the grid is 6 parameters × 15 values plus 150 random sets, each report in a few
 //! tens of milliseconds (well under a minute in all).
 
+use granshear::report::model_terms::SOLVER_WORDS;
 use granshear::report::verify::{self, Check, Status};
 use granshear::Params;
-
-/// Words of the solvers' own errors that must never reach a cell.
-const SOLVER_WORDS: [&str; 9] = [
-    "x_out",
-    "bracket end",
-    "Brent:",
-    "step size",
-    "is NaN at",
-    "does not change sign",
-    "while searching a root",
-    "DOP853 integration",
-    "tanh-sinh quadrature did not",
-];
 
 /// Values across each parameter's range, the ends included (those a range excludes are
 /// refused by `Params::validate` and skipped).

@@ -5,6 +5,10 @@
 //! or a typed error without a solver's own words, and never panic.
 #![no_main]
 
+#[path = "support.rs"]
+mod support;
+
+use granshear::report::model_terms::SOLVER_WORDS;
 use granshear::report::scene::Scene;
 use libfuzzer_sys::fuzz_target;
 
@@ -19,30 +23,24 @@ const SCENES: [&str; 6] = [
 
 const NAMES: [&str; 6] = ["phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy"];
 
-const SOLVER_WORDS: [&str; 7] =
-    ["x_out", "bracket end", "Brent:", "step size", "is NaN at", "does not change sign", "while searching a root"];
-
 /// A TOML float: `nan`, `inf`, `-inf`, or the shortest round-trip form.
 fn toml_float(x: f64) -> String {
     if x.is_nan() {
         "nan".into()
     } else if x.is_infinite() {
-        if x > 0.0 { "inf".into() } else { "-inf".into() }
+        if x > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        }
     } else {
         format!("{x:e}")
     }
 }
 
 fn number(data: &[u8], slot: usize) -> Option<f64> {
-    let start = 1 + 9 * slot;
-    let byte = |i: usize| data.get(start + i).copied().unwrap_or(0);
-    let mut bits = [0u8; 8];
-    for (i, b) in bits.iter_mut().enumerate() {
-        *b = byte(i + 1);
-    }
-    let raw = u64::from_le_bytes(bits);
-    let u = (raw >> 11) as f64 / (1u64 << 53) as f64;
-    match byte(0) {
+    let (selector, raw, u) = support::slot(data, 1 + 9 * slot);
+    match selector {
         0..=31 => None, // left at the scene's (or the default) value
         32..=95 => Some(f64::from_bits(raw)),
         _ if slot < 2 => Some(u),

@@ -9,6 +9,10 @@
 //! 1e-300..1e300 (φm, φM: uniform in (0, 1)).
 #![no_main]
 
+#[path = "support.rs"]
+mod support;
+
+use granshear::report::model_terms::SOLVER_WORDS;
 use granshear::report::verify::{self, Status};
 use granshear::Params;
 use libfuzzer_sys::fuzz_target;
@@ -32,28 +36,9 @@ const SPECIAL: [f64; 16] = [
     -1.0,
 ];
 
-/// Words of the solvers' own errors that must never reach a cell.
-const SOLVER_WORDS: [&str; 8] = [
-    "x_out",
-    "bracket end",
-    "Brent:",
-    "step size",
-    "is NaN at",
-    "does not change sign",
-    "while searching a root",
-    "DOP853 integration",
-];
-
 fn number(data: &[u8], slot: usize, fraction_only: bool) -> f64 {
-    let start = 9 * slot;
-    let byte = |i: usize| data.get(start + i).copied().unwrap_or(0);
-    let mut bits = [0u8; 8];
-    for (i, b) in bits.iter_mut().enumerate() {
-        *b = byte(i + 1);
-    }
-    let raw = u64::from_le_bytes(bits);
-    let u = (raw >> 11) as f64 / (1u64 << 53) as f64;
-    match byte(0) {
+    let (selector, raw, u) = support::slot(data, 9 * slot);
+    match selector {
         0..=63 => f64::from_bits(raw),
         64..=127 => SPECIAL[(raw % SPECIAL.len() as u64) as usize],
         _ if fraction_only => u,

@@ -18,6 +18,20 @@ use crate::error::Error;
 use crate::model::inputs::{Input, PARAMETERS};
 use crate::model::Params;
 
+/// Words of the solvers' own messages (root brackets, output grids, step sizes, NaN
+/// arguments) that [`in_model_terms`] keeps from a user: the tests and fuzz targets assert
+/// that none reaches a report cell or a scene's error.
+pub const SOLVER_WORDS: [&str; 8] = [
+    "x_out",
+    "bracket end",
+    "Brent:",
+    "step size",
+    "is NaN at",
+    "does not change sign",
+    "while searching a root",
+    "DOP853 integration",
+];
+
 /// The names a user gives: the model's parameters, its inputs and the rows' fixed inputs
 /// (`φw`, `φ0`, … as the verify rows name them).
 fn is_model_name(name: &str) -> bool {
