@@ -123,6 +123,16 @@ fn verify_answers_at_every_parameter_set_of_a_grid() {
         check_report(&p, &labels, &mut problems);
         sets += 1;
     }
+    // Found by fuzz/fuzz_targets/verify_params.rs (tiny φm, φM, F0; huge μT0, μN/μT).
+    let found = Params {
+        phi_m: 2.78127866326028e-309,
+        phi_max: 7.271461406009744e-304,
+        f0: 2.2250738585072014e-308,
+        mu_t0: 1.01220461131072e140,
+        mu: 1.6791417874881495e-82,
+        dilatancy: 1e300,
+    };
+    check_report(&found, &labels, &mut problems);
     eprintln!("{sets} parameter sets, {not_applicable} not-applicable cells in the one-at-a-time grid");
     eprintln!("rows expected to hold that fail at one-at-a-time sets: {failing:#?}");
     assert!(problems.is_empty(), "{} problems:\n{}", problems.len(), problems.join("\n"));

@@ -36,6 +36,12 @@ const SPECIAL: [f64; 16] = [
     -1.0,
 ];
 
+/// The rows of the report at the default parameters, computed once.
+fn default_labels() -> &'static [&'static str] {
+    static LABELS: std::sync::OnceLock<Vec<&'static str>> = std::sync::OnceLock::new();
+    LABELS.get_or_init(|| verify::run().expect("the default report").iter().map(|c| c.label).collect())
+}
+
 fn number(data: &[u8], slot: usize, fraction_only: bool) -> f64 {
     let (selector, raw, u) = support::slot(data, 9 * slot);
     match selector {
@@ -59,7 +65,8 @@ fuzz_target!(|data: &[u8]| {
         Err(e) => assert!(p.validate().is_err(), "{p:?}: a valid set refused: {e}"),
         Ok(checks) => {
             assert!(p.validate().is_ok(), "{p:?}: an invalid set reported");
-            assert_eq!(checks.len(), 35, "{p:?}: rows missing");
+            let labels: Vec<&str> = checks.iter().map(|c| c.label).collect();
+            assert_eq!(labels, default_labels(), "{p:?}: rows missing or out of order");
             for c in &checks {
                 let text = c.status.text();
                 assert!(!SOLVER_WORDS.iter().any(|w| text.contains(w)), "{p:?}: {}: {text}", c.label);
