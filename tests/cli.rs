@@ -381,3 +381,129 @@ fn mu_i_profiles_follow_their_closed_forms_and_refuse_the_paper_parameters() {
     assert_one_line_error(&["profile", "heap", "--theta", "25", "--mu-s", "0.3"], "mu_s");
     assert_one_line_error(&["profile", "mui-chute", "--p", "4", "--half-width", "30"], "half_width");
 }
+
+#[test]
+fn suggestions_map_underscores_and_british_spellings_and_rank_by_edits() {
+    for (typed, meant) in [
+        ("heap-fluxx", "did you mean heap-flux"),
+        ("heap_flux", "did you mean heap-flux"),
+        ("gravity-localisation-depth", "did you mean gravity-localization-depth"),
+    ] {
+        assert_one_line_error(&["eval", typed], meant);
+    }
+}
+
+#[test]
+fn huge_and_tiny_angles_keep_the_range_in_the_line() {
+    // Shortest form: 1e308°, not 309 digits cut before the range; 1e-7°, not 0.000000°.
+    assert_one_line_error(&["eval", "heap-flux", "--theta", "1e308"], "theta = 1e308°");
+    assert_one_line_error(&["eval", "heap-flux", "--theta", "1e308"], "29.802613°");
+    assert_one_line_error(&["eval", "heap-flux", "--theta", "1e-7"], "theta = 1e-7°");
+}
+
+/// The exit code and stderr of `args` with stdout sent to `/dev/full`.
+fn into_full_disk(args: &[&str]) -> (Option<i32>, String) {
+    let full = std::fs::File::options().write(true).open("/dev/full").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_granshear")).args(args).stdout(full).output().unwrap();
+    (out.status.code(), stderr_of(&out))
+}
+
+#[test]
+fn write_failures_exit_73_when_the_output_cannot_be_created_and_74_when_it_cannot_be_written() {
+    // A full disk, for a result and for --help alike (clap's own writer is checked too).
+    assert_eq!(into_full_disk(&["eval", "heap-flux", "--theta", "25"]).0, Some(74));
+    assert_eq!(into_full_disk(&["--help"]).0, Some(74));
+    assert_eq!(into_full_disk(&["quantities"]).0, Some(74));
+    // An output folder under a regular file cannot be created.
+    let scene =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("reports/scenes/fig2-heap-profiles.toml");
+    let under_a_file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml/out");
+    let out = granshear(&["scene", scene.to_str().unwrap(), "--out", under_a_file.to_str().unwrap()]);
+    let err = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(73), "{err}");
+    assert!(err.contains("cannot write") && err.trim_end().lines().count() == 1, "{err}");
+}
+
+#[test]
+fn file_errors_name_the_file_without_a_line_zero() {
+    let out = granshear(&["fit", "heap-flux", "--data", "no-such-file.csv", "--free", "mu"]);
+    let err = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("no-such-file.csv: cannot read") && !err.contains(":0:"), "{err}");
+}
+
+#[test]
+fn an_unknown_profile_column_lists_the_columns() {
+    let out =
+        granshear(&["fit", "--profile", "heap", "--column", "bogus", "--data", "x.csv", "--free", "mu"]);
+    let err = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("velocity, phi, gap, tau_xz, tau_zz") && !err.contains("unknown quantity"), "{err}");
+}
+
+#[test]
+fn a_deep_heap_velocity_near_theta_max_underflows_to_zero_with_a_covering_estimate() {
+    // z/L ≈ 1000 at θ 0.1° below θmax: mpmath gives V = 2.3e-425 (issue 22), below a double.
+    let out = granshear(&[
+        "eval",
+        "heap-velocity",
+        "--phi-m",
+        "0.4766161",
+        "--phi-max",
+        "0.6179396",
+        "--f0",
+        "0.3181749",
+        "--mu-t0",
+        "3.736838",
+        "--mu",
+        "0.6014018",
+        "--dilatancy",
+        "0.7489789",
+        "--theta",
+        "62.6889556617347",
+        "--z",
+        "156488518.8",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr_of(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["value"], 0.0);
+    let estimate = v["error_estimate"].as_f64().unwrap();
+    assert!(estimate.is_finite() && estimate >= 2.3e-425, "{v}");
+    assert!(v["warnings"][0].as_str().unwrap().starts_with("underflow"), "{v}");
+}
+
+#[test]
+fn angle_limits_are_refused_when_no_stationary_range_is_left() {
+    assert_one_line_error(&["eval", "theta-min", "--mu", "1e308"], "no stationary range");
+    assert_one_line_error(
+        &["eval", "theta-max", "--mu", "1e308", "--mu-loose", "0.5"],
+        "no stationary range",
+    );
+}
+
+#[test]
+fn verify_prints_a_whole_report_where_solvers_do_not_apply() {
+    // Each of these stopped `verify` before (a panic, or a solver's message and no report).
+    for args in [["--mu", "10"], ["--mu", "0"], ["--dilatancy", "1e-300"], ["--f0", "1e3"], ["--mu", "1e308"]]
+    {
+        let out = granshear(&["verify", args[0], args[1]]);
+        let table = String::from_utf8_lossy(&out.stdout);
+        assert!(matches!(out.status.code(), Some(0 | 1)), "{args:?}: {}", stderr_of(&out));
+        assert!(table.contains("**Basilisk bagnold_periodic.c**"), "{args:?}: no whole report");
+        assert!(!table.contains("x_out") && !table.contains("bracket end"), "{args:?}");
+    }
+}
+
+#[test]
+fn reproduce_outside_a_checkout_names_the_scenes_flag() {
+    let dir = std::env::temp_dir();
+    let out = Command::new(env!("CARGO_BIN_EXE_granshear"))
+        .args(["reproduce", "--scenes", "no-such-scenes-folder"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let err = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--scenes") && err.trim_end().lines().count() == 1, "{err}");
+}

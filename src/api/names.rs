@@ -22,6 +22,7 @@ use crate::model::Params;
 /// assert_eq!(Name::resolve("mu_s")?.code_name(), "mu_s");
 /// assert!(matches!(Name::resolve("mu")?, Name::Param(spec) if spec.symbol == "μ"));
 /// assert!(Name::resolve("bogus").is_err());
+/// assert!(Name::resolve("mu-S").unwrap_err().to_string().contains("did you mean mu_s"));
 /// # Ok::<(), granshear::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -79,7 +80,13 @@ impl Name {
         if let Some((_, option, _)) = OPTIONS.iter().find(|(n, _, _)| *n == code) {
             return Ok(*option);
         }
-        Err(Error::UnknownName { name: name.to_string(), known: Name::all_code_names().join(", ") })
+        let known = Name::all_code_names();
+        let hint = crate::format::suggest::did_you_mean(name, known.iter().copied());
+        Err(Error::UnknownName {
+            name: crate::format::one_line_prefix(name, 40),
+            hint,
+            known: known.join(", "),
+        })
     }
 
     /// Its code name, as the JSON output and the Python keywords spell it.

@@ -108,6 +108,7 @@ fn degrees_to_radians(name: &str, v: f64) -> f64 {
 ///     json: true, ..FitArgs::default() };
 /// let out = run(&args)?;
 /// assert!(out.contains("\"names\":[\"mu\"]"));
+/// std::fs::remove_dir_all(&dir).unwrap(); // leave nothing in the temporary folder
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn run(args: &FitArgs) -> Result<String> {
@@ -323,11 +324,7 @@ fn figure(problem: &Problem, result: &FitResult, args: &FitArgs) -> Result<crate
 }
 
 fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> Result<()> {
-    let failed = |e: std::io::Error| Error::Input {
-        file: path.display().to_string(),
-        line: 0,
-        message: format!("cannot write: {e}"),
-    };
+    let failed = |e: std::io::Error| Error::io_write(path.display(), e);
     let mut temporary = path.as_os_str().to_owned();
     temporary.push(format!(".tmp{}", std::process::id()));
     let temporary = PathBuf::from(temporary);

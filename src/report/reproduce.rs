@@ -41,7 +41,11 @@ pub struct Written {
 }
 
 fn io_error(path: &Path, e: std::io::Error) -> Error {
-    Error::io(path.display(), &e)
+    Error::io(path.display(), e)
+}
+
+fn write_error(path: &Path, e: std::io::Error) -> Error {
+    Error::io_write(path.display(), e)
 }
 
 /// Reads and validates one scene file.
@@ -87,7 +91,7 @@ pub fn write_all<T: AsRef<[u8]>>(files: &[(PathBuf, T)]) -> Result<Written> {
         staged.push(t.clone());
         if let Err(e) = std::fs::write(&t, text.as_ref()) {
             remove(&staged);
-            return Err(io_error(path, e));
+            return Err(write_error(path, e));
         }
     }
     // (target, its old file moved aside, if any), for the files renamed so far.
@@ -106,7 +110,7 @@ pub fn write_all<T: AsRef<[u8]>>(files: &[(PathBuf, T)]) -> Result<Written> {
             if let Err(e) = std::fs::rename(path, &aside) {
                 undo(&placed);
                 remove(&staged);
-                return Err(io_error(path, e));
+                return Err(write_error(path, e));
             }
             Some(aside)
         } else {
@@ -118,7 +122,7 @@ pub fn write_all<T: AsRef<[u8]>>(files: &[(PathBuf, T)]) -> Result<Written> {
             }
             undo(&placed);
             remove(&staged);
-            return Err(io_error(path, e));
+            return Err(write_error(path, e));
         }
         placed.push((path.clone(), old));
     }
@@ -182,7 +186,7 @@ pub fn write_scenes_as(
     formats: &[Format],
 ) -> Result<(Vec<Computed>, Written)> {
     let (computed, files) = render_scenes(scenes, out, formats)?;
-    std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
+    std::fs::create_dir_all(out).map_err(|e| write_error(out, e))?;
     Ok((computed, write_all(&files)?))
 }
 
@@ -319,7 +323,7 @@ pub fn reproduce_as(scenes_dir: &Path, out: &Path, formats: &[Format]) -> Result
     let md = report_markdown(&scenes, &computed, Some(&table), Some(&beyond), Some(&performance));
     let md = with_calibration(md, out, formats, &mut files)?;
     files.push((out.join("REPORT.md"), md.into_bytes()));
-    std::fs::create_dir_all(out).map_err(|e| io_error(out, e))?;
+    std::fs::create_dir_all(out).map_err(|e| write_error(out, e))?;
     write_all(&files)
 }
 
