@@ -79,6 +79,8 @@ pub mod model;
 pub mod numeric;
 pub mod profile;
 pub mod report;
+#[cfg(feature = "serve")]
+pub mod serve;
 pub mod special;
 
 pub use error::Error;

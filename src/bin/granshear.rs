@@ -72,6 +72,16 @@ enum Command {
     Verify(Box<VerifyArgs>),
     /// Fit free parameters of a quantity or a profile to CSV data (Levenberg–Marquardt).
     Fit(Box<FitCmd>),
+    /// Serve the explorer page and its JSON API on this machine until Ctrl-C.
+    #[cfg(feature = "serve")]
+    Serve {
+        /// The port (0 picks a free one).
+        #[arg(long, default_value_t = 8737)]
+        port: u16,
+        /// The address to bind; the default serves this machine only.
+        #[arg(long, default_value = "127.0.0.1")]
+        host: String,
+    },
 }
 
 /// The closure: `--closure` and its parameter `--mu-loose`.
@@ -224,10 +234,29 @@ fn main() -> ExitCode {
         Command::Quantities { markdown } => Ok(list_quantities(markdown)),
         Command::Verify(params) => return run_verify(&params),
         Command::Fit(args) => args.to_library().and_then(|a| Ok(granshear::fit::cli::run(&a)?)),
+        #[cfg(feature = "serve")]
+        Command::Serve { port, host } => return run_serve(&host, port),
     };
     match result {
         Ok(text) => emit(&text, ExitCode::SUCCESS),
         Err(failure) => fail(&failure),
+    }
+}
+
+/// `serve`: prints the URL once bound, serves until Ctrl-C; a failure to bind is one line
+/// and exit 2.
+#[cfg(feature = "serve")]
+fn run_serve(host: &str, port: u16) -> ExitCode {
+    let ready = |address: std::net::SocketAddr| {
+        if !address.ip().is_loopback() {
+            output::note(&format!("warning: serving on {address}, reachable from other machines"));
+        }
+        // Printed and flushed at once, so that a script can read the URL from the pipe.
+        let _ = output::print(&format!("granshear serve: http://{address}/ (Ctrl-C stops)"));
+    };
+    match granshear::serve::run(host, port, ready) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => fail(&Failure::Usage(format!("cannot serve on {host}:{port}: {e}"))),
     }
 }
 
