@@ -147,7 +147,7 @@ fn the_explorers_own_refusals_are_400s_that_name_the_key() {
 }
 
 #[test]
-fn ranges_are_the_constructors_ranges_at_the_parameters() {
+fn ranges_follow_the_parameters() {
     let r = get("/api/ranges?flow=heap&mu=0.4");
     assert_eq!(r.status, 200, "{}", r.body);
     let theta = &r.json()["inputs"][0];
@@ -180,18 +180,13 @@ fn summary_rows_are_eval_outcomes() {
 }
 
 #[test]
-fn verify_rows_are_the_cli_table() {
+fn verify_and_quantities_are_the_cli_json() {
     let r = get("/api/verify?mu=0.4");
     assert_eq!(r.status, 200, "{}", r.body);
-    let v = r.json();
-    let table = cli(&["verify", "--mu", "0.4"]).unwrap();
-    let checks = v["checks"].as_array().unwrap();
-    assert_eq!(checks.len(), table.lines().count() - 2);
-    for c in checks {
-        let row = format!("| **{}**: ", c["label"].as_str().unwrap());
-        assert!(table.contains(&row), "{row}");
-        assert!(table.contains(c["status"].as_str().unwrap()));
-    }
+    // verify exits 0 here: every check expected to hold holds at μ = 0.4.
+    assert_eq!(r.json(), parse(&cli(&["verify", "--mu", "0.4", "--json"]).unwrap()));
+    let q = get("/api/quantities");
+    assert_eq!(q.json(), parse(&cli(&["quantities", "--json"]).unwrap()));
 }
 
 #[test]
@@ -220,6 +215,4 @@ fn the_page_and_the_flow_list_come_from_the_binary_and_the_registry() {
         flows["flows"].as_array().unwrap().iter().map(|f| f["name"].as_str().unwrap()).collect();
     let registry: Vec<&str> = granshear::report::profile::Flow::all().map(|f| f.name()).collect();
     assert_eq!(names, registry);
-    let quantities = get("/api/quantities").json();
-    assert_eq!(quantities.as_array().unwrap().len(), granshear::eval::Quantity::ALL.len());
 }

@@ -10,12 +10,12 @@
 //! | endpoint | answers |
 //! |---|---|
 //! | `GET /api/flows` | every flow with a profile (from the registry), its inputs and parameters |
-//! | `GET /api/quantities` | every quantity with its flow, inputs, unit and summary |
+//! | `GET /api/quantities` | the object of `granshear quantities --json` |
 //! | `GET /api/eval?quantity=…` | the object of `granshear eval --json` |
 //! | `GET /api/profile?flow=…[&format=csv]` | the object of `granshear profile --format json` (or its CSV) |
 //! | `GET /api/summary?flow=…` | every scalar quantity of the flow at the inputs given |
-//! | `GET /api/ranges?flow=…` | each input's valid range at the parameters given |
-//! | `GET /api/verify?…` | the rows of `granshear verify` under the parameters given |
+//! | `GET /api/ranges?flow=…` | each input's valid range at the parameters given ([`crate::api::ranges`]) |
+//! | `GET /api/verify?…` | the object of `granshear verify --json` |
 //! | `GET /api/figure?flow=…[&overlay=mui]` | the SVG of the profile figure the page shows |
 //!
 //! Query keys are the code names of the JSON `inputs` and `params` (θ in degrees). A bad
@@ -32,7 +32,6 @@
 pub mod backend;
 pub mod figure;
 pub mod overlay;
-pub mod query;
 
 use axum::extract::{RawQuery, State};
 use axum::http::{header, HeaderValue, StatusCode};
@@ -141,6 +140,10 @@ fn text_response(content_type: &'static str, body: String) -> Response {
     ([(header::CONTENT_TYPE, HeaderValue::from_static(content_type))], body).into_response()
 }
 
+fn bytes_response(content_type: &'static str, body: Vec<u8>) -> Response {
+    ([(header::CONTENT_TYPE, HeaderValue::from_static(content_type))], body).into_response()
+}
+
 /// A JSON endpoint over one backend function.
 async fn endpoint(
     state: AppState,
@@ -172,10 +175,12 @@ async fn profile(State(s): State<AppState>, RawQuery(q): RawQuery) -> Result<Res
     let mut pairs = pairs(q)?;
     let format = pairs.iter().position(|(k, _)| k == "format").map(|k| pairs.remove(k).1);
     match format.as_deref() {
-        None | Some("json") => solve(&s, move || backend::profile(&pairs)).await.map(json_response),
+        None | Some("json") => solve(&s, move || backend::profile_json(&pairs))
+            .await
+            .map(|json| bytes_response("application/json", json)),
         Some("csv") => solve(&s, move || backend::profile_csv(&pairs))
             .await
-            .map(|csv| text_response("text/csv; charset=utf-8", csv)),
+            .map(|csv| bytes_response("text/csv; charset=utf-8", csv)),
         Some(other) => Err(Refusal::Bad(format!("invalid value '{other}' for format: json or csv"))),
     }
 }

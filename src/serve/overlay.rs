@@ -2,10 +2,11 @@
 //!
 //! Why: the page overlays μ(I) where that model has the same flow (the rough plate at the
 //! same θ and h; the chute at the same P and the same half-width W, the paper's wall
-//! position), and says why where it has none (a heap). What: [`mu_i_counterpart`] and the
-//! request of that flow. Tested by the doctest and through `/api/figure` in `tests/serve.rs`.
+//! position), and says why where it has none (a heap). What: [`mu_i_counterpart`] and
+//! [`counterpart_query`], the query of that flow. Tested by the doctest and through
+//! `/api/figure` in `tests/serve.rs`.
 
-use super::query::Setup;
+use crate::format::shortest;
 
 /// The μ(I) flow of the same geometry as `flow`, or why there is none.
 ///
@@ -27,27 +28,32 @@ pub fn mu_i_counterpart(flow: &str) -> Result<&'static str, &'static str> {
     }
 }
 
-/// The μ(I) request of the same flow as `s`: its geometry's inputs, the μ(I) parameters
-/// given (the paper's are dropped), and for the chute the paper's wall position `wall` as W.
-pub(super) fn counterpart_setup(s: &Setup, mu_i_flow: &str, wall: Option<f64>) -> Result<Setup, String> {
-    let mut other = s.clone();
-    other.params = crate::Params::default();
-    other.paper_given.clear();
-    other.closure = None;
-    other.mu_loose = None;
-    other.extra.retain(|(k, _)| *k == "points");
-    other.extra.push(("flow", mu_i_flow.to_string()));
-    other.inputs = Default::default();
-    match mu_i_flow {
-        "mui-plate" => {
-            other.inputs.theta = s.inputs.theta;
-            other.inputs.h = s.inputs.h;
-        }
-        "mui-chute" => {
-            other.inputs.p = s.inputs.p;
-            other.inputs.half_width = wall;
-        }
-        _ => return Err(format!("no μ(I) counterpart of {mu_i_flow}")),
+/// The query of `mu_i_flow` beside the paper's request `pairs`: the geometry's inputs (the
+/// plate's θ and h, with no slip; the chute's P, and `wall`, the paper's wall position, as
+/// W), the grid points, and the μ(I) parameters `mu_i` given.
+///
+/// ```
+/// use granshear::serve::overlay::counterpart_query;
+/// let pair = |k: &str, v: &str| (k.to_string(), v.to_string());
+/// let paper = [pair("flow", "chute"), pair("p", "3"), pair("phi_w", "0.55"), pair("mu", "0.4")];
+/// let q = counterpart_query("mui-chute", &paper, &[pair("mu_s", "0.3")], Some(2.5));
+/// assert_eq!(q, [pair("flow", "mui-chute"), pair("p", "3"), pair("half_width", "2.5"), pair("mu_s", "0.3")]);
+/// ```
+pub fn counterpart_query(
+    mu_i_flow: &str,
+    pairs: &[(String, String)],
+    mu_i: &[(String, String)],
+    wall: Option<f64>,
+) -> Vec<(String, String)> {
+    let carried: &[&str] = match mu_i_flow {
+        "mui-plate" => &["theta", "h", "points"],
+        _ => &["p", "points"],
+    };
+    let mut query = vec![("flow".to_string(), mu_i_flow.to_string())];
+    query.extend(pairs.iter().filter(|(k, _)| carried.contains(&k.as_str())).cloned());
+    if let (Some(w), "mui-chute") = (wall, mu_i_flow) {
+        query.push(("half_width".to_string(), shortest(w)));
     }
-    Ok(other)
+    query.extend(mu_i.iter().cloned());
+    query
 }

@@ -3,7 +3,6 @@
 //! run quietly instead of panicking. Its numbers are the library's
 //! [`granshear::format::shortest`].
 
-use granshear::eval::Quantity;
 use granshear::Error;
 use std::fmt;
 use std::io::Write;
@@ -25,13 +24,6 @@ pub enum Failure {
     Model(Error),
     /// Flags that contradict each other.
     Usage(String),
-    /// A value that is not finite (an overflow or NaN); never printed as a result.
-    NotFinite {
-        /// What it is (`heap-flux`, `profile heap: velocity at z = 3`).
-        what: String,
-        /// The value.
-        value: f64,
-    },
 }
 
 impl From<Error> for Failure {
@@ -43,50 +35,15 @@ impl From<Error> for Failure {
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Failure::Model(Error::UnknownQuantity { name, .. }) => {
-                write!(f, "unknown quantity `{}`", one_line(name, 40))?;
-                let near = similar_quantities(name);
-                if !near.is_empty() {
-                    write!(f, "; did you mean {}?", near.join(", "))?;
-                }
-                write!(f, " (`granshear quantities` lists all {})", Quantity::ALL.len())
-            }
-            Failure::Model(error) => write!(f, "{error}"),
+            // Worded in the library, so that the explorer's 400s say the same.
+            Failure::Model(error) => write!(f, "{}", granshear::api::message(error)),
             Failure::Usage(message) => write!(f, "{message}"),
-            Failure::NotFinite { what, value } => write!(
-                f,
-                "{what} = {value} is not finite (overflow or an undefined result at these inputs); \
-                 nothing printed"
-            ),
         }
     }
 }
 
-/// Up to four quantities whose name shares the first word of `name` or contains it.
-fn similar_quantities(name: &str) -> Vec<&'static str> {
-    let head = name.split('-').next().unwrap_or(name);
-    Quantity::ALL
-        .iter()
-        .map(|q| q.name())
-        .filter(|q| !name.is_empty() && (q.contains(name) || q.split('-').next() == Some(head)))
-        .take(4)
-        .collect()
-}
-
 /// `text` on one line, cut to at most `max` characters at a word boundary, with `…`.
-///
-/// ```ignore
-/// assert_eq!(one_line("a b\nc", 10), "a b c");
-/// ```
-pub fn one_line(text: &str, max: usize) -> String {
-    let flat: String = text.split_whitespace().collect::<Vec<_>>().join(" ");
-    if flat.chars().count() <= max {
-        return flat;
-    }
-    let cut: String = flat.chars().take(max - 1).collect();
-    let at_word = cut.rfind(' ').filter(|&i| i > max / 2).map_or(cut.as_str(), |i| &cut[..i]);
-    format!("{}…", at_word.trim_end_matches([',', ';', ':']))
-}
+pub use granshear::api::one_line;
 
 /// Writes `text` and a newline to stdout through one locked, flushed handle.
 pub fn print(text: &str) -> std::io::Result<()> {
@@ -94,6 +51,29 @@ pub fn print(text: &str) -> std::io::Result<()> {
     out.write_all(text.as_bytes())?;
     if !text.ends_with('\n') {
         out.write_all(b"\n")?;
+    }
+    out.flush()
+}
+
+/// How a profile is printed.
+#[derive(Debug, Clone, Copy)]
+pub enum ProfileFormat {
+    /// CSV with a header row.
+    Csv,
+    /// One JSON object.
+    Json,
+}
+
+/// Streams a profile to stdout through one locked, buffered handle (so that 10⁶ points
+/// need no text of 10⁸ bytes in memory), then a newline, flushed.
+pub fn print_profile(profile: &granshear::api::ProfileOutcome, format: ProfileFormat) -> std::io::Result<()> {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    match format {
+        ProfileFormat::Csv => profile.write_csv(&mut out)?,
+        ProfileFormat::Json => {
+            profile.write_json(&mut out)?;
+            out.write_all(b"\n")?;
+        }
     }
     out.flush()
 }

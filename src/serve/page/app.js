@@ -15,7 +15,7 @@ let generation = 0;     // the newest request; older answers are dropped
 let lastVerify = null;
 
 const flowInfo = () => flows.find((f) => f.name === state.flow);
-const isPaper = () => flowInfo() && flowInfo().rheology === "paper";
+const isPaper = () => flowInfo() && flowInfo().model === "paper";
 
 // ---- the URL: the page's state as a query string ----------------------------------
 
@@ -154,7 +154,7 @@ function control(container, row, get, set) {
 
 /// A range for display: six significant digits, degrees marked.
 function rangeText(row) {
-  if (row.low === undefined || (row.low === null && row.high === null)) return row.range_text;
+  if (row.low === undefined || (row.low === null && row.high === null)) return row.text;
   const deg = row.unit === "deg" ? "°" : "";
   const b = (x, sign) => (x === null ? `${sign}∞` : `${fmt(x)}${deg}`);
   return `${row.low_open ? "(" : "["}${b(row.low, "-")}, ${b(row.high, "")}${row.high_open ? ")" : "]"}`;
@@ -278,9 +278,9 @@ function refreshRanges(answer) {
   for (const row of answer.inputs) {
     const div = document.querySelector(`#inputs .control[data-name="${row.name}"]`);
     if (!div) continue;
-    div.querySelector(".range").textContent = row.error ? row.error : `valid ${rangeText(row)}`;
+    div.querySelector(".range").textContent = `valid ${rangeText(row)}`;
     const slider = div.querySelector("input[type=range]");
-    if (document.activeElement !== slider && row.error === undefined) {
+    if (document.activeElement !== slider) {
       const [lo, hi] = span({ ...row, value: state.inputs[row.name] });
       setSlider(slider, lo, hi, state.inputs[row.name]);
     }
@@ -329,7 +329,7 @@ function refreshVerify() {
     try {
       const v = await getJson("/api/verify", pairs);
       body.innerHTML = "";
-      for (const c of v.checks) {
+      for (const c of v.rows) {
         const tr = document.createElement("tr");
         tr.innerHTML = "<td></td><td></td><td></td><td></td>";
         tr.children[0].textContent = c.label;
@@ -339,8 +339,8 @@ function refreshVerify() {
         tr.children[3].className = `status ${c.holds ? "holds" : "other"}`;
         body.appendChild(tr);
       }
-      const other = v.checks.filter((c) => !c.holds).length;
-      $("verify-count").textContent = `${v.checks.length} checks, ${v.checks.length - other} hold, ${other} approximate or disagree; ${v.failures} unexpected`;
+      const other = v.rows.filter((c) => !c.holds).length;
+      $("verify-count").textContent = `${v.rows.length} checks, ${v.rows.length - other} hold, ${other} approximate or disagree; ${v.failures} unexpected`;
     } catch (e) {
       body.innerHTML = "";
       $("verify-count").textContent = e.message;
@@ -375,7 +375,7 @@ async function loadFlow() {
     buildInputs();
   } catch (e) {
     // The URL's inputs or parameters are refused: show fields for them anyway.
-    ranges = { inputs: flow.inputs.map((n) => ({ name: n, symbol: n, value: state.inputs[n] ?? "", range_text: "", low: null, high: null })) };
+    ranges = { inputs: flow.inputs.map((n) => ({ name: n, symbol: n, value: state.inputs[n] ?? "", text: "", low: null, high: null })) };
     buildInputs();
   }
   changed();
@@ -389,7 +389,7 @@ async function main() {
   for (const f of flows) {
     const o = document.createElement("option");
     o.value = f.name;
-    o.textContent = f.rheology === "mu_i" ? `${f.name} (μ(I))` : f.name;
+    o.textContent = f.model === "mu(I)" ? `${f.name} (μ(I))` : f.name;
     select.appendChild(o);
   }
   readUrl();
