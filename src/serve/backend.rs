@@ -85,6 +85,12 @@ fn parameter_rows(rheology: Rheology) -> Value {
 /// `GET /api/flows`: every flow with a profile, from the registry (a flow that registers
 /// a profile appears here and on the page with no other edit), with its inputs, its
 /// parameter table, its quantities and its μ(I) counterpart.
+///
+/// ```
+/// let flows = granshear::serve::backend::flows();
+/// assert_eq!(flows["flows"][0]["name"], "heap");
+/// assert!(flows["flows"][0]["mu_i"]["reason"].is_string()); // a heap has no μ(I) state
+/// ```
 pub fn flows() -> Value {
     let table = api::quantities();
     let rows: Vec<Value> = Flow::all()
@@ -118,6 +124,16 @@ pub fn quantities() -> Value {
 }
 
 /// `GET /api/eval?quantity=…`: the object of `granshear eval --json`.
+///
+/// ```
+/// use granshear::serve::backend;
+/// let pairs = |list: &[(&str, &str)]| list.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect::<Vec<_>>();
+/// let flux = backend::eval(&pairs(&[("quantity", "heap-flux"), ("theta", "25")]))?;
+/// assert_eq!(flux["unit"], "D√(gD)");
+/// let e = backend::eval(&pairs(&[("quantity", "heap-flux"), ("theta", "25"), ("h", "3")])).unwrap_err();
+/// assert_eq!(e, "heap-flux does not use the input h (it reads: theta)");
+/// # Ok::<(), String>(())
+/// ```
 pub fn eval(pairs: &Pairs) -> Outcome {
     let quantity = required(pairs, "quantity", "heap-flux")?;
     to_json(api::eval(quantity, &settings(pairs, &["quantity"])?).map_err(fail)?)
@@ -130,6 +146,15 @@ pub(super) fn profile_outcome(pairs: &Pairs) -> Outcome<api::ProfileOutcome> {
 }
 
 /// `GET /api/profile?flow=…`: the bytes of `granshear profile FLOW --format json`.
+///
+/// ```
+/// use granshear::serve::backend;
+/// let pairs = |list: &[(&str, &str)]| list.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect::<Vec<_>>();
+/// let json = backend::profile_json(&pairs(&[("flow", "heap"), ("theta", "25"), ("points", "3")]))?;
+/// assert!(json.starts_with(b"{\"columns\":{\"z\":[0.0,"));
+/// assert!(backend::profile_json(&pairs(&[("flow", "heap"), ("theta", "25"), ("points", "20000")])).is_err());
+/// # Ok::<(), String>(())
+/// ```
 pub fn profile_json(pairs: &Pairs) -> Outcome<Vec<u8>> {
     let mut out = Vec::new();
     profile_outcome(pairs)?.write_json(&mut out).map_err(|e| format!("cannot write the JSON: {e}"))?;
@@ -154,6 +179,15 @@ fn is_input(key: &str) -> Option<crate::eval::Input> {
 /// `GET /api/summary?flow=…`: each scalar quantity of the flow at the inputs given, as
 /// `eval --json` gives it (or `{"quantity", "error"}`); a quantity that reads an input not
 /// given (z, an imposed flux) is listed with the inputs it `needs`.
+///
+/// ```
+/// use granshear::serve::backend;
+/// let pairs = |list: &[(&str, &str)]| list.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect::<Vec<_>>();
+/// let rows = backend::summary(&pairs(&[("flow", "heap"), ("theta", "25")]))?;
+/// let phi = rows["quantities"].as_array().unwrap().iter().find(|r| r["quantity"] == "heap-phi").unwrap();
+/// assert_eq!(phi["needs"][0], "z");
+/// # Ok::<(), String>(())
+/// ```
 pub fn summary(pairs: &Pairs) -> Outcome {
     let flow = Flow::from_name(required(pairs, "flow", "heap")?).map_err(fail)?;
     let given = settings(pairs, &["flow"])?.given_inputs();
@@ -218,6 +252,16 @@ fn start(input: crate::eval::Input) -> f64 {
 /// `GET /api/ranges?flow=…`: [`api::ranges`] (each input's valid range at the parameters
 /// given, θ in degrees, `null` for an infinite bound), each input with its CLI flag, its
 /// description and the `value` the page shows (the one given, else a start inside the range).
+///
+/// ```
+/// use granshear::serve::backend;
+/// let pairs = |list: &[(&str, &str)]| list.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect::<Vec<_>>();
+/// let r = backend::ranges(&pairs(&[("flow", "heap"), ("mu", "0.4")]))?;
+/// let theta = &r["inputs"][0];
+/// let (low, high, start) = (theta["low"].as_f64().unwrap(), theta["high"].as_f64().unwrap(), theta["value"].as_f64().unwrap());
+/// assert!(low < start && start < high && (low - 0.4f64.atan().to_degrees()).abs() < 1e-12);
+/// # Ok::<(), String>(())
+/// ```
 pub fn ranges(pairs: &Pairs) -> Outcome {
     let flow = Flow::from_name(required(pairs, "flow", "heap")?).map_err(fail)?;
     let settings = settings(pairs, &["flow"])?;
@@ -243,6 +287,15 @@ pub fn ranges(pairs: &Pairs) -> Outcome {
 }
 
 /// `GET /api/verify?mu=…`: the object of `granshear verify --json`.
+///
+/// ```
+/// use granshear::serve::backend;
+/// let pairs = |list: &[(&str, &str)]| list.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect::<Vec<_>>();
+/// let report = backend::verify(&pairs(&[("mu", "0.5")]))?;
+/// assert_eq!(report["params"]["mu"], 0.5);
+/// assert!(backend::verify(&pairs(&[("theta", "25")])).is_err()); // verify reads no input
+/// # Ok::<(), String>(())
+/// ```
 pub fn verify(pairs: &Pairs) -> Outcome {
     to_json(api::verify(&settings(pairs, &[])?).map_err(fail)?)
 }

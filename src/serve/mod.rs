@@ -225,6 +225,12 @@ fn percent_encode(text: &str) -> String {
 }
 
 /// The explorer's router: the page, its assets and the API.
+///
+/// ```
+/// use granshear::serve::{router, Limits};
+/// let app = router(Limits { solvers: 1, timeout: std::time::Duration::from_secs(2) });
+/// # drop(app);
+/// ```
 pub fn router(limits: Limits) -> Router {
     let state =
         AppState { permits: Arc::new(Semaphore::new(limits.solvers.max(1))), timeout: limits.timeout };

@@ -4,7 +4,8 @@
 1. a permalink restores its state, and the value table shows the CLI's numbers;
 2. moving the θ slider (arrow keys on it) changes the figure, and the table follows to the
    CLI's numbers at the new θ;
-3. a value that is not a number, and one out of range, show the CLI's one-line message.
+3. a value that is not a number, and one out of range, show the CLI's one-line message;
+4. every flow of /api/flows opens at its start values with a figure, a table and no error.
 
 Run by .ci/run after `cargo build --release`: `python3 tests/browser/explorer.py`; bounded
 (every wait times out within 20 s, the whole run takes seconds). Exit 0 when it passes.
@@ -14,6 +15,7 @@ import json
 import os
 import subprocess
 import sys
+import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from driver import BINARY, browser, server, settled  # noqa: E402
@@ -79,7 +81,19 @@ def main():
         expected = cli("profile", "heap", "--theta", "40", "--mu", "0.4", "--points", "200")
         assert error.text == expected, (error.text, expected)
         assert "invalid" in driver.find_element(By.CSS_SELECTOR, '.control[data-name="theta"]').get_attribute("class")
-    print("browser test: permalink, slider and bad input all show the CLI's numbers and messages")
+
+        # 4. Every flow the registry serves opens with a figure and its table.
+        flows = json.loads(urllib.request.urlopen(f"{base}/api/flows", timeout=10).read())["flows"]
+        for flow in flows:
+            driver.get(f"{base}/?flow={flow['name']}")
+            settled(driver)
+            error = driver.find_element(By.ID, "error")
+            assert not error.is_displayed(), (flow["name"], error.text)
+            svg = driver.find_element(By.ID, "figure").get_attribute("innerHTML")
+            assert svg.startswith("<svg"), flow["name"]
+            rows = driver.find_elements(By.CSS_SELECTOR, "#quantities tbody tr")
+            assert len(rows) == len(flow["quantities"]), (flow["name"], len(rows))
+    print(f"browser test: permalink, slider, bad input and {len(flows)} flows as the CLI gives them")
 
 
 if __name__ == "__main__":
