@@ -4,7 +4,7 @@
 
 mod http;
 
-use http::{server, Client, Response};
+use http::{server, server_with, Client, Response};
 use serde_json::Value;
 use std::process::Command;
 
@@ -215,4 +215,16 @@ fn the_page_and_the_flow_list_come_from_the_binary_and_the_registry() {
         flows["flows"].as_array().unwrap().iter().map(|f| f["name"].as_str().unwrap()).collect();
     let registry: Vec<&str> = granshear::report::profile::Flow::all().map(|f| f.name()).collect();
     assert_eq!(names, registry);
+}
+
+/// A request that outlasts its time limit is answered, with a 503 and a message, not left
+/// hanging; the server keeps answering afterwards.
+#[test]
+fn a_request_past_its_time_limit_is_a_503_not_a_hang() {
+    let limits = granshear::serve::Limits { solvers: 1, timeout: std::time::Duration::from_micros(1) };
+    let mut client = Client::connect(server_with(limits));
+    let r = client.get("/api/profile?flow=heap&theta=25&points=10000");
+    assert_eq!(r.status, 503, "{}", r.body);
+    assert!(r.json()["error"].as_str().unwrap().contains("took longer than"), "{}", r.body);
+    assert_eq!(client.get("/api/flows").status, 200);
 }

@@ -72,17 +72,19 @@ impl Client {
 /// The explorer, served in-process on a free loopback port for the whole test binary.
 pub fn server() -> SocketAddr {
     static ADDRESS: OnceLock<SocketAddr> = OnceLock::new();
-    *ADDRESS.get_or_init(|| {
-        let (tx, rx) = std::sync::mpsc::channel();
-        std::thread::spawn(move || {
-            let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build().unwrap();
-            runtime.block_on(async move {
-                let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-                tx.send(listener.local_addr().unwrap()).unwrap();
-                let limits = granshear::serve::Limits::default();
-                granshear::serve::serve_until(listener, limits, std::future::pending()).await.unwrap();
-            });
+    *ADDRESS.get_or_init(|| server_with(granshear::serve::Limits::default()))
+}
+
+/// A server of its own with `limits`, on a free loopback port, for the rest of the run.
+pub fn server_with(limits: granshear::serve::Limits) -> SocketAddr {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let runtime = tokio::runtime::Builder::new_multi_thread().enable_all().build().unwrap();
+        runtime.block_on(async move {
+            let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+            tx.send(listener.local_addr().unwrap()).unwrap();
+            granshear::serve::serve_until(listener, limits, std::future::pending()).await.unwrap();
         });
-        rx.recv().expect("the server binds")
-    })
+    });
+    rx.recv().expect("the server binds")
 }
