@@ -22,8 +22,9 @@ PARAMS = ("phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy")
 
 # The μ(I), glass-bead and friction-law quantities have their mpmath references in
 # tests/data/mu_i_*.json, checked by the Rust tests (tests/mu_i.rs), not in the
-# one-file-per-quantity layout this module reads.
-REFERENCED_BY_MU_I = ("mui-", "data-", "plane-effective-", "plane-max-inertial-number")
+# one-file-per-quantity layout this module reads; the NGF quantities likewise in
+# tests/data/ngf_incline.json (tests/ngf.rs).
+REFERENCED_BY_MU_I = ("mui-", "data-", "plane-effective-", "plane-max-inertial-number", "ngf-")
 
 
 def test_every_quantity_has_reference_cases():
@@ -97,7 +98,7 @@ def test_python_near_mpmath(file_name, data):
     quantity = data["quantity"]
     if quantity not in {q["name"] for q in granshear.quantities()}:
         pytest.skip(f"{quantity} is a reference of a library function, not a CLI quantity")
-    angle = next(q for q in granshear.quantities() if q["name"] == quantity)["unit"] == "degree"
+    angle = next(q for q in granshear.quantities() if q["name"] == quantity)["unit"] == "deg"
     method = "numeric" if file_name.startswith("numeric-") else "analytic"
     for mu_loose, cases in groups(data):
         kwargs = {name: np.array([c["params"][name] for c in cases]) for name in PARAMS}

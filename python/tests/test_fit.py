@@ -122,7 +122,7 @@ def test_unknown_names_are_refused():
                 data={"z": [0.0, 1.0], "value": [1.0, 0.5]}, theta=25.0)
     value_error("profile heaps is not available: no such flow", quantity=None, profile="heaps", data={"z": [0.0, 1.0], "value": [1.0, 0.5]})
     value_error("give either a QUANTITY or --profile FLOW", quantity=None)
-    value_error("closure must be", closure="pape")
+    value_error("unknown closure `pape`", closure="pape")
     value_error("column= selects a profile column", column="velocity")
 
 
@@ -181,3 +181,16 @@ def test_type_errors():
         granshear.fit("heap-thickness", data, free=["f0"], dilatancy="high")
     with pytest.raises(TypeError, match="DataFrame or a dict"):
         granshear.fit("heap-thickness", [theta, value], free=["f0"])
+
+
+def test_fit_reads_its_keywords_through_the_request_layer():
+    theta, value = thickness_data()
+    data = {"theta": theta, "value": value}
+    with pytest.raises(ValueError, match="fit does not use the input mu_s"):
+        granshear.fit("heap-thickness", data, free=["f0"], mu_s=0.4)
+    with pytest.raises(ValueError, match="mu_loose is a parameter of the linear-friction closure"):
+        granshear.fit("heap-thickness", data, free=["f0"], closure="paper", mu_loose=0.3)
+    with pytest.raises(ValueError, match="fit does not use the input points"):
+        granshear.fit("heap-thickness", data, free=["f0"], points=11)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'bogus'"):
+        granshear.fit("heap-thickness", data, free=["f0"], bogus=1.0)

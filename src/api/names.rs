@@ -8,8 +8,9 @@
 //! message. Tested by the doctests and through every client (`tests/api.rs`).
 
 use crate::error::{Error, Result};
-use crate::model::inputs::{Input, ParamSpec, INPUTS, MU_I_PARAMETERS, PARAMETERS};
+use crate::model::inputs::{Input, ParamSpec, INPUTS, MU_I_PARAMETERS, NGF_PARAMETERS, PARAMETERS};
 use crate::model::mu_i::MuIParams;
+use crate::model::ngf::NgfParams;
 use crate::model::Params;
 
 /// What a name in a request stands for.
@@ -30,8 +31,12 @@ pub enum Name {
     Input(Input),
     /// A parameter of the paper's closure.
     Param(&'static ParamSpec<Params>),
-    /// A parameter of the μ(I) rheology.
+    /// A parameter of the μ(I) rheology (also the local law of the nonlocal fluidity).
     MuIParam(&'static ParamSpec<MuIParams>),
+    /// A parameter of the nonlocal granular fluidity beyond its local law (A).
+    NgfParam(&'static ParamSpec<NgfParams>),
+    /// The nonlocal fluidity's form: `steady` or `dynamic`.
+    NgfForm,
     /// The closure's kind: `paper` or `linear-friction`.
     Closure,
     /// μ(φm) of the linear-friction closure.
@@ -46,6 +51,7 @@ pub enum Name {
 
 /// The names that are neither inputs nor parameters, with what they take.
 const OPTIONS: &[(&str, Name, &str)] = &[
+    ("ngf_form", Name::NgfForm, "steady or dynamic"),
     ("closure", Name::Closure, "paper or linear-friction"),
     ("mu_loose", Name::MuLoose, "μ(φm) of the linear-friction closure"),
     ("method", Name::Method, "analytic or numeric"),
@@ -67,6 +73,9 @@ impl Name {
         if let Some(spec) = MU_I_PARAMETERS.iter().find(|s| s.name == code) {
             return Ok(Name::MuIParam(spec));
         }
+        if let Some(spec) = NGF_PARAMETERS.iter().find(|s| s.name == code) {
+            return Ok(Name::NgfParam(spec));
+        }
         if let Some((_, option, _)) = OPTIONS.iter().find(|(n, _, _)| *n == code) {
             return Ok(*option);
         }
@@ -79,11 +88,12 @@ impl Name {
             Name::Input(input) => input.name(),
             Name::Param(spec) => spec.name,
             Name::MuIParam(spec) => spec.name,
+            Name::NgfParam(spec) => spec.name,
             other => OPTIONS.iter().find(|(_, n, _)| *n == other).map_or("", |(name, _, _)| name),
         }
     }
 
-    /// Every code name a request may carry: inputs, the paper's parameters, μ(I)'s, options.
+    /// Every code name a request may carry: inputs, the paper's parameters, μ(I)'s, NGF's, options.
     ///
     /// ```
     /// let names = granshear::api::Name::all_code_names();
@@ -93,6 +103,7 @@ impl Name {
         let inputs = INPUTS.iter().map(|s| s.name);
         let paper = PARAMETERS.iter().map(|s| s.name);
         let mu_i = MU_I_PARAMETERS.iter().map(|s| s.name);
-        inputs.chain(paper).chain(mu_i).chain(OPTIONS.iter().map(|(n, _, _)| *n)).collect()
+        let ngf = NGF_PARAMETERS.iter().map(|s| s.name);
+        inputs.chain(paper).chain(mu_i).chain(ngf).chain(OPTIONS.iter().map(|(n, _, _)| *n)).collect()
     }
 }

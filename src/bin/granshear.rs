@@ -19,6 +19,7 @@ use flags::{EvalReads, InputFlags, ParamFlags, ProfileReads};
 use granshear::api::{self, Name, PreparedEval, Settings, Value};
 use granshear::format::shortest;
 use granshear::model::mu_i::MuIParams;
+use granshear::model::ngf::NgfParams;
 use granshear::model::ClosureSpec;
 use granshear::report::profile::Flow;
 use granshear::Error;
@@ -159,6 +160,8 @@ struct EvalArgs {
     #[command(flatten)]
     mu_i: ParamFlags<MuIParams>,
     #[command(flatten)]
+    ngf: NgfFlags,
+    #[command(flatten)]
     model: ModelFlags,
     /// Print one JSON object instead of the bare value.
     #[arg(long)]
@@ -206,6 +209,8 @@ struct ProfileArgs {
     params: ParamFlags,
     #[command(flatten)]
     mu_i: ParamFlags<MuIParams>,
+    #[command(flatten)]
+    ngf: NgfFlags,
     #[command(flatten)]
     closure: ClosureFlags,
     #[command(flatten)]
@@ -322,6 +327,28 @@ fn run_verify(args: &VerifyArgs) -> ExitCode {
     }
 }
 
+/// The NGF flags: A (`--ngf-a`, from the parameter table) and the form.
+#[derive(Args)]
+struct NgfFlags {
+    #[command(flatten)]
+    amplitude: ParamFlags<NgfParams>,
+    /// The NGF form: steady (Kamrin & Koval 2012) or dynamic (its steady state; flows only
+    /// above h_stop) [default: steady]; read by the ngf- quantities and profiles.
+    #[arg(long, value_parser = ["steady", "dynamic"])]
+    ngf_form: Option<String>,
+}
+
+impl NgfFlags {
+    /// A and the form, into the request.
+    fn fill(&self, settings: &mut Settings) -> Result<(), Error> {
+        self.amplitude.fill(settings)?;
+        if let Some(form) = &self.ngf_form {
+            settings.set_name(Name::NgfForm, Value::Text(form))?;
+        }
+        Ok(())
+    }
+}
+
 impl ModelFlags {
     /// The closure, the method and the inputs, into the request.
     fn fill(&self, settings: &mut Settings) -> Result<(), Error> {
@@ -337,6 +364,7 @@ fn run_eval(args: &EvalArgs) -> Result<Output, Failure> {
     let mut settings = Settings::new();
     args.params.fill(&mut settings)?;
     args.mu_i.fill(&mut settings)?;
+    args.ngf.fill(&mut settings)?;
     args.model.fill(&mut settings)?;
     let request = PreparedEval::new(&args.quantity, &settings)?;
     let outcome = request.outcome(request.evaluate()?)?;
@@ -364,6 +392,7 @@ fn run_profile(args: &ProfileArgs) -> Result<Output, Failure> {
     let mut settings = Settings::new();
     args.params.fill(&mut settings)?;
     args.mu_i.fill(&mut settings)?;
+    args.ngf.fill(&mut settings)?;
     args.closure.fill(&mut settings)?;
     args.inputs.fill(&mut settings)?;
     settings.set_name(Name::Points, Value::Number(args.points as f64))?;

@@ -26,6 +26,7 @@
 //! ```
 
 use super::mu_i::MuIParams;
+use super::ngf::NgfParams;
 use super::Params;
 use serde::{Deserialize, Serialize};
 
@@ -336,18 +337,6 @@ pub struct Inputs {
 }
 
 impl Inputs {
-    /// The value of one input, if given.
-    ///
-    /// ```
-    /// use granshear::eval::{Input, Inputs};
-    /// assert_eq!(Inputs::default().get(Input::Theta), None);
-    /// ```
-    pub fn get(&self, input: Input) -> Option<f64> {
-        // Read through the one match of `slot_mut`, on a copy (twelve `Option<f64>`s).
-        let mut copy = *self;
-        *copy.slot_mut(input)
-    }
-
     /// Gives one input a value.
     ///
     /// ```
@@ -358,31 +347,6 @@ impl Inputs {
     /// ```
     pub fn set(&mut self, input: Input, value: f64) {
         *self.slot_mut(input) = Some(value);
-    }
-
-    /// The slot of one input, to give, change or remove its value.
-    ///
-    /// ```
-    /// use granshear::eval::{Input, Inputs};
-    /// let mut inputs = Inputs { h: Some(2.0), ..Inputs::default() };
-    /// *inputs.slot_mut(Input::H) = None;
-    /// assert_eq!(inputs, Inputs::default());
-    /// ```
-    pub fn slot_mut(&mut self, input: Input) -> &mut Option<f64> {
-        match input {
-            Input::Theta => &mut self.theta,
-            Input::Z => &mut self.z,
-            Input::H => &mut self.h,
-            Input::Vs => &mut self.vs,
-            Input::Phi0 => &mut self.phi0,
-            Input::S => &mut self.s,
-            Input::P => &mut self.p,
-            Input::PhiW => &mut self.phi_w,
-            Input::Q => &mut self.q,
-            Input::PhiTop => &mut self.phi_top,
-            Input::InertialNumber => &mut self.inertial_number,
-            Input::HalfWidth => &mut self.half_width,
-        }
     }
 
     /// The given inputs and their values, in the order of [`INPUTS`].
@@ -397,6 +361,57 @@ impl Inputs {
         Input::ALL.into_iter().filter_map(|i| self.get(i).map(|v| (i, v)))
     }
 }
+
+/// [`Inputs::get`] and [`Inputs::slot_mut`] from one list of (variant, field), so that the
+/// two matches cannot drift apart. `get` reads the field by value: eval reads every input of
+/// a request (to refuse those a quantity does not read), and reading through `slot_mut` on
+/// a copy of all twelve was most of that cost.
+macro_rules! input_slots {
+    ($($variant:ident => $field:ident),* $(,)?) => {
+        impl Inputs {
+            /// The value of one input, if given.
+            ///
+            /// ```
+            /// use granshear::eval::{Input, Inputs};
+            /// assert_eq!(Inputs::default().get(Input::Theta), None);
+            /// ```
+            pub fn get(&self, input: Input) -> Option<f64> {
+                match input {
+                    $(Input::$variant => self.$field,)*
+                }
+            }
+
+            /// The slot of one input, to give, change or remove its value.
+            ///
+            /// ```
+            /// use granshear::eval::{Input, Inputs};
+            /// let mut inputs = Inputs { h: Some(2.0), ..Inputs::default() };
+            /// *inputs.slot_mut(Input::H) = None;
+            /// assert_eq!(inputs, Inputs::default());
+            /// ```
+            pub fn slot_mut(&mut self, input: Input) -> &mut Option<f64> {
+                match input {
+                    $(Input::$variant => &mut self.$field,)*
+                }
+            }
+        }
+    };
+}
+
+input_slots!(
+    Theta => theta,
+    Z => z,
+    H => h,
+    Vs => vs,
+    Phi0 => phi0,
+    S => s,
+    P => p,
+    PhiW => phi_w,
+    Q => q,
+    PhiTop => phi_top,
+    InertialNumber => inertial_number,
+    HalfWidth => half_width,
+);
 
 /// One row of a parameter table: a field of [`Params`] (the paper's closure, the default
 /// `T`) or of [`MuIParams`] (the μ(I) rheology).
@@ -498,6 +513,17 @@ pub const MU_I_PARAMETERS: &[ParamSpec<MuIParams>] = &[
     param!(phi, "phi", "φ", "(0, 1]", "bulk solid fraction of the incompressible μ(I) medium"),
 ];
 
+/// The parameters NGF adds to μ(I)'s ([`MU_I_PARAMETERS`], which it reads too), one row
+/// each: the nonlocal amplitude A. (The form, steady or dynamic, is a choice, not a number:
+/// `--ngf-form`.)
+pub const NGF_PARAMETERS: &[ParamSpec<NgfParams>] = &[param!(
+    ngf_a,
+    "ngf-a",
+    "A",
+    "(0, ∞)",
+    "NGF nonlocal amplitude in ξ = A √((μ2 − μ)/((μ2 − μs)|μ − μs|))"
+)];
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -544,5 +570,11 @@ mod tests {
     fn parameter_rows_read_and_write_their_own_field() {
         check_parameter_rows(PARAMETERS);
         check_parameter_rows(MU_I_PARAMETERS);
+        for spec in NGF_PARAMETERS {
+            let mut p = NgfParams::default();
+            (spec.set)(&mut p, 123.0);
+            assert_eq!((spec.get)(&p), 123.0);
+            assert_eq!(serde_json::to_value(p).unwrap()[spec.name], 123.0, "{}", spec.name);
+        }
     }
 }
