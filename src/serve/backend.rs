@@ -10,7 +10,7 @@
 
 use crate::api::{self, Name, Settings};
 use crate::eval::Rheology;
-use crate::model::inputs::{MU_I_PARAMETERS, PARAMETERS};
+use crate::model::inputs::{MU_I_PARAMETERS, NGF_PARAMETERS, PARAMETERS};
 use crate::report::profile::Flow;
 use crate::Error;
 use serde_json::{json, Value};
@@ -58,6 +58,7 @@ fn model_name(rheology: Rheology) -> &'static str {
     match rheology {
         Rheology::Paper => "paper",
         Rheology::MuI => "mu(I)",
+        Rheology::Ngf => "ngf",
         _ => "data",
     }
 }
@@ -76,6 +77,17 @@ fn parameter_rows(rheology: Rheology) -> Value {
         Rheology::MuI => MU_I_PARAMETERS
             .iter()
             .map(|s| row(s.name, s.flag, s.symbol, s.range, s.description, s.default()))
+            .collect(),
+        // NGF reads μ(I)'s parameters and adds its amplitude A (its form, steady or
+        // dynamic, is a choice the page leaves at its default).
+        Rheology::Ngf => MU_I_PARAMETERS
+            .iter()
+            .map(|s| row(s.name, s.flag, s.symbol, s.range, s.description, s.default()))
+            .chain(
+                NGF_PARAMETERS
+                    .iter()
+                    .map(|s| row(s.name, s.flag, s.symbol, s.range, s.description, s.default())),
+            )
             .collect(),
         _ => vec![],
     };

@@ -24,6 +24,9 @@ pub fn mu_i_counterpart(flow: &str) -> Result<&'static str, &'static str> {
                        shear rate are uniform and V does not decay into a layer")
         }
         name if name.starts_with("mui-") => Err("this is a μ(I) flow"),
+        name if name.starts_with("ngf-") => {
+            Err("an NGF flow: the overlay sets μ(I) beside the paper's flows only")
+        }
         _ => Err("the registry has no μ(I) flow of this geometry"),
     }
 }

@@ -389,7 +389,7 @@ async function main() {
   for (const f of flows) {
     const o = document.createElement("option");
     o.value = f.name;
-    o.textContent = f.model === "mu(I)" ? `${f.name} (μ(I))` : f.name;
+    o.textContent = f.model === "mu(I)" ? `${f.name} (μ(I))` : f.model === "ngf" ? `${f.name} (NGF)` : f.name;
     select.appendChild(o);
   }
   readUrl();
