@@ -49,5 +49,7 @@ pub use meta::{ClosureMeta, ModelParams, SCHEMA_VERSION};
 pub use names::Name;
 pub use profile::{profile, ProfileMeta, ProfileOutcome, DEFAULT_HEAP_DEPTH, DEFAULT_POINTS};
 pub use settings::{Settings, Value};
-pub use table::{quantities, quantity_table, ranges, InputRange, QuantityRow, QuantityTable, Ranges};
+pub use table::{
+    model_name, quantities, quantity_table, ranges, InputRange, QuantityRow, QuantityTable, Ranges,
+};
 pub use verify::{verify, VerifyOutcome, VerifyRow};

@@ -20,7 +20,12 @@ use crate::profile::Flow;
 use serde::Serialize;
 
 /// The name of a model, as the JSON's `model` field spells it.
-fn model_name(rheology: Rheology) -> &'static str {
+///
+/// ```
+/// use granshear::{api::model_name, eval::Rheology};
+/// assert_eq!(model_name(Rheology::MuI), "mu(I)");
+/// ```
+pub fn model_name(rheology: Rheology) -> &'static str {
     match rheology {
         Rheology::Paper => "paper",
         Rheology::MuI => "mu(I)",

@@ -54,15 +54,6 @@ fn to_json(value: impl serde::Serialize) -> Outcome {
     serde_json::to_value(value).map_err(|e| format!("cannot write the JSON: {e}"))
 }
 
-fn model_name(rheology: Rheology) -> &'static str {
-    match rheology {
-        Rheology::Paper => "paper",
-        Rheology::MuI => "mu(I)",
-        Rheology::Ngf => "ngf",
-        _ => "data",
-    }
-}
-
 /// A parameter table as the page's controls need it.
 fn parameter_rows(rheology: Rheology) -> Value {
     let row = |name, flag, symbol, range, description, default: f64| {
@@ -115,7 +106,7 @@ pub fn flows() -> Value {
             };
             json!({
                 "name": flow.name(),
-                "model": model_name(flow.rheology()),
+                "model": api::model_name(flow.rheology()),
                 "inputs": flow.inputs().iter().map(|i| i.name()).collect::<Vec<_>>(),
                 "has_depth": flow.has_depth(),
                 "method": flow.method(),
