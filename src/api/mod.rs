@@ -35,6 +35,7 @@
 //! ```
 
 mod eval;
+mod message;
 mod meta;
 mod names;
 mod profile;
@@ -43,9 +44,12 @@ mod table;
 mod verify;
 
 pub use eval::{eval, EvalOutcome, PreparedEval};
+pub use message::{message, one_line, MAX_MESSAGE_CHARS};
 pub use meta::{ClosureMeta, ModelParams, SCHEMA_VERSION};
 pub use names::Name;
 pub use profile::{profile, ProfileMeta, ProfileOutcome, DEFAULT_HEAP_DEPTH, DEFAULT_POINTS};
 pub use settings::{Settings, Value};
-pub use table::{quantities, quantity_table, ranges, InputRange, QuantityRow, QuantityTable, Ranges};
+pub use table::{
+    model_name, quantities, quantity_table, ranges, InputRange, QuantityRow, QuantityTable, Ranges,
+};
 pub use verify::{verify, VerifyOutcome, VerifyRow};

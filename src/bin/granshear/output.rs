@@ -3,8 +3,6 @@
 //! run quietly instead of panicking. Its numbers are the library's
 //! [`granshear::format::shortest`].
 
-use granshear::eval::Quantity;
-use granshear::format::suggest::did_you_mean;
 use granshear::Error;
 use std::fmt;
 use std::io::Write;
@@ -33,31 +31,15 @@ impl From<Error> for Failure {
 impl fmt::Display for Failure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Failure::Model(Error::UnknownQuantity { name, .. }) => {
-                write!(f, "unknown quantity `{}`", one_line(name, 40))?;
-                write!(f, "{}", did_you_mean(name, Quantity::ALL.iter().map(|q| q.name())))?;
-                write!(f, " (`granshear quantities` lists all {})", Quantity::ALL.len())
-            }
-            Failure::Model(error) => write!(f, "{error}"),
+            // Worded in the library, so that the explorer's 400s say the same.
+            Failure::Model(error) => write!(f, "{}", granshear::api::message(error)),
             Failure::Usage(message) => write!(f, "{message}"),
         }
     }
 }
 
 /// `text` on one line, cut to at most `max` characters at a word boundary, with `…`.
-///
-/// ```ignore
-/// assert_eq!(one_line("a b\nc", 10), "a b c");
-/// ```
-pub fn one_line(text: &str, max: usize) -> String {
-    let flat: String = text.split_whitespace().collect::<Vec<_>>().join(" ");
-    if flat.chars().count() <= max {
-        return flat;
-    }
-    let cut: String = flat.chars().take(max - 1).collect();
-    let at_word = cut.rfind(' ').filter(|&i| i > max / 2).map_or(cut.as_str(), |i| &cut[..i]);
-    format!("{}…", at_word.trim_end_matches([',', ';', ':']))
-}
+pub use granshear::api::one_line;
 
 /// Writes `text` and a newline to stdout through one locked, flushed handle.
 pub fn print(text: &str) -> std::io::Result<()> {
