@@ -181,3 +181,20 @@ fn the_nonlocal_fluidity_reads_its_local_law_and_amplitude() {
     let on_paper = base.with("mu", 0.4).unwrap();
     assert!(matches!(api::eval("ngf-plate-flux", &on_paper), Err(Error::UnusedInput { .. })));
 }
+
+#[test]
+fn ranges_follow_each_flows_own_checks() {
+    let plane = api::ranges("plane-pressure", &Settings::new()).unwrap();
+    let phi0 = plane.inputs.iter().find(|r| r.name == "phi0").unwrap();
+    assert!(phi0.low_open && phi0.high_open);
+    let gravity = api::ranges("gravity-phi-top", &Settings::new()).unwrap();
+    assert!(!gravity.inputs.iter().find(|r| r.name == "phi0").unwrap().low_open);
+    let chute = api::ranges("mui-chute-layer-width", &Settings::new().with("p", 3.0).unwrap()).unwrap();
+    let w = chute.inputs.iter().find(|r| r.name == "half_width").unwrap();
+    let mu_i = granshear::model::mu_i::MuIParams::default();
+    assert_eq!(w.high, Some(mu_i.mu_2 * 3.0 / mu_i.phi));
+    // Just inside is accepted and at the bound refused, by the flow itself.
+    let at = |width: f64| Settings::new().with("p", 3.0).unwrap().with("half_width", width).unwrap();
+    assert!(api::eval("mui-chute-layer-width", &at(w.high.unwrap() * (1.0 - 1e-9))).is_ok());
+    assert!(api::eval("mui-chute-layer-width", &at(w.high.unwrap())).is_err());
+}

@@ -138,10 +138,10 @@ pub struct Ranges {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn ranges(target: &str, settings: &Settings) -> Result<Ranges> {
-    let (rheology, reads): (Rheology, Vec<Input>) = match Quantity::from_name(target) {
-        Ok(q) => (q.rheology(), q.inputs().to_vec()),
+    let (flow, rheology, reads): (&str, Rheology, Vec<Input>) = match Quantity::from_name(target) {
+        Ok(q) => (q.flow().name, q.rheology(), q.inputs().to_vec()),
         Err(_) => match Flow::from_name(target) {
-            Ok(flow) => (flow.rheology(), flow.inputs().to_vec()),
+            Ok(flow) => (flow.name(), flow.rheology(), flow.inputs().to_vec()),
             Err(_) => {
                 return Err(Error::Unavailable {
                     quantity: target.to_string(),
@@ -155,7 +155,7 @@ pub fn ranges(target: &str, settings: &Settings) -> Result<Ranges> {
     let options = settings.options()?;
     let inputs = reads
         .iter()
-        .map(|&i| input_range(i, rheology, &params, &options, settings))
+        .map(|&i| input_range(i, flow, rheology, &params, &options, settings))
         .collect::<Result<_>>()?;
     Ok(Ranges {
         target: target.to_string(),
@@ -168,6 +168,7 @@ pub fn ranges(target: &str, settings: &Settings) -> Result<Ranges> {
 /// One input's range under a model's parameters.
 fn input_range(
     input: Input,
+    flow: &str,
     rheology: Rheology,
     params: &crate::Params,
     options: &Options,
@@ -192,7 +193,15 @@ fn input_range(
             let beads = GlassBeads::default();
             open(beads.theta_1.to_degrees(), beads.theta_2.to_degrees())
         }
+        // Plane shear without gravity needs a dense start, (φm, φM); a layer at rest may
+        // start at φm, [φm, φM).
+        (Input::Phi0, _) if flow == "plane" => open(params.phi_m, params.phi_max),
         (Input::Phi0, _) => (Some(params.phi_m), Some(params.phi_max), false, true),
+        // A μ(I) chute is stationary only while the wall friction φW/P stays below μ2.
+        (Input::HalfWidth, Rheology::MuI) => match settings.input(Input::P) {
+            Some(p) => open(0.0, options.mu_i.mu_2 * p / options.mu_i.phi),
+            None => from(0.0, true),
+        },
         (Input::PhiTop, _) => open(0.0, params.phi_max),
         (Input::PhiW, _) => {
             // (φm, φ*(P)): φ* from P where P is given, else the widest, (φm, φM).
