@@ -129,38 +129,23 @@ impl Settings {
                 *slot = Some(number(name, value)?);
             }
             Name::Param(spec) => {
-                if self.params.iter().any(|(s, _)| *s == spec) {
-                    return Err(twice());
-                }
-                self.params.push((spec, number(name, value)?));
+                push_once(&mut self.params, spec, number(name, value)?).map_err(|()| twice())?;
             }
             Name::MuIParam(spec) => {
-                if self.mu_i.iter().any(|(s, _)| *s == spec) {
-                    return Err(twice());
-                }
-                self.mu_i.push((spec, number(name, value)?));
+                push_once(&mut self.mu_i, spec, number(name, value)?).map_err(|()| twice())?;
             }
             Name::NgfParam(spec) => {
-                if self.ngf.iter().any(|(s, _)| *s == spec) {
-                    return Err(twice());
-                }
-                self.ngf.push((spec, number(name, value)?));
+                push_once(&mut self.ngf, spec, number(name, value)?).map_err(|()| twice())?;
             }
             Name::NgfForm => {
                 let form = NgfForm::from_name(text(name, value)?)?;
-                if self.ngf_form.replace(form).is_some() {
-                    return Err(twice());
-                }
+                once(&mut self.ngf_form, form).map_err(|()| twice())?;
             }
             Name::MuLoose => {
-                if self.mu_loose.replace(number(name, value)?).is_some() {
-                    return Err(twice());
-                }
+                once(&mut self.mu_loose, number(name, value)?).map_err(|()| twice())?;
             }
             Name::Depth => {
-                if self.depth.replace(number(name, value)?).is_some() {
-                    return Err(twice());
-                }
+                once(&mut self.depth, number(name, value)?).map_err(|()| twice())?;
             }
             Name::Points => {
                 let v = number(name, value)?;
@@ -172,9 +157,7 @@ impl Settings {
                         "(a whole number of grid points)",
                     ));
                 }
-                if self.points.replace(v as usize).is_some() {
-                    return Err(twice());
-                }
+                once(&mut self.points, v as usize).map_err(|()| twice())?;
             }
             Name::Closure => {
                 let kind = match text(name, value)? {
@@ -190,9 +173,7 @@ impl Settings {
                         })
                     }
                 };
-                if self.closure.replace(kind).is_some() {
-                    return Err(twice());
-                }
+                once(&mut self.closure, kind).map_err(|()| twice())?;
             }
             Name::Method => {
                 let method = match text(name, value)? {
@@ -208,9 +189,7 @@ impl Settings {
                         })
                     }
                 };
-                if self.method.replace(method).is_some() {
-                    return Err(twice());
-                }
+                once(&mut self.method, method).map_err(|()| twice())?;
             }
         }
         Ok(())
@@ -218,20 +197,14 @@ impl Settings {
 
     /// The paper's parameters: the defaults with those set, validated.
     pub fn params(&self) -> Result<Params> {
-        let mut params = Params::default();
-        for (spec, value) in &self.params {
-            (spec.set)(&mut params, *value);
-        }
+        let params: Params = assembled(&self.params);
         params.validate()?;
         Ok(params)
     }
 
     /// The μ(I) parameters: the defaults with those set, validated.
     pub fn mu_i(&self) -> Result<MuIParams> {
-        let mut mu_i = MuIParams::default();
-        for (spec, value) in &self.mu_i {
-            (spec.set)(&mut mu_i, *value);
-        }
+        let mu_i: MuIParams = assembled(&self.mu_i);
         mu_i.validate()?;
         Ok(mu_i)
     }
@@ -239,10 +212,7 @@ impl Settings {
     /// The nonlocal fluidity's parameters: its local law from the μ(I) parameters, A and the
     /// form set here (defaults otherwise), validated.
     pub fn ngf(&self) -> Result<NgfParams> {
-        let mut own = NgfParams::default();
-        for (spec, value) in &self.ngf {
-            (spec.set)(&mut own, *value);
-        }
+        let own: NgfParams = assembled(&self.ngf);
         let params = NgfParams::with_local(&self.mu_i()?, own.ngf_a, self.ngf_form.unwrap_or_default());
         params.validate()?;
         Ok(params)
@@ -361,6 +331,36 @@ impl Settings {
         }
         Ok(())
     }
+}
+
+/// Sets an empty slot; `Err(())` if it was set already.
+fn once<T>(slot: &mut Option<T>, value: T) -> std::result::Result<(), ()> {
+    match slot.replace(value) {
+        None => Ok(()),
+        Some(_) => Err(()),
+    }
+}
+
+/// Adds a parameter row's value; `Err(())` if that row was given already.
+fn push_once<T: 'static>(
+    rows: &mut Vec<(&'static ParamSpec<T>, f64)>,
+    spec: &'static ParamSpec<T>,
+    value: f64,
+) -> std::result::Result<(), ()> {
+    if rows.iter().any(|(s, _)| *s == spec) {
+        return Err(());
+    }
+    rows.push((spec, value));
+    Ok(())
+}
+
+/// A parameter set: the defaults with the rows given written over them (not validated).
+fn assembled<T: Default + 'static>(rows: &[(&'static ParamSpec<T>, f64)]) -> T {
+    let mut set = T::default();
+    for (spec, value) in rows {
+        (spec.set)(&mut set, *value);
+    }
+    set
 }
 
 /// The text a value holds, or an error naming `name`.
