@@ -490,3 +490,31 @@ fn csv_errors_carry_the_files_own_line_with_the_header_counted() {
         .to_string();
     assert_eq!(err, "data: row 2: value = NaN is not finite");
 }
+
+#[test]
+fn a_swept_input_out_of_range_names_the_data_line_or_label() {
+    use granshear::fit::cli::{fit_labelled_columns, run, FitArgs};
+    // θ = 40° lies above θmax = 29.8° at the defaults: on line 4 of the file (a comment
+    // line counted), at index label 30 of a DataFrame, at row 2 of a dict of arrays.
+    let dir = std::env::temp_dir().join(format!("granshear-fit-line-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("flux.csv");
+    std::fs::write(&file, "theta,value\n22,1.0\n# a comment\n40,2.0\n24,3.0\n").unwrap();
+    let args = FitArgs {
+        quantity: Some("heap-flux".into()),
+        data: file.clone(),
+        free: vec!["mu".into()],
+        ..FitArgs::default()
+    };
+    let err = run(&args).unwrap_err().to_string();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let expected = format!("{}:4: theta = 40° ", file.display());
+    assert!(err.starts_with(&expected) && err.contains("(theta_min, theta_max)"), "{err}");
+    let columns =
+        || vec![("theta".to_string(), vec![22.0, 40.0, 24.0]), ("value".to_string(), vec![1.0, 2.0, 3.0])];
+    let labels = Some(vec!["10".to_string(), "30".to_string(), "50".to_string()]);
+    let err = fit_labelled_columns(&args, columns(), labels).unwrap_err().to_string();
+    assert!(err.starts_with("data: index 30: theta = 40° "), "{err}");
+    let err = fit_labelled_columns(&args, columns(), None).unwrap_err().to_string();
+    assert!(err.starts_with("data: row 2: theta = 40° "), "{err}");
+}

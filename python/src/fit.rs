@@ -21,7 +21,7 @@ use pyo3::types::PyDict;
 
 /// The fit of `quantity` (or of a `profile` column) to `columns`; see `granshear.fit`.
 #[pyfunction]
-#[pyo3(signature = (quantity, columns, *, free, start=None, profile=None, column=None, **fixed))]
+#[pyo3(signature = (quantity, columns, *, free, start=None, profile=None, column=None, labels=None, **fixed))]
 // The arguments are the Python signature's, one each.
 #[allow(clippy::too_many_arguments)]
 pub fn fit<'py>(
@@ -32,6 +32,7 @@ pub fn fit<'py>(
     start: Option<Vec<(String, f64)>>,
     profile: Option<String>,
     column: Option<String>,
+    labels: Option<Vec<String>>,
     fixed: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let settings = scalar_settings("fit", fixed, &[Name::Points, Name::Depth])?;
@@ -65,7 +66,7 @@ pub fn fit<'py>(
         numeric: settings.method() == Method::Numeric,
         mu_loose,
     };
-    let result = py.detach(|| library::fit_columns(&args, data)).map_err(model)?;
+    let result = py.detach(|| library::fit_columns(&args, data, labels)).map_err(model)?;
     let warnings: Vec<(usize, String)> = result.warnings.iter().map(|w| (0, w.clone())).collect();
     emit_warnings(py, &warnings, &[], 1, Stack::Wrapped)?;
     let n = result.names.len();

@@ -40,10 +40,12 @@ pub struct FitRequest {
     pub mu_loose: Option<f64>,
 }
 
-/// `granshear fit` on named columns, as the CLI fits a CSV file.
+/// `granshear fit` on named columns, as the CLI fits a CSV file; `labels` are the rows'
+/// names in messages (a DataFrame's index), their positions when None.
 pub fn fit_columns(
     request: &FitRequest,
     columns: Vec<(String, Vec<f64>)>,
+    labels: Option<Vec<String>>,
 ) -> Result<granshear::fit::result::FitResult, Error> {
     use granshear::fit::cli::FitArgs;
     use granshear::fit::quantity::ModelChoice;
@@ -58,5 +60,5 @@ pub fn fit_columns(
         model: ModelChoice { numeric: request.numeric, mu_loose: request.mu_loose },
         ..FitArgs::default()
     };
-    granshear::fit::cli::fit_columns(&args, columns)
+    granshear::fit::cli::fit_labelled_columns(&args, columns, labels)
 }

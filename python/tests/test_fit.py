@@ -154,6 +154,16 @@ def test_malformed_data_are_refused():
     value_error("input theta is a data column and also fixed or free", theta=25.0)
 
 
+def test_a_dataframe_row_is_named_by_its_index_label():
+    theta, value = thickness_data()
+    frame = pd.DataFrame({"theta": theta, "value": value}, index=10 * np.arange(len(theta)))
+    frame.loc[30, "value"] = np.nan
+    value_error("data: index 30: value = NaN is not finite", data=frame)
+    frame = pd.DataFrame({"theta": theta, "value": value}, index=10 * np.arange(len(theta)))
+    frame.loc[40, "theta"] = 40.0  # above θmax = 29.8° at the defaults
+    value_error(r"data: index 40: theta = 40° .* \(theta_min, theta_max\)", data=frame)
+
+
 def test_an_out_of_range_start_is_refused():
     value_error(r"f0 = -1 is outside \(0, ∞\) \(start value\)", start={"f0": -1.0})
 

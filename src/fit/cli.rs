@@ -159,7 +159,18 @@ pub fn run(args: &FitArgs) -> Result<String> {
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn fit_columns(args: &FitArgs, columns: Vec<(String, Vec<f64>)>) -> Result<FitResult> {
-    let (_, mut result) = solve(args, |allowed| Dataset::from_columns(columns, "data", allowed))?;
+    fit_labelled_columns(args, columns, None)
+}
+
+/// [`fit_columns`] with each row's label (a DataFrame's index), which messages about a
+/// row name instead of its position.
+pub fn fit_labelled_columns(
+    args: &FitArgs,
+    columns: Vec<(String, Vec<f64>)>,
+    labels: Option<Vec<String>>,
+) -> Result<FitResult> {
+    let read = |allowed: &[&str]| Dataset::from_labelled_columns(columns, labels, "data", allowed);
+    let (_, mut result) = solve(args, read)?;
     to_degrees(&mut result);
     Ok(result)
 }
@@ -173,7 +184,7 @@ fn solve(args: &FitArgs, read: impl FnOnce(&[&str]) -> Result<Dataset>) -> Resul
         (Some(quantity), None) => {
             let allowed = QuantityFit::columns(quantity)?;
             let angle = QuantityFit::is_angle(quantity)?;
-            let data = to_radians(read(&allowed)?, angle)?;
+            let data = to_radians(read(&allowed)?, angle);
             Problem::Quantity(
                 QuantityFit::new(quantity, data, &free, args.params, inputs, args.model)?,
                 angle,
@@ -212,18 +223,21 @@ fn to_degrees(result: &mut FitResult) {
     }
 }
 
-/// The data with θ (and an angle-valued quantity's values and σ) converted to radians.
-fn to_radians(data: Dataset, angle: bool) -> Result<Dataset> {
-    let theta = data.columns.iter().position(|c| c == "theta");
-    let rows = data
-        .rows
-        .iter()
-        .map(|r| {
-            r.iter().enumerate().map(|(k, &v)| if Some(k) == theta { v.to_radians() } else { v }).collect()
-        })
-        .collect();
-    let scale = |v: Vec<f64>| if angle { v.into_iter().map(f64::to_radians).collect() } else { v };
-    Dataset::new(data.columns, rows, scale(data.values), data.sigma.map(scale), "data")
+/// The data with θ (and an angle-valued quantity's values and σ) converted to radians;
+/// the rows keep their source and origins, so that messages still name the file's line.
+fn to_radians(mut data: Dataset, angle: bool) -> Dataset {
+    if let Some(theta) = data.columns.iter().position(|c| c == "theta") {
+        for row in &mut data.rows {
+            row[theta] = row[theta].to_radians();
+        }
+    }
+    if angle {
+        let sigma = data.sigma.iter_mut().flatten();
+        for v in data.values.iter_mut().chain(sigma) {
+            *v = v.to_radians();
+        }
+    }
+    data
 }
 
 /// Data, best fit and residuals against the swept input (z for a profile; the point index

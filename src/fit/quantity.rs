@@ -355,8 +355,20 @@ impl QuantityFit {
     }
 
     /// The model's value at every data row for free values `p`.
+    ///
+    /// A swept input outside its range at a row is an error placed at that row's line
+    /// (or label), so that a user can find the data point to change.
     pub fn model_values(&self, p: &[f64]) -> Result<Vec<f64>> {
-        self.setup.data.rows.iter().map(|row| self.model_at(p, row)).collect()
+        let data = &self.setup.data;
+        let at_row = |i: usize, e: Error| match &e {
+            Error::OutOfRange { name, .. } | Error::InvalidInput { name, .. }
+                if data.columns.iter().any(|c| c == name) =>
+            {
+                data.error_at(i, e.to_string())
+            }
+            _ => e,
+        };
+        data.rows.iter().enumerate().map(|(i, row)| self.model_at(p, row).map_err(|e| at_row(i, e))).collect()
     }
 
     /// The model's value at one row of swept inputs (in [`Dataset::columns`] order).

@@ -417,6 +417,13 @@ class FitResult(_Mapping):
         )
 
 
+def _row_labels(data: "Any") -> "Optional[List[str]]":
+    """A DataFrame's index labels, as messages about a row name them (None for a mapping)."""
+    if isinstance(data, _Mapping) or not hasattr(data, "index"):
+        return None
+    return [str(label) for label in data.index]
+
+
 def _data_columns(data: "Any", sigma: "Any") -> "List[Any]":
     """(name, 1-D float64 array) of each column of a DataFrame or a mapping of arrays."""
     import numpy as np
@@ -495,6 +502,7 @@ def fit(
         quantity,
         _data_columns(data, sigma),
         free=names,
+        labels=_row_labels(data),
         start=starts,
         profile=profile,
         column=column,

@@ -166,6 +166,7 @@ def fit(
     start: Optional[List[Tuple[str, float]]] = None,
     profile: Optional[str] = None,
     column: Optional[str] = None,
+    labels: Optional[List[str]] = None,
     method: Optional[Literal["analytic", "numeric"]] = None,
     closure: Optional[Literal["paper", "linear-friction"]] = None,
     mu_loose: Optional[float] = None,
