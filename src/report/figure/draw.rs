@@ -206,7 +206,7 @@ pub(super) fn render(figure: &Figure) -> Result<String> {
         } else {
             above = true;
             for &i in &outside {
-                let entries = &placed[i].entries;
+                let entries = &legend::wrapped(&placed[i].entries, frame_w);
                 let h = legend::size(entries, legend::columns_within(entries, frame_w)).1 + 2.0;
                 bands[i / columns] = f64::max(bands[i / columns], h);
             }
@@ -214,6 +214,7 @@ pub(super) fn render(figure: &Figure) -> Result<String> {
     }
     for p in placed.iter_mut().filter(|p| p.legend.is_none()) {
         if above {
+            p.entries = legend::wrapped(&p.entries, p.frame.w);
             p.legend_columns = legend::columns_within(&p.entries, p.frame.w);
             let (_, h) = legend::size(&p.entries, p.legend_columns);
             p.legend = Some(Rect { x: p.frame.x, y: p.frame.y - 2.0 - h, w: p.frame.w, h });
@@ -575,13 +576,16 @@ fn draw(figure: &Figure, placed: &[Placed], width: f64, height: f64, lettered: b
         let (ly, lx) = (f.y + f.h / 2.0, p.cell_x + 1.0 + 0.85 * LABEL_FONT);
         let rotate = format!("{AXIS_LABEL} transform=\"rotate(-90 {} {})\"", c(lx), c(ly));
         let _ = writeln!(s, "{}", text(lx, ly, LABEL_FONT, Anchor::Middle, &p.panel.y_label, &rotate));
+        // A marker's label sits just above the frame, or above the legend where that
+        // is placed above the frame (the two would overlap).
+        let label_y = match p.legend {
+            Some(b) if b.y < f.y => b.y - 2.0,
+            _ => f.y - 2.0,
+        };
         for m in &p.panel.markers {
             let x = p.to_pt((m.x, p.y.low)).0;
-            let _ = writeln!(
-                s,
-                "{}",
-                text(x, f.y - 2.0, NOTE_FONT, Anchor::Middle, &m.label, " fill=\"#333333\"")
-            );
+            let _ =
+                writeln!(s, "{}", text(x, label_y, NOTE_FONT, Anchor::Middle, &m.label, " fill=\"#333333\""));
         }
         if lettered {
             let letter = format!("({})", char::from(b'a' + (i % 26) as u8));

@@ -121,6 +121,58 @@ pub(super) fn factored(panel: &super::Panel, styles: &[(Style, bool)], distinct:
     Some(entries)
 }
 
+/// The entries with each label too wide for a box `width` pt wide broken at spaces (outside
+/// the markup's braces) into continuation rows: text only, in grey, aligned under the text
+/// they continue. A legend placed above a narrow frame would otherwise write past its box.
+pub(super) fn wrapped(entries: &[Entry], width: f64) -> Vec<Entry> {
+    let room = width - 2.0 * PAD - SAMPLE - 3.0 * GAP;
+    let mut out = Vec::new();
+    for e in entries {
+        let mut rest = e.label.as_str();
+        let mut first = true;
+        while markup::width(rest, FONT) > room {
+            // The last break that fits, else the first one (a word wider than the box).
+            let breaks: Vec<usize> = depth_zero_spaces(rest);
+            let fits = breaks.iter().rev().find(|&&k| markup::width(&rest[..k], FONT) <= room);
+            let Some(&k) = fits.or(breaks.first()) else { break };
+            out.push(continued(e, &rest[..k], first));
+            rest = &rest[k + 1..];
+            first = false;
+        }
+        out.push(continued(e, rest, first));
+    }
+    out
+}
+
+/// Entry `e` with `label`: itself on its first row, a text-only grey row after.
+fn continued(e: &Entry, label: &str, first: bool) -> Entry {
+    match first {
+        true => Entry { label: label.to_string(), ..e.clone() },
+        false => Entry {
+            label: label.to_string(),
+            style: Style { marker: None, ..e.style },
+            line: false,
+            zero_marker: false,
+            neutral: true,
+        },
+    }
+}
+
+/// The byte offsets of the spaces of `label` outside `{…}` groups.
+fn depth_zero_spaces(label: &str) -> Vec<usize> {
+    let mut depth = 0usize;
+    let mut spaces = Vec::new();
+    for (k, ch) in label.char_indices() {
+        match ch {
+            '{' => depth += 1,
+            '}' => depth = depth.saturating_sub(1),
+            ' ' if depth == 0 && k > 0 => spaces.push(k),
+            _ => {}
+        }
+    }
+    spaces
+}
+
 /// The width of one column of entries, pt.
 fn column_width(entries: &[Entry]) -> f64 {
     SAMPLE + GAP + entries.iter().map(|e| markup::width(&e.label, FONT)).fold(0.0, f64::max) + 2.0 * GAP
@@ -219,4 +271,34 @@ pub(super) fn merged(labels: &[&str]) -> String {
         }
     }
     format!("{} (coincide)", labels.join("; "))
+}
+
+#[cfg(test)]
+mod wrapping {
+    use super::*;
+
+    fn entry(label: &str) -> Entry {
+        let style = Style { colour: 0, dashed: false, marker: None, every_point: false };
+        Entry { label: label.to_string(), style, line: true, zero_marker: false, neutral: false }
+    }
+
+    #[test]
+    fn a_label_wider_than_the_box_breaks_into_rows_that_fit() {
+        let width = 90.0;
+        let room = width - 2.0 * PAD - SAMPLE - 3.0 * GAP;
+        let label = "S/(ρgD) = 8: the whole layer moves, with φ_{0}(0 at the top) = 0.6";
+        assert!(markup::width(label, FONT) > room);
+        let rows = wrapped(&[entry(label), entry("V")], width);
+        assert!(rows.len() >= 3, "{rows:?}");
+        for row in &rows {
+            assert!(markup::width(&row.label, FONT) <= room, "{row:?}");
+        }
+        // The words are all kept, in order; only the first row of an entry has its sample.
+        let joined: Vec<&str> = rows[..rows.len() - 1].iter().map(|r| r.label.as_str()).collect();
+        assert_eq!(joined.join(" "), label);
+        assert!(rows[0].line && !rows[1].line && rows[1].neutral);
+        assert_eq!(rows.last().unwrap().label, "V");
+        // A group in braces is never cut.
+        assert!(rows.iter().all(|r| r.label.matches('{').count() == r.label.matches('}').count()));
+    }
 }
