@@ -16,6 +16,7 @@ use granshear::error::Result;
 use granshear::eval::{Input, Unit};
 use granshear::model::inputs::ParamSpec;
 use granshear::model::mu_i::MuIParams;
+use granshear::model::ngf::NgfParams;
 use granshear::Params;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt, PyString};
@@ -107,6 +108,13 @@ pub fn repeat(
                     return Ok(None);
                 }
             }
+        }
+        if mu_i {
+            // The nonlocal fluidity keeps its own copy of the local law (as Settings::options
+            // builds it): a repeat that sets μs, μ2, I0 or φ sets that copy too, or an NGF
+            // quantity would answer at the first call's local law.
+            let ngf = &request.options.ngf;
+            request.options.ngf = NgfParams::with_local(&request.options.mu_i, ngf.ngf_a, ngf.ngf_form);
         }
         // What depends on the numbers, in PreparedEval::new's order; then the evaluation.
         // Nothing here calls back into Python, so the borrow cannot be taken twice.

@@ -150,7 +150,7 @@ def test_params_validation():
 
 
 def test_profile_errors(cli):
-    with pytest.raises(ValueError, match="profile heep is not available: no such flow; flows: heap, plate"):
+    with pytest.raises(ValueError, match="profile heep is not available: no such flow; did you mean heap[?]; flows: heap, plate"):
         granshear.profile("heep", theta=25.0)
     with pytest.raises(ValueError, match=r"profile heap does not use the input z \(it reads: theta\)"):
         granshear.profile("heap", theta=25.0, z=3.0)

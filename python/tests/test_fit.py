@@ -118,7 +118,7 @@ def test_unknown_names_are_refused():
     value_error("unknown quantity", quantity="heap-thicknes")
     value_error("unknown fit parameter `mu_x`", free=["mu_x"])
     value_error("unknown column `speed`", data={"speed": [1.0, 2.0], "value": [1.0, 2.0]})
-    value_error("profile column speed`; known quantities: velocity, phi", quantity=None, profile="heap", column="speed",
+    value_error("unknown profile column `speed`; the columns are velocity, phi, gap, tau_xz, tau_zz", quantity=None, profile="heap", column="speed",
                 data={"z": [0.0, 1.0], "value": [1.0, 0.5]}, theta=25.0)
     value_error("profile heaps is not available: no such flow", quantity=None, profile="heaps", data={"z": [0.0, 1.0], "value": [1.0, 0.5]})
     value_error("give either a QUANTITY or --profile FLOW", quantity=None)

@@ -201,7 +201,11 @@ impl Dataset {
     /// let err = Dataset::from_csv_reader("theta,speed\n24,1\n".as_bytes(), "f.csv", &["theta"]).unwrap_err();
     /// assert!(err.to_string().contains("unknown column `speed`"));
     /// ```
-    pub fn from_csv_reader<R: std::io::Read>(mut reader: R, source: &str, allowed: &[&str]) -> Result<Dataset> {
+    pub fn from_csv_reader<R: std::io::Read>(
+        mut reader: R,
+        source: &str,
+        allowed: &[&str],
+    ) -> Result<Dataset> {
         let error = |line: usize, message: String| Error::Input { file: source.to_string(), line, message };
         // The csv crate's own position of a record that follows a comment line points at
         // the comment (csv 1.3: line and byte both); the file's line, which a user looks
@@ -229,9 +233,7 @@ impl Dataset {
             (0..header.len()).filter(|&k| k != value_at && Some(k) != sigma_at).collect();
         let (mut rows, mut values, mut sigma, mut lines) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for record in csv.records() {
-            let record = record.map_err(|e| {
-                error(line_at(e.position()), format!("malformed row: {e}"))
-            })?;
+            let record = record.map_err(|e| error(line_at(e.position()), format!("malformed row: {e}")))?;
             let line = line_at(record.position());
             lines.push(Origin::Line(line));
             let cell = |k: usize| -> Result<f64> {
