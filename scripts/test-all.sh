@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The one test command: the Rust tests, then the Python package built and installed into a
-# fresh virtual environment and its pytest suite. Needs cargo and python3 (with venv/pip);
+# fresh virtual environment and its pytest suite, then every example of the README and of
+# docs/ run as written (scripts/check-docs.py, with the venv's Python). Needs cargo and python3 (with venv/pip);
 # maturin, numpy, pandas and pytest come from the package index.
 #   scripts/test-all.sh            # everything
 #   GRANSHEAR_VENV=DIR scripts/test-all.sh   # reuse (or create) the venv in DIR
@@ -31,4 +32,7 @@ if [ "$status" -eq 5 ]; then
   echo "pytest collected no tests: that is a failure here" >&2
   exit 1
 fi
-exit "$status"
+[ "$status" -eq 0 ] || exit "$status"
+
+echo "== the examples of the README and docs/, as written"
+"$venv/bin/python" scripts/check-docs.py

@@ -109,3 +109,9 @@ pub mod prelude {
         AnyClosure, Closure, ClosureSpec, Compaction, LinearFrictionClosure, PaperClosure, Params, ShearState,
     };
 }
+
+/// The README's Rust examples, compiled and run by `cargo test --doc` as written
+/// (`scripts/check-docs.py` runs its other blocks and checks this include).
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -1,8 +1,8 @@
-//! The README's quantity table is the registry's, row for row.
+//! docs/quantities.md holds the registry's quantity table, row for row.
 
 #[test]
 fn readme_lists_every_quantity() {
-    let readme = include_str!("../README.md");
+    let readme = include_str!("../docs/quantities.md");
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_granshear"))
         .args(["quantities", "--markdown"])
         .output()
@@ -11,7 +11,7 @@ fn readme_lists_every_quantity() {
     for row in table.lines() {
         assert!(
             readme.contains(row),
-            "README lacks the row {row}; regenerate it with `granshear quantities --markdown`"
+            "docs/quantities.md lacks the row {row}; regenerate it with `granshear quantities --markdown`"
         );
     }
 }

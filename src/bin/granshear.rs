@@ -71,7 +71,7 @@ enum Command {
     },
     /// List every quantity with the inputs it needs and its unit.
     Quantities {
-        /// Print the README's Markdown table instead.
+        /// Print the Markdown table of docs/quantities.md instead.
         #[arg(long, conflicts_with = "json")]
         markdown: bool,
         /// Print one JSON object (`{"schema_version", "quantities": [...]}`) instead.

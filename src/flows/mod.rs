@@ -22,7 +22,7 @@
 //! them (closed form, general path) and its profile, and [`ALL`] below lists every flow.
 //! `eval`, `profile`, `fit`, the CLI and the Python package read these, so adding a flow is
 //! its file, its line here, its rows in the quantity table ([`quantity`]) and its tests
-//! (README, "Adding a flow"). The μ(I) rheology ([`mu_i`]) and the glass-bead fits
+//! (docs/developing.md, "Adding a flow"). The μ(I) rheology ([`mu_i`]) and the glass-bead fits
 //! ([`glass_beads`]) register the same way, with closed forms only.
 
 pub mod chute;

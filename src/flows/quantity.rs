@@ -29,7 +29,7 @@ pub struct Evaluation {
     /// How it was computed (closed form and equation, or numeric method).
     pub method: &'static str,
     /// An estimate of the absolute error, where the method gives one. Closed forms in
-    /// floating point give none; their measured error is in the README's table.
+    /// floating point give none; their measured error is in docs/accuracy.md.
     pub error_estimate: Option<f64>,
     /// Validity warnings (e.g. a compaction outside the dense range).
     pub warnings: Vec<String>,
@@ -79,7 +79,7 @@ macro_rules! quantities {
         }
 
         impl Quantity {
-            /// Every quantity, in the order of the README's table.
+            /// Every quantity, in the order of docs/quantities.md.
             pub const ALL: &'static [Quantity] = &[$(Quantity::$variant),*];
 
             /// The CLI name (`heap-thickness`, …).

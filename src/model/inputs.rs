@@ -1,7 +1,7 @@
 //! The flow inputs and the model parameters, each defined once.
 //!
 //! Why: the CLI's flags, the scene files' `[inputs]` and `[params]` tables, eval's lookup,
-//! `granshear quantities` and the README's tables all name the same twelve inputs, the six
+//! `granshear quantities` and docs/quantities.md all name the same twelve inputs, the six
 //! parameters of the paper's closure and the four of μ(I). They used to be listed in four places (with the parameter defaults copied
 //! twice); now [`INPUTS`], [`PARAMETERS`] and [`MU_I_PARAMETERS`] are the only lists, and everything else is
 //! generated from them: the CLI builds its flags from the rows, scenes look their keys up

@@ -76,7 +76,7 @@ proptest! {
         let phi_w = p.phi_m + reduced * (star.phi - p.phi_m);
         let exact = VerticalChute::new(&p, pressure, phi_w).unwrap();
         let width = solver.layer_width(phi_w).unwrap();
-        // A narrow dense range costs digits of φ − φm (see the README's edge table).
+        // A narrow dense range costs digits of φ − φm (see docs/accuracy.md, the edge table).
         let tolerance = if p.delta() >= 1e-2 { 1e-11 } else { 1e-9 };
         prop_assert!(relative(width.value, exact.layer_width()) <= tolerance, "{} vs {}", width.value, exact.layer_width());
         prop_assert!(relative(solver.plug_half_width(), exact.plug_half_width()) <= 1e-13);

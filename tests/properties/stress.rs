@@ -1,7 +1,7 @@
 //! Stress tests at the edges of the parameter space: every result is finite, ordered and
 //! within tolerance, or a typed error says why. Never NaN, never a panic. The measured
 //! errors are printed (`--nocapture`); the ranges of full accuracy they establish are
-//! listed in the README ("Accuracy at the edges").
+//! listed in docs/accuracy.md ("Accuracy at the edges").
 
 use granshear::analytic::chute::{self, VerticalChute};
 use granshear::analytic::gravity;
