@@ -133,6 +133,22 @@ fn verify_answers_at_every_parameter_set_of_a_grid() {
         dilatancy: 1e300,
     };
     check_report(&found, &labels, &mut problems);
+    // Found by the same target as slow reports (428 s and 24 s before the cumulative
+    // integrator's work was capped; well under a second since): subnormal or
+    // near-underflow φM, F0 and μN/μT at once. Here they must give a whole report.
+    for (phi_m, phi_max, f0, mu, dilatancy) in [
+        (7.2911115895226865e-304, 3.6683860366350676e-270, 3.85602537e-315, 1e-300, 2.76636250212e-312),
+        (
+            7.702254868406599e-290,
+            3.771440973164341e-270,
+            6.6056846222499886e-307,
+            2.55572340071979e127,
+            1.0000419353965156e-300,
+        ),
+    ] {
+        let slow = Params { phi_m, phi_max, f0, mu_t0: 4.6483008495805313e-07, mu, dilatancy };
+        check_report(&slow, &labels, &mut problems);
+    }
     eprintln!("{sets} parameter sets, {not_applicable} not-applicable cells in the one-at-a-time grid");
     eprintln!("rows expected to hold that fail at one-at-a-time sets: {failing:#?}");
     assert!(problems.is_empty(), "{} problems:\n{}", problems.len(), problems.join("\n"));

@@ -17,6 +17,12 @@
 //! error at the ulp level even where the running value is small (an exponential tail).
 //! Otherwise it is halved. The running value must therefore not start at zero.
 //!
+//! The work is capped: after `max_evaluations` calls of g no panel is halved again, each
+//! is accepted as it stands and the result says `converged: false` (a caller turns that
+//! into an error or an estimate). Without the cap, an integrand that no panel resolves
+//! (parameters near the ends of the floating-point range: a `verify` found by fuzzing took
+//! 428 s) halves to the depth limit everywhere, 2⁴⁸ panels in the worst case.
+//!
 //! Why here and not a crate: `quadrature` 0.1.2 integrates one interval at a time, and
 //! `cheby` 0.4 builds a Chebyshev antiderivative on one fixed domain but has no panels
 //! adapted to a tolerance relative to a running sum, which is what keeps a tail's digits.
@@ -40,11 +46,14 @@ const MAX_DEPTH: u32 = 48;
 pub struct Cumulative {
     /// Tolerance on each panel's contribution, relative to the running value where it starts.
     pub rel_tol: f64,
+    /// Calls of g after which no panel is halved again (the result is then unconverged).
+    pub max_evaluations: u32,
 }
 
 impl Default for Cumulative {
+    /// rel_tol = 1e-14; at most 2¹⁶ panels' worth of calls of g (2 162 688).
     fn default() -> Self {
-        Cumulative { rel_tol: 1e-14 }
+        Cumulative { rel_tol: 1e-14, max_evaluations: (N as u32 + 1) << 16 }
     }
 }
 
@@ -146,7 +155,8 @@ impl Cumulative {
             let scale = running.abs();
             let accurate = difference <= self.rel_tol * scale && added.abs() <= 8.0 * scale;
             let tiny = half <= 4.0 * f64::EPSILON * a.abs().max(b.abs());
-            if !accurate && depth < MAX_DEPTH && !tiny && difference.is_finite() {
+            let spent = result.evaluations >= self.max_evaluations;
+            if !accurate && depth < MAX_DEPTH && !tiny && !spent && difference.is_finite() {
                 stack.push((mid, b, depth + 1));
                 stack.push((a, mid, depth + 1));
                 continue;
@@ -176,6 +186,23 @@ impl Cumulative {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_work_is_capped_and_then_unconverged() {
+        // A jump, which takes some 50 halvings to resolve to 1e-14: capped at 10 panels, the
+        // panel across it is accepted as it is.
+        let g = |x: f64| if x < 0.3 { 1.0 } else { 2.0 };
+        let capped = Cumulative { max_evaluations: 10 * (N as u32 + 1), ..Cumulative::default() };
+        let r = capped.accumulate(g, &[0.0, 1.0], 1.0);
+        assert!(!r.converged);
+        // The cap is checked before each halving: past it, only the panels already on the
+        // stack (at most one per level) are evaluated.
+        assert!(r.evaluations <= (10 + MAX_DEPTH + 1) * (N as u32 + 1), "{}", r.evaluations);
+        assert!((r.values[1] - 2.7).abs() < 0.05, "{}", r.values[1]);
+        // The default resolves the same jump: the cap is far above what it needs.
+        let r = Cumulative::default().accumulate(g, &[0.0, 1.0], 1.0);
+        assert!(r.evaluations < Cumulative::default().max_evaluations);
+    }
 
     #[test]
     fn polynomials_of_degree_16_are_exact_on_one_panel() {
