@@ -518,3 +518,65 @@ fn a_swept_input_out_of_range_names_the_data_line_or_label() {
     let err = fit_labelled_columns(&args, columns(), None).unwrap_err().to_string();
     assert!(err.starts_with("data: row 2: theta = 40° "), "{err}");
 }
+
+#[test]
+fn the_nonlocal_amplitude_and_the_local_law_can_be_fitted() {
+    use granshear::eval::{evaluate_with, Options, Quantity};
+    use granshear::model::mu_i::MuIParams;
+    use granshear::model::ngf::NgfParams;
+    // Data of the model itself at A = 0.7 (h_stop ∝ A exactly), then at μs = 0.36 with
+    // A = 0.48 (the local law reached through μ(I)'s table): each fit must come back.
+    let thetas: Vec<f64> = [22.0f64, 24.0, 26.0, 28.0, 30.0].iter().map(|t| t.to_radians()).collect();
+    let model_at = |mu_i: MuIParams, ngf_a: f64, quantity: &str| -> Vec<f64> {
+        let ngf = NgfParams::with_local(&mu_i, ngf_a, Default::default());
+        let options = Options { mu_i, ngf, ..Options::default() };
+        let q = Quantity::from_name(quantity).unwrap();
+        thetas
+            .iter()
+            .map(|&t| {
+                let h = (quantity != "ngf-h-stop").then_some(30.0);
+                let inputs = Inputs { theta: Some(t), h, ..Inputs::default() };
+                evaluate_with(q, &Params::default(), &inputs, &options).unwrap().value.unwrap()
+            })
+            .collect()
+    };
+    let rows: Vec<Vec<f64>> = thetas.iter().map(|&t| vec![t]).collect();
+    let data = |values| Dataset::new(vec!["theta".into()], rows.clone(), values, None, "x").unwrap();
+    let problem = QuantityFit::new(
+        "ngf-h-stop",
+        data(model_at(MuIParams::default(), 0.7, "ngf-h-stop")),
+        &["ngf_a"],
+        Params::default(),
+        Inputs::default(),
+        ModelChoice::default(),
+    )
+    .unwrap();
+    let result = fit(&problem, &problem.start(&[]).unwrap()).unwrap();
+    assert_eq!(result.names, vec!["ngf_a"]);
+    assert!((result.values[0] - 0.7).abs() < 1e-10, "{:?}", result.values);
+    let local = MuIParams { mu_s: 0.36, ..MuIParams::default() };
+    let problem = QuantityFit::new(
+        "ngf-plate-flux",
+        data(model_at(local, 0.48, "ngf-plate-flux")),
+        &["mu_s"],
+        Params::default(),
+        Inputs { h: Some(30.0), ..Inputs::default() },
+        ModelChoice::default(),
+    )
+    .unwrap();
+    let result = fit(&problem, &problem.start(&[]).unwrap()).unwrap();
+    assert!((result.values[0] - 0.36).abs() < 1e-9, "{:?}", result.values);
+    // A paper parameter does not move an NGF quantity: refused by name.
+    let err = QuantityFit::new(
+        "ngf-h-stop",
+        data(model_at(MuIParams::default(), 0.7, "ngf-h-stop")),
+        &["mu"],
+        Params::default(),
+        Inputs::default(),
+        ModelChoice::default(),
+    )
+    .and_then(|p| fit(&p, &p.start(&[])?))
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("mu"), "{err}");
+}

@@ -37,14 +37,7 @@ pub fn fit<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let settings = scalar_settings("fit", fixed, &[Name::Points, Name::Depth])?;
     let model = |e: granshear::Error| to_py_error(&e, None);
-    let (_, mu_i, ngf) = settings.given_parameters();
-    if !mu_i.is_empty() || !ngf.is_empty() {
-        return Err(model(granshear::Error::UnusedInput {
-            consumer: "fit".into(),
-            unused: [mu_i, ngf].concat(),
-            reads: "the paper's parameters, the inputs, closure and method (as granshear fit)".into(),
-        }));
-    }
+    settings.refuse_other_model_for_fit(quantity.as_deref(), profile.as_deref()).map_err(model)?;
     if column.is_some() && profile.is_none() {
         return Err(PyValueError::new_err("column= selects a profile column; give profile= too"));
     }
@@ -65,6 +58,8 @@ pub fn fit<'py>(
         inputs: settings.given_inputs(),
         numeric: settings.method() == Method::Numeric,
         mu_loose,
+        mu_i: settings.mu_i().map_err(model)?,
+        ngf: settings.ngf().map_err(model)?,
     };
     let result = py.detach(|| library::fit_columns(&args, data, labels)).map_err(model)?;
     let warnings: Vec<(usize, String)> = result.warnings.iter().map(|w| (0, w.clone())).collect();

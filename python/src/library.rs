@@ -38,6 +38,10 @@ pub struct FitRequest {
     pub numeric: bool,
     /// μ(φm) of the linear-friction closure, or None for the paper's.
     pub mu_loose: Option<f64>,
+    /// μ(I)'s parameters (the `mui-` quantities, and the `ngf-` ones' local law).
+    pub mu_i: granshear::model::mu_i::MuIParams,
+    /// The nonlocal fluidity's amplitude and form.
+    pub ngf: granshear::model::ngf::NgfParams,
 }
 
 /// `granshear fit` on named columns, as the CLI fits a CSV file; `labels` are the rows'
@@ -57,7 +61,12 @@ pub fn fit_columns(
         start: request.start.clone(),
         params: request.params,
         inputs: request.inputs,
-        model: ModelChoice { numeric: request.numeric, mu_loose: request.mu_loose },
+        model: ModelChoice {
+            numeric: request.numeric,
+            mu_loose: request.mu_loose,
+            mu_i: request.mu_i,
+            ngf: request.ngf,
+        },
         ..FitArgs::default()
     };
     granshear::fit::cli::fit_labelled_columns(&args, columns, labels)

@@ -196,7 +196,7 @@ def test_type_errors():
 def test_fit_reads_its_keywords_through_the_request_layer():
     theta, value = thickness_data()
     data = {"theta": theta, "value": value}
-    with pytest.raises(ValueError, match="fit does not use the input mu_s"):
+    with pytest.raises(ValueError, match="fit of heap-thickness does not use the input mu_s"):
         granshear.fit("heap-thickness", data, free=["f0"], mu_s=0.4)
     with pytest.raises(ValueError, match="mu_loose is a parameter of the linear-friction closure"):
         granshear.fit("heap-thickness", data, free=["f0"], closure="paper", mu_loose=0.3)
@@ -204,3 +204,15 @@ def test_fit_reads_its_keywords_through_the_request_layer():
         granshear.fit("heap-thickness", data, free=["f0"], points=11)
     with pytest.raises(TypeError, match="unexpected keyword argument 'bogus'"):
         granshear.fit("heap-thickness", data, free=["f0"], bogus=1.0)
+
+
+def test_the_nonlocal_amplitude_is_fitted_with_the_local_law_fixed():
+    # The fluidity's own h_stop at A = 0.7 and μs = 0.36: the fit, started at A = 0.48 with
+    # the same μs fixed, comes back to 0.7 (h_stop ∝ A); the CLI's code path.
+    theta = np.linspace(22, 30, 9)
+    value = granshear.eval("ngf-h-stop", theta=theta, ngf_a=0.7, mu_s=0.36)
+    r = granshear.fit("ngf-h-stop", {"theta": theta, "value": value}, free=["ngf_a"], mu_s=0.36)
+    assert abs(r.values["ngf_a"] - 0.7) < 1e-10
+    # A paper parameter fixed for an NGF quantity is refused by name.
+    with pytest.raises(ValueError, match="fit of ngf-h-stop does not use the input mu"):
+        granshear.fit("ngf-h-stop", {"theta": theta, "value": value}, free=["ngf_a"], mu=0.4)

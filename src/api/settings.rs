@@ -303,6 +303,34 @@ impl Settings {
         )
     }
 
+    /// Refuses, for a fit of `quantity` (or of the profile of `flow`), the fixed parameters
+    /// of another model than the one it reads, as `eval` does: a value the user meant to
+    /// matter is never silently ignored. (A free one is refused by the fit itself: the
+    /// model does not depend on it.)
+    ///
+    /// ```
+    /// use granshear::api::{Settings, Value};
+    /// let mut s = Settings::default();
+    /// s.set("mu_s", Value::Number(0.4))?;
+    /// assert!(s.refuse_other_model_for_fit(Some("mui-plate-flux"), None).is_ok());
+    /// let err = s.refuse_other_model_for_fit(Some("heap-thickness"), None).unwrap_err();
+    /// assert!(err.to_string().starts_with("fit of heap-thickness does not use the input mu_s"));
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn refuse_other_model_for_fit(&self, quantity: Option<&str>, flow: Option<&str>) -> Result<()> {
+        match (quantity, flow) {
+            (Some(q), _) => {
+                let rheology = crate::eval::Quantity::from_name(q)?.rheology();
+                self.refuse_other_model(&format!("fit of {q}"), rheology)
+            }
+            (None, Some(f)) => {
+                let rheology = crate::profile::Flow::from_name(f)?.rheology();
+                self.refuse_other_model(&format!("fit of profile {f}"), rheology)
+            }
+            (None, None) => Ok(()),
+        }
+    }
+
     /// Refuses the parameters of a model other than `rheology` (the paper's for a μ(I),
     /// NGF or data quantity; μ(I)'s and NGF's for the paper's; NGF's own for μ(I)), like an
     /// unused input, and a closure for a model that reads none.

@@ -21,7 +21,7 @@ use flags::{EvalReads, InputFlags, ParamFlags, ProfileReads};
 use granshear::api::{self, Name, PreparedEval, Settings, Value};
 use granshear::format::shortest;
 use granshear::model::mu_i::MuIParams;
-use granshear::model::ngf::NgfParams;
+use granshear::model::ngf::{NgfForm, NgfParams};
 use granshear::model::ClosureSpec;
 use granshear::report::profile::Flow;
 use granshear::Error;
@@ -512,6 +512,10 @@ struct FitCmd {
     #[command(flatten)]
     params: ParamFlags,
     #[command(flatten)]
+    mu_i: ParamFlags<MuIParams>,
+    #[command(flatten)]
+    ngf: NgfFlags,
+    #[command(flatten)]
     model: ModelFlags,
     /// Print one JSON object.
     #[arg(long)]
@@ -529,6 +533,12 @@ fn parse_start(text: &str) -> Result<(String, f64), String> {
 
 impl FitCmd {
     fn to_library(&self) -> Result<granshear::fit::cli::FitArgs, Failure> {
+        // The other model's parameters are refused as eval refuses them.
+        let mut given = Settings::default();
+        self.params.fill(&mut given)?;
+        self.mu_i.fill(&mut given)?;
+        self.ngf.fill(&mut given)?;
+        given.refuse_other_model_for_fit(self.quantity.as_deref(), self.profile.as_deref())?;
         Ok(granshear::fit::cli::FitArgs {
             quantity: self.quantity.clone(),
             profile: self.profile.clone(),
@@ -542,6 +552,17 @@ impl FitCmd {
             model: granshear::fit::quantity::ModelChoice {
                 numeric: matches!(self.model.method, MethodArg::Numeric),
                 mu_loose: self.model.closure.mu_loose_chosen()?,
+                mu_i: self.mu_i.params()?,
+                ngf: NgfParams {
+                    ngf_form: self
+                        .ngf
+                        .ngf_form
+                        .as_deref()
+                        .map(NgfForm::from_name)
+                        .transpose()?
+                        .unwrap_or_default(),
+                    ..self.ngf.amplitude.params()?
+                },
             },
             json: self.json,
             plot: self.plot.clone(),

@@ -6,7 +6,8 @@
 //! alone.
 //!
 //! Free names are the six parameters of [`Params`] (`phi_m`, `phi_max`, `f0`, `mu_t0`,
-//! `mu`, `dilatancy`) and the inputs (`theta`, `z`, `h`, `vs`, `phi0`, `s`, `p`, `phi_w`,
+//! `mu`, `dilatancy`), μ(I)'s four (`mu_s`, `mu_2`, `i0`, `phi`, which the nonlocal
+//! fluidity reads as its local law), the fluidity's amplitude `ngf_a`, and the inputs (`theta`, `z`, `h`, `vs`, `phi0`, `s`, `p`, `phi_w`,
 //! `q`, `phi_top`) of the quantity or flow. Each input the quantity needs is a data column,
 //! a fixed value or free; a fixed or free input the quantity does not use is refused.
 //!
@@ -26,7 +27,9 @@ use crate::error::{Error, Range, Result};
 use crate::eval::{evaluate_with, Input, Inputs, Method, Options, Quantity};
 // The parameters that can be freed are the rows of the one parameter table, in `Params`
 // order; the inputs are `Input::ALL`, the flows' inputs `Flow::inputs`.
-use crate::model::inputs::PARAMETERS;
+use crate::model::inputs::{MU_I_PARAMETERS, NGF_PARAMETERS, PARAMETERS};
+use crate::model::mu_i::MuIParams;
+use crate::model::ngf::NgfParams;
 use crate::model::Params;
 use crate::profile::{flow_profile, Flow};
 
@@ -34,7 +37,7 @@ use crate::profile::{flow_profile, Flow};
 ///
 /// ```
 /// let m = granshear::fit::quantity::ModelChoice::default();
-/// assert!(!m.numeric && m.mu_loose.is_none());
+/// assert!(!m.numeric && m.mu_loose.is_none() && m.ngf.ngf_a == 0.48);
 /// ```
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ModelChoice {
@@ -42,21 +45,26 @@ pub struct ModelChoice {
     pub numeric: bool,
     /// μ(φm) of the linear-friction closure (general path), or the paper's constant μ.
     pub mu_loose: Option<f64>,
+    /// μ(I)'s parameters, for the `mui-` quantities and as the `ngf-` ones' local law.
+    pub mu_i: MuIParams,
+    /// The nonlocal fluidity's amplitude A and form (its local law is `mu_i`).
+    pub ngf: NgfParams,
 }
 
 impl ModelChoice {
     fn options(&self) -> Options {
         let method = if self.numeric { Method::Numeric } else { Method::Analytic };
-        // `..Options::default()` keeps this compiling when eval adds option fields.
-        #[allow(clippy::needless_update)]
-        Options { method, mu_loose: self.mu_loose, ..Options::default() }
+        let ngf = NgfParams::with_local(&self.mu_i, self.ngf.ngf_a, self.ngf.ngf_form);
+        Options { method, mu_loose: self.mu_loose, mu_i: self.mu_i, ngf, ..Options::default() }
     }
 }
 
-/// One thing a fit may vary.
+/// One thing a fit may vary: a row of one of the parameter tables, or an input.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Knob {
     Parameter(usize),
+    MuI(usize),
+    Ngf(usize),
     Input(Input),
 }
 
@@ -64,11 +72,19 @@ fn knob(name: &str) -> Result<Knob> {
     if let Some(i) = PARAMETERS.iter().position(|p| p.name == name) {
         return Ok(Knob::Parameter(i));
     }
+    if let Some(i) = MU_I_PARAMETERS.iter().position(|p| p.name == name) {
+        return Ok(Knob::MuI(i));
+    }
+    if let Some(i) = NGF_PARAMETERS.iter().position(|p| p.name == name) {
+        return Ok(Knob::Ngf(i));
+    }
     Input::from_name(name).map(Knob::Input).ok_or_else(|| Error::UnknownParameter {
         name: name.to_string(),
         known: PARAMETERS
             .iter()
             .map(|p| p.name)
+            .chain(MU_I_PARAMETERS.iter().map(|p| p.name))
+            .chain(NGF_PARAMETERS.iter().map(|p| p.name))
             .chain(Input::ALL.iter().map(|i| i.name()))
             .collect::<Vec<_>>()
             .join(", "),
@@ -78,6 +94,8 @@ fn knob(name: &str) -> Result<Knob> {
 fn knob_name(k: Knob) -> &'static str {
     match k {
         Knob::Parameter(i) => PARAMETERS[i].name,
+        Knob::MuI(i) => MU_I_PARAMETERS[i].name,
+        Knob::Ngf(i) => NGF_PARAMETERS[i].name,
         Knob::Input(i) => i.name(),
     }
 }
@@ -140,25 +158,32 @@ impl Setup {
             }
         }
         params.validate()?;
+        model.mu_i.validate()?;
         let names = free.iter().map(|&k| knob_name(k)).collect();
         Ok(Setup { params, inputs, options: model.options(), free, names, data, columns })
     }
 
-    /// The parameters and fixed inputs with the free values `p` put in.
-    fn with(&self, p: &[f64]) -> (Params, Inputs) {
-        let (mut params, mut inputs) = (self.params, self.inputs);
+    /// The parameters, options and fixed inputs with the free values `p` put in.
+    fn with(&self, p: &[f64]) -> (Params, Options, Inputs) {
+        let (mut params, mut options, mut inputs) = (self.params, self.options, self.inputs);
         for (&k, &v) in self.free.iter().zip(p) {
             match k {
                 Knob::Parameter(i) => (PARAMETERS[i].set)(&mut params, v),
+                Knob::MuI(i) => (MU_I_PARAMETERS[i].set)(&mut options.mu_i, v),
+                Knob::Ngf(i) => (NGF_PARAMETERS[i].set)(&mut options.ngf, v),
                 Knob::Input(i) => inputs.set(i, v),
             }
         }
-        (params, inputs)
+        // The fluidity's local law is μ(I)'s: one copy of μs, μ2, I0, φ for both.
+        options.ngf = NgfParams::with_local(&options.mu_i, options.ngf.ngf_a, options.ngf.ngf_form);
+        (params, options, inputs)
     }
 
     fn value_of(&self, k: Knob) -> f64 {
         match k {
             Knob::Parameter(i) => (PARAMETERS[i].get)(&self.params),
+            Knob::MuI(i) => (MU_I_PARAMETERS[i].get)(&self.options.mu_i),
+            Knob::Ngf(i) => (NGF_PARAMETERS[i].get)(&self.options.ngf),
             Knob::Input(i) => self.inputs.get(i).unwrap_or(0.0),
         }
     }
@@ -190,6 +215,11 @@ impl Setup {
                 Knob::Parameter(0) | Knob::Parameter(1) => Range::open(0.0, 1.0),
                 Knob::Parameter(4) => Range::at_least(0.0),
                 Knob::Parameter(_) => Range::positive_from(0.0),
+                // μs ≥ 0 (μs < μ2 is a coupled constraint: a step past it is refused by
+                // the model and rejected, as φm < φM); φ in (0, 1]; the others positive.
+                Knob::MuI(0) => Range::at_least(0.0),
+                Knob::MuI(3) => Range::open(0.0, 1.0),
+                Knob::MuI(_) | Knob::Ngf(_) => Range::positive_from(0.0),
                 Knob::Input(_) => Range::open(f64::NEG_INFINITY, f64::INFINITY),
             })
             .collect()
@@ -373,11 +403,11 @@ impl QuantityFit {
 
     /// The model's value at one row of swept inputs (in [`Dataset::columns`] order).
     pub fn model_at(&self, p: &[f64], row: &[f64]) -> Result<f64> {
-        let (params, mut inputs) = self.setup.with(p);
+        let (params, options, mut inputs) = self.setup.with(p);
         for (&input, &v) in self.setup.columns.iter().zip(row) {
             inputs.set(input, v);
         }
-        let evaluation = evaluate_with(self.quantity, &params, &inputs, &self.setup.options)?;
+        let evaluation = evaluate_with(self.quantity, &params, &inputs, &options)?;
         evaluation
             .value
             .ok_or_else(|| Error::NoSolution(format!("{} has no value at {:?}", self.quantity.name(), row)))
@@ -541,8 +571,8 @@ impl ProfileFit {
 
     /// The profile column at depths `z` (any order) for free values `p`.
     pub fn model_at_depths(&self, p: &[f64], z: &[f64]) -> Result<Vec<f64>> {
-        let (params, inputs) = self.setup.with(p);
-        let options = &self.setup.options;
+        let (params, options, inputs) = self.setup.with(p);
+        let options = &options;
         let n = self.setup.data.rows.len();
         let same_grid = self.on_grid && z.len() == n;
         let points = if same_grid { n } else { (4 * z.len()).max(401) };

@@ -100,7 +100,7 @@ pub fn plain(label: &str) -> String {
 
 /// The drawn width of a label at `size` (in the unit of `size`), from the advance widths
 /// of the shipped font ([`super::font`]), scripts at [`SCRIPT_SCALE`]; for laying out
-/// legends and margins and for placing labels that hold scripts (see [`svg_text`]).
+/// legends and margins and for placing labels that hold scripts (see `svg_text`, which draws them).
 ///
 /// ```
 /// use granshear::report::figure::markup::width;
