@@ -423,19 +423,26 @@ pub fn chute_widths(
     }
     let (mut plugs, mut layers) = (Vec::new(), Vec::new());
     if models.paper {
-        plugs.push(Series::new("model: z^{*}".to_string(), plug.clone()));
-        layers.push(Series::new(format!("model: z_{{w}} − z^{{*}} (φ_{{w}} = {phi_w})"), layer.clone()));
+        plugs.push(Series::new("model: z^{*}".to_string(), plug.clone()).keyed("model"));
+        layers.push(
+            Series::new(format!("model: z_{{w}} − z^{{*}} (φ_{{w}} = {phi_w})"), layer.clone())
+                .keyed("model"),
+        );
         let flat = pressures.iter().map(|&p| (p / params.f0, length)).collect();
         layers.push(Series::new("model: L^{*} (any P)".to_string(), flat).dashed());
     }
     if models.mu_i {
         plugs.push(
-            Series::new("μ(I): x^{*} = μ_{s} P/φ".to_string(), plug_mu_i.clone()).dashed().in_own_colour(),
+            Series::new("μ(I): x^{*} = μ_{s} P/φ".to_string(), plug_mu_i.clone())
+                .dashed()
+                .in_own_colour()
+                .keyed("mu_i"),
         );
         layers.push(
             Series::new("μ(I): W − x^{*}, W = z_{w}".to_string(), layer_mu_i.clone())
                 .dashed()
-                .in_own_colour(),
+                .in_own_colour()
+                .keyed("mu_i"),
         );
     }
     let x = "P/(ρgDF_{0})";

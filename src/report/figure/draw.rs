@@ -578,9 +578,11 @@ fn draw(figure: &Figure, placed: &[Placed], width: f64, height: f64, lettered: b
         let _ = writeln!(s, "{}", text(lx, ly, LABEL_FONT, Anchor::Middle, &p.panel.y_label, &rotate));
         // A marker's label sits just above the frame, or above the legend where that
         // is placed above the frame (the two would overlap).
+        // 3 pt above: a subscript (z_c) reaches some 1.9 pt below the label's baseline, and at
+        // 2 pt it touched the frame (measured on the print-size PNG).
         let label_y = match p.legend {
-            Some(b) if b.y < f.y => b.y - 2.0,
-            _ => f.y - 2.0,
+            Some(b) if b.y < f.y => b.y - 3.0,
+            _ => f.y - 3.0,
         };
         for m in &p.panel.markers {
             let x = p.to_pt((m.x, p.y.low)).0;

@@ -231,6 +231,10 @@ pub struct Series {
     pub own_colour: bool,
     /// What the series is (exact, fit, law, data).
     pub role: Role,
+    /// The key its colour follows where no swept input decides it: series with the same
+    /// key share a colour and marker in every panel (one model across panels that plot
+    /// different quantities of it); None keys it by its label.
+    pub key: Option<String>,
 }
 
 impl Series {
@@ -250,7 +254,25 @@ impl Series {
             parameter: None,
             own_colour: false,
             role: Role::Exact,
+            key: None,
         }
+    }
+
+    /// The same series with the key its colour follows (see [`Series::key`]).
+    ///
+    /// ```
+    /// use granshear::report::figure::{style::styles, Figure, Panel, Series};
+    /// let f = Figure::new("t", vec![
+    ///     Panel::new("P", "z*", vec![Series::new("model: z*", vec![]).keyed("model"),
+    ///                                Series::new("μ(I): x*", vec![]).keyed("mu_i")]),
+    ///     Panel::new("P", "width", vec![Series::new("μ(I): W − x*", vec![]).keyed("mu_i"),
+    ///                                   Series::new("model: zw − z*", vec![]).keyed("model")]),
+    /// ]);
+    /// let s = styles(&f);
+    /// assert_eq!((s[0][0].colour, s[0][1].colour), (s[1][1].colour, s[1][0].colour));
+    /// ```
+    pub fn keyed(self, key: impl Into<String>) -> Series {
+        Series { key: Some(key.into()), ..self }
     }
 
     /// The same curve, dashed.

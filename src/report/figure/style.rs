@@ -13,7 +13,8 @@
 //! **Second cue**: where three or more series share a panel, every series of the figure
 //! also carries the marker shape of its colour (seven shapes for seven colours), so the
 //! cases stay apart in grayscale and for any reader; a dashed series that shares its
-//! colour with a solid one in its panel is told apart by the dash instead.
+//! colour with a solid one carries the marker too, and is told from it by the dash.
+//! A series with a [`Series::key`] keeps its colour across panels by that key.
 //!
 //! Tested by the doctests here and by `tests/figures.rs`, which recomputes the colour
 //! distances from the committed SVGs.
@@ -158,10 +159,13 @@ pub fn styles(figure: &Figure) -> Vec<Vec<Style>> {
                 .series
                 .iter()
                 .map(|s| {
-                    let colour = match case_key(s, swept) {
-                        Some(key) => index_of(key),
-                        None if s.dashed && !s.own_colour && previous.is_some() => previous.unwrap_or(0),
-                        None => index_of(format!("label={}", s.label)),
+                    let colour = match (case_key(s, swept), &s.key) {
+                        (Some(key), _) => index_of(key),
+                        (None, Some(key)) => index_of(format!("key={key}")),
+                        (None, None) if s.dashed && !s.own_colour && previous.is_some() => {
+                            previous.unwrap_or(0)
+                        }
+                        (None, None) => index_of(format!("label={}", s.label)),
                     };
                     previous = Some(colour);
                     colour
@@ -171,14 +175,13 @@ pub fn styles(figure: &Figure) -> Vec<Vec<Style>> {
                 .series
                 .iter()
                 .zip(&colours)
-                .enumerate()
-                .map(|(i, (s, &colour))| {
+                .map(|(s, &colour)| {
                     let every_point = s.marked || !s.joined;
-                    // A dashed curve beside a solid one of its colour is told by its dash.
-                    let dash_tells =
-                        s.dashed && panel.series.iter().zip(&colours).any(|(o, &c)| c == colour && !o.dashed);
-                    let shares = colours.iter().enumerate().any(|(j, &c)| j != i && c == colour);
-                    let marker = (every_point || (cue && !(dash_tells && shares))).then(|| Shape::of(colour));
+                    // Where three or more series share a panel every series carries its
+                    // colour's marker, a dashed one too: its dash tells it from the solid
+                    // curve of its colour, its marker from the other dashed curves (four
+                    // dashed laws of four cases differ in grayscale by nothing else).
+                    let marker = (every_point || cue).then(|| Shape::of(colour));
                     Style { colour, dashed: s.dashed, marker, every_point }
                 })
                 .collect()
