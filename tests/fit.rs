@@ -580,3 +580,38 @@ fn the_nonlocal_amplitude_and_the_local_law_can_be_fitted() {
     .to_string();
     assert!(err.contains("mu"), "{err}");
 }
+
+#[test]
+fn the_output_states_the_data_behind_the_fit() {
+    use granshear::fit::cli::{run, FitArgs};
+    // h_stop of the fluidity at A = 0.7 over θ = 22°–26°: the output names the three points
+    // and the angle range in the file's degrees, in text and in JSON.
+    let dir = std::env::temp_dir().join(format!("granshear-fit-range-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("h_stop.csv");
+    let value = |t: f64| {
+        let options = granshear::eval::Options {
+            ngf: granshear::model::ngf::NgfParams { ngf_a: 0.7, ..Default::default() },
+            ..Default::default()
+        };
+        let inputs = Inputs { theta: Some(t.to_radians()), ..Inputs::default() };
+        let q = granshear::eval::Quantity::from_name("ngf-h-stop").unwrap();
+        granshear::eval::evaluate_with(q, &Params::default(), &inputs, &options).unwrap().value.unwrap()
+    };
+    let text: String = [26.0, 22.0, 24.0].iter().map(|&t| format!("{t},{}\n", value(t))).collect();
+    std::fs::write(&file, format!("theta,value\n{text}")).unwrap();
+    let args = FitArgs {
+        quantity: Some("ngf-h-stop".into()),
+        data: file,
+        free: vec!["ngf_a".into()],
+        ..FitArgs::default()
+    };
+    let out = run(&args).unwrap();
+    let json = run(&FitArgs { json: true, ..args }).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(out.starts_with("data: 3 points; theta from 22 to 26\nngf_a "), "{out}");
+    let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(doc["data"]["points"], 3);
+    assert_eq!(doc["data"]["ranges"]["theta"], serde_json::json!([22.0, 26.0]));
+    assert!((doc["values"][0].as_f64().unwrap() - 0.7).abs() < 1e-10, "{json}");
+}

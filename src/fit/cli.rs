@@ -14,6 +14,7 @@ use super::result::FitResult;
 use super::solver::fit;
 use crate::error::{Error, Result};
 use crate::eval::Inputs;
+use crate::format::shortest;
 use crate::model::Params;
 use std::path::PathBuf;
 
@@ -114,18 +115,33 @@ fn degrees_to_radians(name: &str, v: f64) -> f64 {
 pub fn run(args: &FitArgs) -> Result<String> {
     // The plot's format comes from its file's extension, checked before any work is done.
     let format = args.plot.as_deref().map(crate::report::figure::Format::from_path).transpose()?;
-    let (problem, mut result) = solve(args, |allowed| Dataset::from_csv_path(&args.data, allowed))?;
+    // What the fit saw, so that a result is never read beyond the data behind it: the
+    // points and each swept input's range, in the file's units (θ in degrees).
+    let mut ranges: Vec<(String, f64, f64)> = Vec::new();
+    let read = |allowed: &[&str]| {
+        let data = Dataset::from_csv_path(&args.data, allowed)?;
+        ranges = input_ranges(&data);
+        Ok(data)
+    };
+    let (problem, mut result) = solve(args, read)?;
     let plot = match format {
         Some(format) => Some(figure(&problem, &result, args)?.render(format)?),
         None => None,
     };
     to_degrees(&mut result);
+    let data = problem.data();
     let text = if args.json {
+        let span: serde_json::Map<String, serde_json::Value> =
+            ranges.iter().map(|(name, lo, hi)| (name.clone(), serde_json::json!([lo, hi]))).collect();
         let what = match (&args.quantity, &args.profile) {
             (Some(q), _) => serde_json::json!({ "quantity": q }),
             (_, Some(f)) => serde_json::json!({ "profile": f, "column": args.column }),
             _ => serde_json::json!({}),
         };
+        let mut what = what;
+        if let Some(map) = what.as_object_mut() {
+            map.insert("data".into(), serde_json::json!({ "points": data.values.len(), "ranges": span }));
+        }
         let mut object = serde_json::to_value(&result).map_err(|e| Error::NoSolution(e.to_string()))?;
         if let (Some(map), Some(head)) = (object.as_object_mut(), what.as_object()) {
             for (k, v) in head {
@@ -134,7 +150,16 @@ pub fn run(args: &FitArgs) -> Result<String> {
         }
         object.to_string()
     } else {
-        let mut text = result.to_text();
+        let spans: Vec<String> = ranges
+            .iter()
+            .map(|(name, lo, hi)| format!("{name} from {} to {}", shortest(*lo), shortest(*hi)))
+            .collect();
+        let mut text = format!("data: {} points", data.values.len());
+        if !spans.is_empty() {
+            text.push_str(&format!("; {}", spans.join(", ")));
+        }
+        text.push('\n');
+        text.push_str(&result.to_text());
         for w in &result.warnings {
             text.push_str(&format!("\nwarning: {w}"));
         }
@@ -144,6 +169,14 @@ pub fn run(args: &FitArgs) -> Result<String> {
         write_atomically(path, &bytes)?;
     }
     Ok(text)
+}
+
+/// Each swept input's (name, min, max) over the rows of `data`.
+fn input_ranges(data: &Dataset) -> Vec<(String, f64, f64)> {
+    let span = |k: usize| {
+        data.rows.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| (lo.min(r[k]), hi.max(r[k])))
+    };
+    data.columns.iter().enumerate().map(|(k, name)| (name.clone(), span(k).0, span(k).1)).collect()
 }
 
 /// `granshear fit` on data in memory instead of [`FitArgs::data`]'s file (the Python
