@@ -305,13 +305,13 @@ pub fn inertial() -> Result<Calibration> {
          μ + μT/μN like μ(I) at μ2, but through x² I² rather than I/(I0 + I).\n",
         small_notes.join(", ")
     );
-    let mut series = vec![Series::new("Jop μ(I), data", data).with_role(Role::Data)];
+    let mut series = vec![Series::new("Jop μ(I), sampled: the fit's target", data).with_role(Role::Data)];
     series.extend(lines);
     let figure = Figure::new(
         "The paper's model calibrated to Jop's μ(I)",
         vec![
             Panel::new("I", "μ_{eff}", series).log_x(),
-            Panel::new("I", "μ_{eff} − μ(I) (fit − data)", residuals).log_x(),
+            Panel::new("I", "μ_{eff} − μ(I) (fit − target)", residuals).log_x(),
         ],
     );
     Ok(Calibration { figure, fits, text })
@@ -335,7 +335,7 @@ pub fn flow_rule() -> Result<Calibration> {
             let panel = Panel::new(
                 "h/D",
                 "ū/√(gD)",
-                vec![Series::new("flow rule, data", data).with_role(Role::Data)],
+                vec![Series::new("flow rule, sampled: the fit's target", data).with_role(Role::Data)],
             )
             .log_x();
             let figure = Figure::new("The glass-bead flow rule, θ = 25° (no fit)", vec![panel]);
@@ -395,13 +395,17 @@ pub fn flow_rule() -> Result<Calibration> {
                 "h/D",
                 "ū/√(gD)",
                 vec![
-                    Series::new("flow rule, data", data).with_role(Role::Data),
+                    Series::new("flow rule, sampled: the fit's target", data).with_role(Role::Data),
                     Series::new("model plate layer, fit", model).with_role(Role::Fit),
                 ],
             )
             .log_x(),
-            Panel::new("h/D", "(ū fit − data)/√(gD)", vec![Series::new("residual", r).with_role(Role::Data)])
-                .log_x(),
+            Panel::new(
+                "h/D",
+                "(ū fit − target)/√(gD)",
+                vec![Series::new("residual", r).with_role(Role::Data)],
+            )
+            .log_x(),
         ],
     );
     let figure = figure.with_model(params, "paper");
