@@ -88,6 +88,11 @@ const AUDITED_ELSEWHERE: &[(&str, &str)] = &[
     ("ngf-plate-surface-velocity", "tests/ngf.rs"),
     ("ngf-plate-flux", "tests/ngf.rs"),
     ("ngf-h-stop", "tests/ngf.rs"),
+    ("ngf-gravity-velocity-drop", "tests/ngf_confined.rs"),
+    ("ngf-gravity-yield-depth", "tests/ngf_confined.rs"),
+    ("ngf-gravity-creep-length", "tests/ngf_confined.rs"),
+    ("ngf-chute-plug-velocity", "tests/ngf_confined.rs"),
+    ("ngf-chute-layer-width", "tests/ngf_confined.rs"),
 ];
 
 /// 2⁻⁵³, the unit roundoff of a double.

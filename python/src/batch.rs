@@ -249,7 +249,7 @@ impl Batch<'_> {
                 request.options.mu_i.validate().map_err(|e| (i, e))?;
                 // The nonlocal fluidity carries its own copy of the local law.
                 let ngf = request.options.ngf;
-                request.options.ngf = NgfParams::with_local(&request.options.mu_i, ngf.ngf_a, ngf.ngf_form);
+                request.options.ngf = ngf.over(&request.options.mu_i);
             }
             for (input, angle, column) in &self.inputs {
                 let v = column.at(i);

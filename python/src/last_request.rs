@@ -114,7 +114,7 @@ pub fn repeat(
             // builds it): a repeat that sets μs, μ2, I0 or φ sets that copy too, or an NGF
             // quantity would answer at the first call's local law.
             let ngf = &request.options.ngf;
-            request.options.ngf = NgfParams::with_local(&request.options.mu_i, ngf.ngf_a, ngf.ngf_form);
+            request.options.ngf = ngf.over(&request.options.mu_i);
         }
         // What depends on the numbers, in PreparedEval::new's order; then the evaluation.
         // Nothing here calls back into Python, so the borrow cannot be taken twice.

@@ -36,6 +36,8 @@ def inputs_for(row):
     values = dict(VALUES)
     if row["name"] in ("plane-pressure", "plane-shear-rate", "plane-friction"):
         values["s"] = 1.0
+    if row["name"].startswith("ngf-gravity-"):
+        values.update(h=20.0, s=1.0, p=2.0, z=3.0)  # a yield depth at 1.03, creep below
     if row["name"] == "data-flow-rule-velocity":
         values["h"] = 5.0  # above h_stop(0.45 rad) ≈ 2.7
     return {name: values[name] for name in row["inputs"]}
@@ -153,6 +155,8 @@ FLOWS = [
     ("chute", {"p": 3.0, "phi_w": 0.55}),
     ("mui-plate", {"theta": 25.0, "h": 10.0}),
     ("mui-chute", {"p": 4.0, "half_width": 3.0, "mu_s": 0.4}),
+    ("ngf-gravity", {"h": 20.0, "s": 1.0, "p": 2.0, "ngf_wall": "dirichlet"}),
+    ("ngf-chute", {"p": 4.0, "half_width": 3.0, "ngf_a": 0.6}),
 ]
 
 

@@ -47,7 +47,7 @@ impl PreparedEval {
     /// both parameter sets and the closure.
     pub fn new(quantity: &str, settings: &Settings) -> Result<PreparedEval> {
         let quantity = Quantity::from_name(quantity)?;
-        settings.refuse_other_model(quantity.name(), quantity.rheology())?;
+        settings.refuse_other_model(quantity.name(), quantity.rheology(), quantity.flow().name)?;
         Ok(PreparedEval {
             quantity,
             params: settings.params()?,

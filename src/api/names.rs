@@ -38,6 +38,8 @@ pub enum Name {
     NgfParam(&'static ParamSpec<NgfParams>),
     /// The nonlocal fluidity's form: `steady` or `dynamic`.
     NgfForm,
+    /// The nonlocal fluidity's wall condition: `neumann` or `dirichlet`.
+    NgfWall,
     /// The closure's kind: `paper` or `linear-friction`.
     Closure,
     /// μ(φm) of the linear-friction closure.
@@ -53,6 +55,7 @@ pub enum Name {
 /// The names that are neither inputs nor parameters, with what they take.
 const OPTIONS: &[(&str, Name, &str)] = &[
     ("ngf_form", Name::NgfForm, "steady or dynamic"),
+    ("ngf_wall", Name::NgfWall, "neumann or dirichlet"),
     ("closure", Name::Closure, "paper or linear-friction"),
     ("mu_loose", Name::MuLoose, "μ(φm) of the linear-friction closure"),
     ("method", Name::Method, "analytic or numeric"),

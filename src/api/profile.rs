@@ -79,7 +79,7 @@ pub struct ProfileOutcome {
 pub fn profile(flow: &str, settings: &Settings) -> Result<ProfileOutcome> {
     let flow = Flow::from_name(flow)?;
     let consumer = format!("profile {}", flow.name());
-    settings.refuse_other_model(&consumer, flow.rheology())?;
+    settings.refuse_other_model(&consumer, flow.rheology(), flow.name())?;
     let params = settings.params()?;
     let options = settings.options()?;
     let depth = match (flow.has_depth(), settings.depth()) {

@@ -15,7 +15,7 @@ use crate::error::{Error, Result};
 use crate::flows::spec::{Method, Options, Rheology};
 use crate::model::inputs::{Input, Inputs, ParamSpec, Unit, MU_I_PARAMETERS, NGF_PARAMETERS, PARAMETERS};
 use crate::model::mu_i::MuIParams;
-use crate::model::ngf::{NgfForm, NgfParams};
+use crate::model::ngf::{NgfForm, NgfParams, NgfWall};
 use crate::model::{ClosureSpec, Params};
 
 /// A value as a client hands it: a number, or text (a closure's kind, a method, or a
@@ -68,6 +68,7 @@ pub struct Settings {
     mu_i: Vec<(&'static ParamSpec<MuIParams>, f64)>,
     ngf: Vec<(&'static ParamSpec<NgfParams>, f64)>,
     ngf_form: Option<NgfForm>,
+    ngf_wall: Option<NgfWall>,
     inputs: Inputs,
     closure: Option<ClosureKind>,
     mu_loose: Option<f64>,
@@ -141,6 +142,10 @@ impl Settings {
                 let form = NgfForm::from_name(text(name, value)?)?;
                 once(&mut self.ngf_form, form).map_err(|()| twice())?;
             }
+            Name::NgfWall => {
+                let wall = NgfWall::from_name(text(name, value)?)?;
+                once(&mut self.ngf_wall, wall).map_err(|()| twice())?;
+            }
             Name::MuLoose => {
                 once(&mut self.mu_loose, number(name, value)?).map_err(|()| twice())?;
             }
@@ -210,10 +215,13 @@ impl Settings {
     }
 
     /// The nonlocal fluidity's parameters: its local law from the μ(I) parameters, A and the
-    /// form set here (defaults otherwise), validated.
+    /// form and the wall condition set here (defaults otherwise), validated.
     pub fn ngf(&self) -> Result<NgfParams> {
         let own: NgfParams = assembled(&self.ngf);
-        let params = NgfParams::with_local(&self.mu_i()?, own.ngf_a, self.ngf_form.unwrap_or_default());
+        let params = NgfParams {
+            ngf_wall: self.ngf_wall.unwrap_or_default(),
+            ..NgfParams::with_local(&self.mu_i()?, own.ngf_a, self.ngf_form.unwrap_or_default())
+        };
         params.validate()?;
         Ok(params)
     }
@@ -290,11 +298,14 @@ impl Settings {
     }
 
     /// The code names of the paper's, μ(I)'s and the nonlocal fluidity's own parameters
-    /// (A, the form) that were set.
+    /// (A, the form, the wall condition) that were set.
     pub fn given_parameters(&self) -> (Vec<&'static str>, Vec<&'static str>, Vec<&'static str>) {
         let mut ngf: Vec<&'static str> = self.ngf.iter().map(|(s, _)| s.name).collect();
         if self.ngf_form.is_some() {
             ngf.push("ngf_form");
+        }
+        if self.ngf_wall.is_some() {
+            ngf.push("ngf_wall");
         }
         (
             self.params.iter().map(|(s, _)| s.name).collect(),
@@ -320,12 +331,12 @@ impl Settings {
     pub fn refuse_other_model_for_fit(&self, quantity: Option<&str>, flow: Option<&str>) -> Result<()> {
         match (quantity, flow) {
             (Some(q), _) => {
-                let rheology = crate::eval::Quantity::from_name(q)?.rheology();
-                self.refuse_other_model(&format!("fit of {q}"), rheology)
+                let quantity = crate::eval::Quantity::from_name(q)?;
+                self.refuse_other_model(&format!("fit of {q}"), quantity.rheology(), quantity.flow().name)
             }
             (None, Some(f)) => {
-                let rheology = crate::profile::Flow::from_name(f)?.rheology();
-                self.refuse_other_model(&format!("fit of profile {f}"), rheology)
+                let flow = crate::profile::Flow::from_name(f)?;
+                self.refuse_other_model(&format!("fit of profile {f}"), flow.rheology(), flow.name())
             }
             (None, None) => Ok(()),
         }
@@ -333,15 +344,26 @@ impl Settings {
 
     /// Refuses the parameters of a model other than `rheology` (the paper's for a μ(I),
     /// NGF or data quantity; μ(I)'s and NGF's for the paper's; NGF's own for μ(I)), like an
-    /// unused input, and a closure for a model that reads none.
-    pub(crate) fn refuse_other_model(&self, consumer: &str, rheology: Rheology) -> Result<()> {
+    /// unused input, NGF's wall condition for a flow of `flow` without walls, and a closure
+    /// for a model that reads none.
+    pub(crate) fn refuse_other_model(&self, consumer: &str, rheology: Rheology, flow: &str) -> Result<()> {
         let (paper, mu_i, ngf) = self.given_parameters();
+        if rheology == Rheology::Ngf && !crate::flows::ngf::WALLED.contains(&flow) && self.ngf_wall.is_some()
+        {
+            let reads = "the wall condition ngf_wall only between walls (ngf-gravity, ngf-chute); \
+                         the incline's rough base is g = 0";
+            return Err(Error::UnusedInput {
+                consumer: consumer.to_string(),
+                unused: vec!["ngf_wall"],
+                reads: reads.into(),
+            });
+        }
         let names = |table: Vec<&str>| format!("the parameters {}", table.join(", "));
         let mu_i_names = || MU_I_PARAMETERS.iter().map(|s| s.name).collect::<Vec<_>>();
         let (unused, reads) = match rheology {
             Rheology::MuI => ([paper, ngf].concat(), names(mu_i_names())),
             Rheology::Ngf => {
-                let own = NGF_PARAMETERS.iter().map(|s| s.name).chain(["ngf_form"]);
+                let own = NGF_PARAMETERS.iter().map(|s| s.name).chain(["ngf_form", "ngf_wall"]);
                 (paper, names(mu_i_names().into_iter().chain(own).collect()))
             }
             Rheology::Paper => ([mu_i, ngf].concat(), names(PARAMETERS.iter().map(|s| s.name).collect())),

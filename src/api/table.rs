@@ -150,7 +150,7 @@ pub fn ranges(target: &str, settings: &Settings) -> Result<Ranges> {
             }
         },
     };
-    settings.refuse_other_model(target, rheology)?;
+    settings.refuse_other_model(target, rheology, flow)?;
     let params = settings.params()?;
     let options = settings.options()?;
     let inputs = reads
@@ -198,9 +198,14 @@ fn input_range(
         (Input::Phi0, _) if flow == "plane" => open(params.phi_m, params.phi_max),
         (Input::Phi0, _) => (Some(params.phi_m), Some(params.phi_max), false, true),
         // A μ(I) chute is stationary only while the wall friction φW/P stays below μ2.
-        (Input::HalfWidth, Rheology::MuI) => match settings.input(Input::P) {
+        (Input::HalfWidth, Rheology::MuI | Rheology::Ngf) => match settings.input(Input::P) {
             Some(p) => open(0.0, options.mu_i.mu_2 * p / options.mu_i.phi),
             None => from(0.0, true),
+        },
+        // NGF's gravity shear is stationary while S/P stays below μ2: [0, μ2 P).
+        (Input::S, Rheology::Ngf) => match settings.input(Input::P) {
+            Some(p) => (Some(0.0), Some(options.ngf.mu_2 * p), false, true),
+            None => from(0.0, false),
         },
         (Input::PhiTop, _) => open(0.0, params.phi_max),
         (Input::PhiW, _) => {

@@ -21,7 +21,7 @@ use flags::{EvalReads, InputFlags, ParamFlags, ProfileReads};
 use granshear::api::{self, Name, PreparedEval, Settings, Value};
 use granshear::format::shortest;
 use granshear::model::mu_i::MuIParams;
-use granshear::model::ngf::{NgfForm, NgfParams};
+use granshear::model::ngf::{NgfForm, NgfParams, NgfWall};
 use granshear::model::ClosureSpec;
 use granshear::report::profile::Flow;
 use granshear::Error;
@@ -375,6 +375,10 @@ struct NgfFlags {
     /// above h_stop) [default: steady]; read by the ngf- quantities and profiles.
     #[arg(long, value_parser = ["steady", "dynamic"])]
     ngf_form: Option<String>,
+    /// The fluidity's condition at a confining wall (the ngf-gravity plates, the ngf-chute
+    /// walls): neumann (dg/dn = 0) or dirichlet (g = 0) [default: neumann].
+    #[arg(long, value_parser = ["neumann", "dirichlet"])]
+    ngf_wall: Option<String>,
 }
 
 impl NgfFlags {
@@ -383,6 +387,9 @@ impl NgfFlags {
         self.amplitude.fill(settings)?;
         if let Some(form) = &self.ngf_form {
             settings.set_name(Name::NgfForm, Value::Text(form))?;
+        }
+        if let Some(wall) = &self.ngf_wall {
+            settings.set_name(Name::NgfWall, Value::Text(wall))?;
         }
         Ok(())
     }
@@ -559,6 +566,13 @@ impl FitCmd {
                         .ngf_form
                         .as_deref()
                         .map(NgfForm::from_name)
+                        .transpose()?
+                        .unwrap_or_default(),
+                    ngf_wall: self
+                        .ngf
+                        .ngf_wall
+                        .as_deref()
+                        .map(NgfWall::from_name)
                         .transpose()?
                         .unwrap_or_default(),
                     ..self.ngf.amplitude.params()?

@@ -54,7 +54,7 @@ pub struct ModelChoice {
 impl ModelChoice {
     fn options(&self) -> Options {
         let method = if self.numeric { Method::Numeric } else { Method::Analytic };
-        let ngf = NgfParams::with_local(&self.mu_i, self.ngf.ngf_a, self.ngf.ngf_form);
+        let ngf = self.ngf.over(&self.mu_i);
         Options { method, mu_loose: self.mu_loose, mu_i: self.mu_i, ngf, ..Options::default() }
     }
 }
@@ -175,7 +175,7 @@ impl Setup {
             }
         }
         // The fluidity's local law is μ(I)'s: one copy of μs, μ2, I0, φ for both.
-        options.ngf = NgfParams::with_local(&options.mu_i, options.ngf.ngf_a, options.ngf.ngf_form);
+        options.ngf = options.ngf.over(&options.mu_i);
         (params, options, inputs)
     }
 

@@ -59,6 +59,8 @@ pub static ALL: &[&FlowSpec] = &[
     &mu_i::CHUTE,
     &mu_i::HEAP,
     &ngf::PLATE,
+    &ngf::GRAVITY,
+    &ngf::CHUTE,
     &glass_beads::FLOW,
 ];
 

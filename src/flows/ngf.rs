@@ -1,19 +1,25 @@
-//! The nonlocal granular fluidity (Kamrin & Koval 2012) registered as the flow `ngf-plate`
-//! (rough incline): a thin registration over [`crate::analytic::ngf::incline`] (the steady
-//! form's closed form) and [`crate::numeric::flows::ngf`] (the dynamic form's boundary-value
-//! problem, and h_stop). It reads the NGF parameters ([`Request::ngf`]: μ(I)'s μs, μ2, I0, φ
-//! and A, `ngf_form`) and no closure; `--method numeric` is refused as for μ(I), and the
-//! general solver of the steady form is in the library (`numeric::flows::ngf::steady_incline`),
-//! held to the closed form by `tests/ngf.rs`. Tested by `tests/ngf.rs` against
-//! `tools/reference/ngf.py` (mpmath) and through `granshear::eval` and `granshear::profile`.
+//! The nonlocal granular fluidity (Kamrin & Koval 2012) registered as three flows:
+//! `ngf-plate` (rough incline), `ngf-gravity` (plane shear with gravity) and `ngf-chute`
+//! (vertical chute). A thin registration over [`crate::analytic::ngf::incline`] (the steady
+//! incline's closed form), [`crate::numeric::flows::ngf`] (the dynamic form's incline, and
+//! h_stop) and [`crate::numeric::flows::ngf_confined`] (the flows between walls). It reads
+//! the NGF parameters ([`Request::ngf`]: μ(I)'s μs, μ2, I0, φ and A, `ngf_form`, and
+//! `ngf_wall` for the flows between walls, [`WALLED`]) and no closure; `--method numeric`
+//! is refused as for μ(I), and the general solver of the steady incline is in the library
+//! (`numeric::flows::ngf::steady_incline`), held to the closed form by `tests/ngf.rs`. The
+//! dynamic form is the incline's only (docs/MODEL.md): between walls, where g_loc = 0 below
+//! the yield point, its g²/g_loc has no meaning, and it is refused. Tested by `tests/ngf.rs`
+//! against `tools/reference/ngf.py` and `ngf_confined.py` (mpmath) and through
+//! `granshear::eval` and `granshear::profile`.
 
 use super::quantity::{Evaluation, Quantity};
 use super::spec::{no_closed_form, FlowSpec, ProfileCompute, ProfileGrid, ProfileSpec, Request, Rheology};
 use crate::analytic::ngf::incline::Incline;
-use crate::error::Result;
+use crate::error::{check, Error, Range, Result};
 use crate::model::inputs::Input;
 use crate::model::ngf::NgfForm;
 use crate::numeric::flows::ngf::{dynamic_incline, h_stop, InclineSolution};
+use crate::numeric::flows::ngf_confined::{Confined, Solved};
 use crate::numeric::profile::Profile;
 
 /// NGF on a rough incline.
@@ -38,6 +44,206 @@ pub static PLATE: FlowSpec = FlowSpec {
         },
     }),
 };
+
+/// NGF in plane shear with gravity: the paper's geometry under the upper plate's pressure P.
+pub static GRAVITY: FlowSpec = FlowSpec {
+    name: "ngf-gravity",
+    rheology: Rheology::Ngf,
+    quantities: &[
+        Quantity::NgfGravityVelocityDrop,
+        Quantity::NgfGravityYieldDepth,
+        Quantity::NgfGravityCreepLength,
+    ],
+    closed_form: gravity,
+    general: None,
+    profile: Some(ProfileSpec {
+        inputs: &[Input::H, Input::S, Input::P],
+        method: CONFINED,
+        depth: false,
+        compute: ProfileCompute::ClosedForm {
+            compute: gravity_profile,
+            refusal: "NGF takes no closure of the paper's model",
+        },
+    }),
+};
+
+/// NGF in a vertical chute between walls at ±W.
+pub static CHUTE: FlowSpec = FlowSpec {
+    name: "ngf-chute",
+    rheology: Rheology::Ngf,
+    quantities: &[Quantity::NgfChutePlugVelocity, Quantity::NgfChuteLayerWidth],
+    closed_form: chute,
+    general: None,
+    profile: Some(ProfileSpec {
+        inputs: &[Input::P, Input::HalfWidth],
+        method: CONFINED,
+        depth: false,
+        compute: ProfileCompute::ClosedForm {
+            compute: chute_profile,
+            refusal: "NGF takes no closure of the paper's model",
+        },
+    }),
+};
+
+/// The flows that read `ngf_wall` (the incline's rough base is always g = 0).
+pub const WALLED: &[&str] = &["ngf-gravity", "ngf-chute"];
+
+/// The method text of the flows between walls.
+const CONFINED: &str =
+    "steady NGF between walls: finite volumes split at the yield point, Newton, Richardson over nested meshes";
+
+/// The fraction of Vplug − Vw that bounds the chute's wall layer.
+const LAYER_FRACTION: f64 = 0.99;
+
+/// The flows between walls solve the steady form only.
+fn steady_only(request: &Request) -> Result<()> {
+    if request.ngf.ngf_form == NgfForm::Dynamic {
+        return Err(Error::InvalidInput {
+            name: "ngf_form",
+            reason: "the dynamic form is the incline's only (mu > mu_s throughout there); between walls g_loc = 0 \
+                     below the yield point, where its g^2/g_loc has no meaning: use ngf_form = steady"
+                .to_string(),
+        });
+    }
+    Ok(())
+}
+
+fn confined_gravity(request: &Request) -> Result<Confined> {
+    steady_only(request)?;
+    Confined::gravity(request.ngf, request.need(Input::H)?, request.need(Input::S)?, request.need(Input::P)?)
+}
+
+fn confined_chute(request: &Request) -> Result<Confined> {
+    steady_only(request)?;
+    Confined::chute(request.ngf, request.need(Input::P)?, request.need(Input::HalfWidth)?)
+}
+
+/// A general-path value, warning when the flow is at rest.
+fn confined(solved: Solved, flow: &Confined, rest: &str) -> Evaluation {
+    let mut evaluation = Evaluation::solved(solved.value, solved.error_estimate, CONFINED);
+    if flow.at_rest() {
+        evaluation.warnings.push(rest.to_string());
+    }
+    if !solved.reached {
+        evaluation.warnings.push(format!(
+            "rounding held the mesh extrapolation short of 1e-11 relative: the error estimate is {:e}",
+            solved.error_estimate
+        ));
+    }
+    evaluation
+}
+
+/// The yield depth z_y = (S/μs − P)/φ where μ = μs: 0 at rest, absent when the whole layer
+/// is sheared.
+fn yield_depth(flow: &Confined, request: &Request) -> Result<Evaluation> {
+    let method = "closed form: z_y = (S/mu_s - P)/phi, where S/(P + phi z) = mu_s";
+    if flow.at_rest() {
+        let mut e = Evaluation::closed_form(0.0, method);
+        e.warnings.push(GRAVITY_REST.to_string());
+        return Ok(e);
+    }
+    Ok(match flow.yield_point() {
+        Some(depth) => Evaluation::closed_form(depth, method),
+        None => Evaluation {
+            value: None,
+            method,
+            error_estimate: None,
+            warnings: vec![format!(
+                "sheared throughout: mu > mu_s down to the lower plate at h = {}, no yield depth in the layer",
+                request.need(Input::H)?
+            )],
+        },
+    })
+}
+
+const GRAVITY_REST: &str = "at rest: S/P <= mu_s, mu < mu_s throughout, so g = 0 and nothing creeps";
+const CHUTE_REST: &str = "at rest: phi W/P <= mu_s, the walls hold the whole chute, so g = 0";
+
+fn gravity(quantity: Quantity, request: &Request) -> Result<Evaluation> {
+    let flow = confined_gravity(request)?;
+    Ok(match quantity {
+        Quantity::NgfGravityVelocityDrop => confined(flow.velocity_drop()?, &flow, GRAVITY_REST),
+        Quantity::NgfGravityYieldDepth => yield_depth(&flow, request)?,
+        Quantity::NgfGravityCreepLength => {
+            // z first: a missing or non-finite z is named before the flow is asked.
+            let below = check("z", request.need(Input::Z)?, Range::at_least(0.0), "below the yield depth")?;
+            let h = flow.length();
+            let top = match (flow.at_rest(), flow.yield_point()) {
+                (true, _) => return Err(Error::NoSolution(GRAVITY_REST.to_string())),
+                (false, Some(y)) => y,
+                (false, None) => {
+                    return Err(Error::InvalidInput {
+                        name: "s",
+                        reason: format!(
+                            "sheared throughout: mu > mu_s down to the lower plate at h = {h}, so no creeping zone \
+                             (lower S or raise P or h)"
+                        ),
+                    })
+                }
+            };
+            let z = check("z", below, Range::closed(0.0, h - top), "[0, h - z_y], below the yield depth")?;
+            confined(flow.decay_length(top + z)?, &flow, GRAVITY_REST)
+        }
+        _ => return Err(no_closed_form(quantity)),
+    })
+}
+
+fn chute(quantity: Quantity, request: &Request) -> Result<Evaluation> {
+    let flow = confined_chute(request)?;
+    Ok(match quantity {
+        Quantity::NgfChutePlugVelocity => confined(flow.velocity_drop()?, &flow, CHUTE_REST),
+        Quantity::NgfChuteLayerWidth => confined(flow.layer_width(LAYER_FRACTION)?, &flow, CHUTE_REST),
+        _ => return Err(no_closed_form(quantity)),
+    })
+}
+
+/// The gravity shear from the upper plate (z = 0) to the lower (z = h); V is V(z) − V(h).
+fn gravity_profile(request: &Request, grid: ProfileGrid) -> Result<Profile> {
+    let flow = confined_gravity(request)?;
+    let z = crate::analytic::mu_i::grid(flow.length(), grid.points)?;
+    let (velocity, error) = flow.velocities(&z)?;
+    let (s, p, phi) = (request.need(Input::S)?, request.need(Input::P)?, request.ngf.phi);
+    let tau_zz = z.iter().map(|&z| p + phi * z).collect();
+    let warnings = if flow.at_rest() { vec![GRAVITY_REST.to_string()] } else { Vec::new() };
+    Ok(Profile {
+        phi: vec![phi; z.len()],
+        gap: Vec::new(),
+        tau_xz: vec![s; z.len()],
+        tau_zz,
+        z,
+        velocity,
+        velocity_error: error,
+        evaluations: 0,
+        warnings,
+    })
+}
+
+/// The chute from the mid-plane to the wall; V is (V − Vw)/(Vplug − Vw), as μ(I)'s.
+fn chute_profile(request: &Request, grid: ProfileGrid) -> Result<Profile> {
+    let flow = confined_chute(request)?;
+    let x = crate::analytic::mu_i::grid(flow.length(), grid.points)?;
+    let (velocity, error) = flow.velocities(&x)?;
+    let plug = velocity.first().copied().unwrap_or(0.0);
+    // At rest V − Vw = 0 everywhere: the relative velocity is taken as 0, not 0/0.
+    let (velocity, error) = if plug > 0.0 {
+        (velocity.iter().map(|v| v / plug).collect(), error / plug)
+    } else {
+        (vec![0.0; x.len()], 0.0)
+    };
+    let (p, phi) = (request.need(Input::P)?, request.ngf.phi);
+    let warnings = if flow.at_rest() { vec![CHUTE_REST.to_string()] } else { Vec::new() };
+    Ok(Profile {
+        phi: vec![phi; x.len()],
+        gap: Vec::new(),
+        tau_xz: x.iter().map(|&x| phi * x).collect(),
+        tau_zz: vec![p; x.len()],
+        z: x,
+        velocity,
+        velocity_error: error,
+        evaluations: 0,
+        warnings,
+    })
+}
 
 fn incline(request: &Request) -> Result<Incline> {
     Incline::new(request.ngf, request.need(Input::Theta)?, request.need(Input::H)?)

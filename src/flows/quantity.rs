@@ -202,6 +202,11 @@ quantities! {
     NgfPlateSurfaceVelocity = "ngf-plate-surface-velocity", [Theta, H], Velocity, closed, "NGF V(0) on a rough incline; → μ(I)'s Bagnold V(0)·(1 − (3/2)ξ/h) as h/ξ → ∞";
     NgfPlateFlux = "ngf-plate-flux", [Theta, H], Flux, closed, "NGF Q = ∫ φ V dz on a rough incline (Kamrin & Koval 2012)";
     NgfHStop = "ngf-h-stop", [Theta], Length, closed, "NGF h_stop = (π/2) ξ(tanθ), onset of the dynamic form on a rough incline (Henann & Kamrin 2013, our ξ)";
+    NgfGravityVelocityDrop = "ngf-gravity-velocity-drop", [H, S, P], Velocity, closed, "NGF V(0) − V(h), plane shear with gravity under the upper plate's pressure P (Kamrin & Koval 2012; creeps below z_y)";
+    NgfGravityYieldDepth = "ngf-gravity-yield-depth", [H, S, P], Length, closed, "NGF z_y = (S/μs − P)/φ where μ = S/(P + φz) = μs (null if μ > μs throughout)";
+    NgfGravityCreepLength = "ngf-gravity-creep-length", [H, S, P, Z], Length, closed, "NGF −γ̇/γ̇′ at a depth z below z_y: the creep tail's local decay length (→ ξ(μ) deep down)";
+    NgfChutePlugVelocity = "ngf-chute-plug-velocity", [P, HalfWidth], Velocity, closed, "NGF V_plug − Vw, vertical chute between walls at ±W (Kamrin & Koval 2012)";
+    NgfChuteLayerWidth = "ngf-chute-layer-width", [P, HalfWidth], Length, closed, "NGF wall-layer width: from the wall to where V − Vw is 99 % of V_plug − Vw";
     DataHStop = "data-h-stop", [Theta], Length, closed, "h_stop(θ) of glass beads, θ1 = 20.9°, θ2 = 32.76°, A = 1.65 (Pouliquen 1999; Forterre & Pouliquen 2003)";
     DataFlowRuleVelocity = "data-flow-rule-velocity", [Theta, H], Velocity, closed, "ū = β (h/h_stop) √(g h cosθ), β = 0.136 (Pouliquen 1999; Forterre & Pouliquen 2003)";
 }

@@ -74,6 +74,54 @@ impl NgfForm {
     }
 }
 
+/// The condition on the fluidity at a confining wall (plane shear's plates, the chute's
+/// walls; the incline's rough base is always g = 0).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum NgfWall {
+    /// ∂g/∂n = 0, no flux of fluidity through the wall: the natural condition of Henann &
+    /// Kamrin's finite-element solutions (mpm-2d's weak form imposes no Dirichlet row).
+    #[default]
+    Neumann,
+    /// g = 0 at the wall (Basilisk's `granular_bottom_NGF.c`).
+    Dirichlet,
+}
+
+impl NgfWall {
+    /// The condition of a name, `neumann` or `dirichlet`.
+    ///
+    /// ```
+    /// use granshear::model::ngf::NgfWall;
+    /// assert_eq!(NgfWall::from_name("dirichlet")?, NgfWall::Dirichlet);
+    /// assert!(NgfWall::from_name("sticky").is_err());
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
+    pub fn from_name(name: &str) -> Result<Self> {
+        match name {
+            "neumann" => Ok(NgfWall::Neumann),
+            "dirichlet" => Ok(NgfWall::Dirichlet),
+            _ => Err(Error::InvalidInput {
+                name: "ngf_wall",
+                reason: format!(
+                    "`{name}` is not a wall condition of NGF: neumann (dg/dn = 0) or dirichlet (g = 0)"
+                ),
+            }),
+        }
+    }
+
+    /// Its name.
+    ///
+    /// ```
+    /// assert_eq!(granshear::model::ngf::NgfWall::Neumann.name(), "neumann");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            NgfWall::Neumann => "neumann",
+            NgfWall::Dirichlet => "dirichlet",
+        }
+    }
+}
+
 /// The parameters of NGF: the local law's μs, μ2, I0, φ and the nonlocal amplitude A.
 ///
 /// | field | symbol | default | valid |
@@ -81,6 +129,7 @@ impl NgfForm {
 /// | `mu_s`, `mu_2`, `i0`, `phi` | μs, μ2, I0, φ | as [`MuIParams::default`] | as [`MuIParams::validate`] |
 /// | `ngf_a` | A | 0.48 | (0, ∞) |
 /// | `ngf_form` | — | steady | steady, dynamic |
+/// | `ngf_wall` | — | neumann | neumann, dirichlet |
 ///
 /// ```
 /// use granshear::model::ngf::NgfParams;
@@ -103,6 +152,9 @@ pub struct NgfParams {
     pub ngf_a: f64,
     /// The form solved.
     pub ngf_form: NgfForm,
+    /// The condition at a confining wall (absent from older JSON: the default).
+    #[serde(default)]
+    pub ngf_wall: NgfWall,
 }
 
 impl Default for NgfParams {
@@ -121,7 +173,28 @@ impl NgfParams {
     /// assert_eq!(p.local(), MuIParams::default());
     /// ```
     pub fn with_local(local: &MuIParams, ngf_a: f64, ngf_form: NgfForm) -> Self {
-        NgfParams { mu_s: local.mu_s, mu_2: local.mu_2, i0: local.i0, phi: local.phi, ngf_a, ngf_form }
+        NgfParams {
+            mu_s: local.mu_s,
+            mu_2: local.mu_2,
+            i0: local.i0,
+            phi: local.phi,
+            ngf_a,
+            ngf_form,
+            ngf_wall: NgfWall::default(),
+        }
+    }
+
+    /// The same A, form and wall condition over the local law `local`.
+    ///
+    /// ```
+    /// use granshear::model::{mu_i::MuIParams, ngf::{NgfParams, NgfWall}};
+    /// let p = NgfParams { ngf_wall: NgfWall::Dirichlet, ..NgfParams::default() };
+    /// let local = MuIParams { mu_s: 0.4, ..MuIParams::default() };
+    /// assert_eq!(p.over(&local).local(), local);
+    /// assert_eq!(p.over(&local).ngf_wall, NgfWall::Dirichlet);
+    /// ```
+    pub fn over(&self, local: &MuIParams) -> Self {
+        NgfParams { ngf_wall: self.ngf_wall, ..NgfParams::with_local(local, self.ngf_a, self.ngf_form) }
     }
 
     /// The local law, μ(I) with the same μs, μ2, I0, φ.

@@ -103,10 +103,21 @@ impl Solution {
     /// assert_eq!(s.integral_to_end(), vec![2.0, 1.0, 0.0]);
     /// ```
     pub fn integral_to_end(&self) -> Vec<f64> {
+        self.trapezoid_to_end(&self.g)
+    }
+
+    /// ∫_{z_i}^{z_last} w dz at every node for values w at the nodes, by the trapezoid rule.
+    ///
+    /// ```
+    /// use granshear::numeric::bvp::Solution;
+    /// let s = Solution { z: vec![0.0, 1.0, 2.0], g: vec![0.0; 3], iterations: 1 };
+    /// assert_eq!(s.trapezoid_to_end(&[2.0, 2.0, 0.0]), vec![3.0, 1.0, 0.0]);
+    /// ```
+    pub fn trapezoid_to_end(&self, w: &[f64]) -> Vec<f64> {
         let n = self.z.len();
         let mut out = vec![0.0; n];
         for i in (0..n - 1).rev() {
-            out[i] = out[i + 1] + 0.5 * (self.g[i] + self.g[i + 1]) * (self.z[i + 1] - self.z[i]);
+            out[i] = out[i + 1] + 0.5 * (w[i] + w[i + 1]) * (self.z[i + 1] - self.z[i]);
         }
         out
     }
@@ -257,32 +268,54 @@ fn thomas(lower: &[f64], diag: &[f64], upper: &[f64], rhs: &[f64]) -> Result<Vec
 pub struct Refined {
     /// The extrapolated values.
     pub values: Vec<f64>,
-    /// |R_k − R_{k−1}| for each value.
+    /// The error estimate of each value (see [`refine`]).
     pub error_estimates: Vec<f64>,
-    /// Nodes of the finest mesh.
+    /// Nodes of the finest mesh the values come from.
     pub nodes: usize,
+    /// Whether every value reached the tolerance; if not, rounding stopped the extrapolants
+    /// short of it, and the estimates are the scatter of those that followed.
+    pub reached: bool,
 }
 
 /// Coarsest mesh: 2⁶ intervals.
 const FIRST_INTERVALS: usize = 64;
 /// Finest mesh: 2²¹ intervals.
 const LAST_INTERVALS: usize = 1 << 21;
+/// Levels without a better extrapolant after which the rounding floor is taken as reached.
+const STALLED_LEVELS: usize = 3;
+/// The largest relative estimate a stalled extrapolation may still return.
+const STALLED_ACCEPTABLE: f64 = 1e-8;
 
 /// Computes `values(nodes)` on N = 64·2^k + 1 nodes, k = 0, 1, …, extrapolates
 /// R_k = (4q_k − q_{k−1})/3, and stops when every |R_k − R_{k−1}| ≤ `tolerance`·|R_k|
-/// (or ≤ `floor`); [`Error::NoConvergence`] if 2²¹ intervals do not reach it.
+/// (or ≤ `floor`). Each error estimate is |R_k − R_{k−1}| plus N·ε|R_k|, the rounding of the
+/// finest mesh's solve.
+///
+/// Where rounding stops the extrapolants short of the tolerance (a derivative from tiny
+/// intervals, say), the differences stop shrinking: after three levels without a better one
+/// the best level's values are returned with `reached = false` and, as each estimate, the
+/// largest of its own difference and its distance to every later extrapolant, if that is
+/// within 10⁻⁸ relative. Otherwise, and if 2²¹ intervals do not reach the tolerance,
+/// [`Error::NoConvergence`].
 ///
 /// ```
 /// use granshear::numeric::bvp::refine;
 /// // q(N) = 1 + 1/N² + 1/N⁴: extrapolation removes the N⁻² term.
 /// let r = refine(|n| Ok(vec![1.0 + 1.0 / (n * n) as f64 + 1.0 / (n as f64).powi(4)]), 1e-12, 0.0)?;
-/// assert!((r.values[0] - 1.0).abs() <= r.error_estimates[0].max(1e-15));
+/// assert!((r.values[0] - 1.0).abs() <= r.error_estimates[0].max(1e-15) && r.reached);
+/// // Noise of 1e-10 a level: the tolerance 1e-12 is out of reach, the estimate says so.
+/// let noisy = |n: usize| Ok(vec![1.0 + 1.0 / (n * n) as f64 + 1e-10 * ((n as f64).sqrt().sin())]);
+/// let r = refine(noisy, 1e-12, 0.0)?;
+/// assert!(!r.reached && (r.values[0] - 1.0).abs() <= r.error_estimates[0] && r.error_estimates[0] < 1e-8);
 /// # Ok::<(), granshear::Error>(())
 /// ```
 pub fn refine(values: impl Fn(usize) -> Result<Vec<f64>>, tolerance: f64, floor: f64) -> Result<Refined> {
     let mut intervals = FIRST_INTERVALS;
     let mut coarse = values(intervals + 1)?;
     let mut previous: Option<Vec<f64>> = None;
+    // The level whose worst relative difference was smallest, and the levels after it.
+    let mut best: Option<(f64, Refined)> = None;
+    let mut since_best: Vec<Vec<f64>> = Vec::new();
     while intervals < LAST_INTERVALS {
         intervals *= 2;
         let fine = values(intervals + 1)?;
@@ -291,22 +324,63 @@ pub fn refine(values: impl Fn(usize) -> Result<Vec<f64>>, tolerance: f64, floor:
             let estimates: Vec<f64> = extrapolated.iter().zip(prev).map(|(r, p)| (r - p).abs()).collect();
             let done =
                 extrapolated.iter().zip(&estimates).all(|(r, e)| *e <= tolerance * r.abs() || *e <= floor);
+            // Reported with the rounding of the finest solve (about N·ε relative), which
+            // the difference alone can undercut by chance.
+            let rounding = (intervals + 1) as f64 * f64::EPSILON;
+            let reported: Vec<f64> =
+                estimates.iter().zip(&extrapolated).map(|(e, r)| e + rounding * r.abs()).collect();
+            let level = Refined {
+                values: extrapolated.clone(),
+                error_estimates: reported,
+                nodes: intervals + 1,
+                reached: done,
+            };
             if done {
-                return Ok(Refined {
-                    values: extrapolated,
-                    error_estimates: estimates,
-                    nodes: intervals + 1,
-                });
+                return Ok(level);
+            }
+            let worst = extrapolated
+                .iter()
+                .zip(&estimates)
+                .map(|(r, e)| if *e <= floor { 0.0 } else { e / r.abs() })
+                .fold(0.0f64, f64::max);
+            match &best {
+                Some((least, _)) if worst >= *least => {
+                    since_best.push(extrapolated.clone());
+                    if since_best.len() >= STALLED_LEVELS {
+                        return stalled(best.take().map(|b| b.1), &since_best);
+                    }
+                }
+                _ => {
+                    best = Some((worst, level));
+                    since_best.clear();
+                }
             }
         }
         previous = Some(extrapolated);
         coarse = fine;
     }
-    Err(Error::NoConvergence {
-        method: "the fluidity's boundary-value problem",
+    Err(not_converged(tolerance))
+}
+
+/// The best level of a stalled extrapolation, its estimates widened to the later scatter.
+fn stalled(best: Option<Refined>, later: &[Vec<f64>]) -> Result<Refined> {
+    let Some(mut best) = best else { return Err(not_converged(0.0)) };
+    for (k, estimate) in best.error_estimates.iter_mut().enumerate() {
+        let value = best.values[k];
+        *estimate = later.iter().fold(*estimate, |m, values| m.max((values[k] - value).abs()));
+        if *estimate > STALLED_ACCEPTABLE * value.abs() {
+            return Err(not_converged(STALLED_ACCEPTABLE));
+        }
+    }
+    Ok(best)
+}
+
+fn not_converged(tolerance: f64) -> Error {
+    Error::NoConvergence {
+        method: "the nonlocal fluidity's profile",
         detail: format!(
-            "successive Richardson extrapolants did not agree to {tolerance:e} relative on {} nodes",
+            "it did not settle to {tolerance:e} relative on meshes up to {} nodes",
             LAST_INTERVALS + 1
         ),
-    })
+    }
 }

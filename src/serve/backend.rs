@@ -233,9 +233,16 @@ pub fn summary(pairs: &Pairs) -> Outcome {
 }
 
 /// Where the page's slider of an input starts when the request does not give it: inside
-/// the input's range at the default parameters (θ starts mid-range instead).
-fn start(input: crate::eval::Input) -> f64 {
+/// the input's range at the default parameters (θ starts mid-range instead), and for NGF's
+/// gravity shear where it shears (S/P = 0.5 > μs) with a creeping zone below.
+fn start(flow: &str, input: crate::eval::Input) -> f64 {
     use crate::eval::Input::*;
+    match (flow, input) {
+        ("ngf-gravity", H) => return 20.0,
+        ("ngf-gravity", S) => return 1.0,
+        ("ngf-gravity", P) => return 2.0,
+        _ => {}
+    }
     match input {
         Theta => 25.0,
         Z => 1.0,
@@ -278,7 +285,7 @@ pub fn ranges(pairs: &Pairs) -> Outcome {
                 (Some(low), Some(high)) if input == crate::eval::Input::Theta => {
                     (50.0 * (low + high)).round() / 100.0
                 }
-                _ => start(input),
+                _ => start(flow.name(), input),
             });
             row["flag"] = json!(input.spec().flag);
             row["description"] = json!(input.spec().description);

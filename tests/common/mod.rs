@@ -81,15 +81,18 @@ pub fn relative_error(got: f64, want: f64) -> f64 {
 pub fn valid_values(quantity: Quantity) -> Inputs {
     let plane_shear =
         matches!(quantity, Quantity::PlanePressure | Quantity::PlaneShearRate | Quantity::PlaneFriction);
+    // NGF's gravity shear: S/P = 0.5 > μs, a yield depth at 1.03 D in a 20 D layer.
+    let ngf_gravity = quantity.name().starts_with("ngf-gravity-");
+    let pick = |ngf: f64, other: f64| Some(if ngf_gravity { ngf } else { other });
     Inputs {
         theta: Some(0.45),
-        z: Some(1.0),
+        z: pick(3.0, 1.0),
         // A glass-bead flow rule needs h above h_stop(0.45 rad) ≈ 2.7.
-        h: Some(if quantity == Quantity::DataFlowRuleVelocity { 5.0 } else { 2.0 }),
+        h: pick(20.0, if quantity == Quantity::DataFlowRuleVelocity { 5.0 } else { 2.0 }),
         vs: Some(0.1),
         phi0: Some(0.55),
-        s: Some(if plane_shear { 1.0 } else { 0.9 }),
-        p: Some(3.0),
+        s: pick(1.0, if plane_shear { 1.0 } else { 0.9 }),
+        p: pick(2.0, 3.0),
         phi_w: Some(0.55),
         q: Some(10.0),
         phi_top: Some(0.52),

@@ -10,5 +10,6 @@ mod asymptotic_rates;
 mod closed_vs_numeric;
 mod invariants;
 mod mu_i;
+mod ngf;
 mod strategies;
 mod stress;

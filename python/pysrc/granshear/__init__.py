@@ -221,17 +221,18 @@ def profile(
     phi: "Optional[float]" = None,
     ngf_a: "Optional[float]" = None,
     ngf_form: "Optional[str]" = None,
+    ngf_wall: "Optional[str]" = None,
     **other: "Any",
 ) -> Profile:
     """The profile of ``flow`` (a flow of ``granshear profile``: heap, plate, plane,
-    gravity, chute, and μ(I)'s ``mui-`` flows, which have no gap column); an unknown flow's
+    gravity, chute, μ(I)'s ``mui-`` and NGF's ``ngf-`` flows, which have no gap column); an unknown flow's
     ``ValueError`` lists them all. Same as ``granshear profile FLOW --format json``, through
     the same request layer.
 
     Keywords (scalars, by code name; θ in degrees): the flow's inputs; the parameters of its
     model (the paper's ``phi_m``, ``phi_max``, ``f0``, ``mu_t0``, ``mu``, ``dilatancy``, or
-    μ(I)'s ``mu_s``, ``mu_2``, ``i0``, ``phi``, with NGF's ``ngf_a`` and ``ngf_form`` for
-    the ``ngf-`` flows; the other model's are refused);
+    μ(I)'s ``mu_s``, ``mu_2``, ``i0``, ``phi``, with NGF's ``ngf_a``, ``ngf_form`` and,
+    between walls, ``ngf_wall`` for the ``ngf-`` flows; the other model's are refused);
     ``closure`` / ``mu_loose`` as in ``eval``; ``points`` (default ``DEFAULT_POINTS``) and
     ``depth``, the heap's extent in units of L(θ) (default ``DEFAULT_HEAP_DEPTH``).
 

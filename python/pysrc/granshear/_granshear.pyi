@@ -54,6 +54,7 @@ def eval(
     phi: ArrayLike = ...,
     ngf_a: float = ...,
     ngf_form: Optional[Literal["steady", "dynamic"]] = None,
+    ngf_wall: Optional[Literal["neumann", "dirichlet"]] = None,
 ) -> Union[float, npt.NDArray[np.float64]]:
     """One quantity of ``granshear quantities``, over NumPy-broadcast inputs and parameters.
 
@@ -65,8 +66,9 @@ def eval(
     ``phi_max`` φM, ``f0`` F0, ``mu_t0`` μT0, ``mu`` μ, ``dilatancy`` μN/μT (defaults:
     ``granshear.Params()``); μ(I)'s (the ``mui-`` quantities): ``mu_s`` μs, ``mu_2`` μ2,
     ``i0`` I0, ``phi`` φ (also the local law of the ``ngf-`` quantities, which read the
-    nonlocal amplitude ``ngf_a`` A and ``ngf_form``, ``"steady"`` or ``"dynamic"``, as
-    scalars). The parameters of the other model are refused (``ValueError``).
+    nonlocal amplitude ``ngf_a`` A, ``ngf_form``, ``"steady"`` or ``"dynamic"``, and,
+    between walls (``ngf-gravity-``, ``ngf-chute-``), ``ngf_wall``, ``"neumann"`` or
+    ``"dirichlet"``, as scalars). The parameters of the other model are refused (``ValueError``).
 
     ``method``: ``"analytic"`` (closed forms of the paper's closure where they exist, the
     default) or ``"numeric"`` (the general path). ``closure``: ``"paper"`` (constant μ) or
@@ -122,6 +124,7 @@ def eval(
     phi: ArrayLike = ...,
     ngf_a: float = ...,
     ngf_form: Optional[Literal["steady", "dynamic"]] = None,
+    ngf_wall: Optional[Literal["neumann", "dirichlet"]] = None,
 ) -> Dict[str, Any]: ...
 
 def _profile(
@@ -155,6 +158,7 @@ def _profile(
     phi: float = ...,
     ngf_a: float = ...,
     ngf_form: Optional[Literal["steady", "dynamic"]] = None,
+    ngf_wall: Optional[Literal["neumann", "dirichlet"]] = None,
 ) -> Tuple[Dict[str, npt.NDArray[np.float64]], Dict[str, Any]]:
     """(columns, meta) of one flow's profile; use ``granshear.profile``."""
 

@@ -6,6 +6,7 @@
 //! - [`gravity`]: plane shear with gravity, with localization.
 //! - [`chute`]: the vertical chute (section 3).
 //! - [`ngf`]: the nonlocal fluidity's boundary-value problems (incline, steady and dynamic).
+//! - [`ngf_confined`]: the nonlocal fluidity between walls (gravity shear, vertical chute).
 //! - [`profile`]: the [`profile::Profile`] table every solver returns.
 //! - `running` (crate-private): running integrals over the gaps, for the velocity and flux columns.
 //!
@@ -18,5 +19,6 @@ pub mod free_surface;
 pub mod friction_law;
 pub mod gravity;
 pub mod ngf;
+pub mod ngf_confined;
 pub mod profile;
 pub(crate) mod running;
