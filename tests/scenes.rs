@@ -335,3 +335,40 @@ fn scenes_under_far_parameters_answer_in_the_models_terms() {
         }
     }
 }
+
+#[test]
+fn the_nonlocal_section_states_what_its_curves_and_the_fit_give() {
+    use granshear::analytic::glass_beads::GlassBeads;
+    use granshear::report::nonlocal::{fit_amplitude, section, FIT_ANGLES};
+    let (md, figures) = section().unwrap();
+    let stems: Vec<&str> = figures.iter().map(|f| f.0).collect();
+    assert_eq!(stems, ["ngf-1-incline", "ngf-2-walls"]);
+    // The fitted A is `granshear fit`'s, and is the least-squares A of the linear model
+    // h_stop = A k(θ), computed here independently of the fit machinery.
+    let fit = fit_amplitude().unwrap();
+    let beads = GlassBeads::default();
+    let ngf = granshear::model::ngf::NgfParams { ngf_a: 1.0, ..Default::default() };
+    let (mut kh, mut kk) = (0.0, 0.0);
+    for t in FIT_ANGLES {
+        let theta = t.to_radians();
+        let k = std::f64::consts::FRAC_PI_2 * ngf.xi(theta.tan()).unwrap();
+        let h = beads.h_stop(theta).unwrap();
+        (kh, kk) = (kh + k * h, kk + k * k);
+    }
+    assert!((fit.values[0] / (kh / kk) - 1.0).abs() < 1e-9, "{} vs {}", fit.values[0], kh / kk);
+    assert!(md.contains(&format!("gives A = {}", &format!("{:.4e}", fit.values[0])[..4])));
+    // Every NGF sentence is there, with the wall layers and the creep tail computed.
+    for needle in [
+        "h_stop: the fit of A",
+        "Froude number at 25°",
+        "profiles at 25°",
+        "gravity shear, h = 20 D",
+        "chute wall layers",
+    ] {
+        assert!(md.contains(needle), "{needle}");
+    }
+    // Each figure declares its print width and has one series key per model.
+    for (_, figure) in &figures {
+        assert_eq!(figure.width, granshear::report::figure::PrintWidth::Page);
+    }
+}

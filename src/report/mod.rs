@@ -8,6 +8,8 @@ pub mod calibration;
 #[cfg(feature = "plots")]
 pub mod figure;
 pub mod model_terms;
+#[cfg(feature = "scenes")]
+pub mod nonlocal;
 /// Flow profiles by name live one layer down, in [`crate::profile`] (the fit module reads
 /// them too); this path stays for callers of `report::profile`.
 pub use crate::profile;

@@ -327,19 +327,21 @@ pub fn reproduce_as(scenes_dir: &Path, out: &Path, formats: &[Format]) -> Result
     write_all(&files)
 }
 
-/// The report with its "Calibration" section ([`super::calibration::section`]) inserted
-/// before the performance section (or at the end), and the section's [`figure_files`]
-/// added to `files`.
+/// The report with its sections on the nonlocal fluidity ([`super::nonlocal::section`]) and
+/// "Calibration" ([`super::calibration::section`]) inserted before the performance section
+/// (or at the end), and their [`figure_files`] added to `files`.
 fn with_calibration(
     md: String,
     out: &Path,
     formats: &[Format],
     files: &mut Vec<FileBytes>,
 ) -> Result<String> {
-    let (section, figures) = super::calibration::section()?;
-    for (stem, figure) in figures {
+    let (calibration, figures) = super::calibration::section()?;
+    let (nonlocal, more) = super::nonlocal::section()?;
+    for (stem, figure) in figures.into_iter().chain(more) {
         files.extend(figure_files(&figure, stem, out, formats)?);
     }
+    let section = format!("{}\n\n{}", nonlocal.trim_end(), calibration.trim_end());
     Ok(match md.find("\n## Performance") {
         Some(at) => format!("{}\n{}{}", &md[..at], section.trim_end(), &md[at..]),
         None => format!("{md}\n{section}"),

@@ -65,7 +65,7 @@ pub struct Drawn {
 
 /// Four significant digits, for the notes: fixed notation from 10⁻³ to 10⁶ with trailing
 /// zeros dropped, else an exponent.
-fn sig(x: f64) -> String {
+pub(super) fn sig(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
         return format!("{x}");
     }
