@@ -16,7 +16,6 @@ use granshear::error::Result;
 use granshear::eval::{Input, Unit};
 use granshear::model::inputs::ParamSpec;
 use granshear::model::mu_i::MuIParams;
-use granshear::model::ngf::NgfParams;
 use granshear::Params;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt, PyString};
