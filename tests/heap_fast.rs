@@ -51,3 +51,30 @@ fn angle_sweep_rejects_an_angle_out_of_range() {
     let p = granshear::Params::default();
     assert!(heap::angle_sweep(&p, &[0.45, 0.7]).is_err());
 }
+
+#[test]
+fn the_batch_kernel_is_within_1e_14_of_mpmath_and_refuses_what_heap_refuses() {
+    use granshear::analytic::heap_batch::{HeapColumn, HeapKernel};
+    for (quantity, column) in [
+        ("heap-flux", HeapColumn::Flux),
+        ("heap-surface-velocity", HeapColumn::SurfaceVelocity),
+        ("heap-thickness", HeapColumn::Thickness),
+    ] {
+        let mut worst = 0.0f64;
+        for case in load(quantity).cases {
+            let theta = case.inputs.theta.expect("heap cases have theta");
+            let kernel = HeapKernel::new(&case.params, column).unwrap();
+            let got = kernel.at(theta).expect("reference angles are inside (θmin, θmax)");
+            worst = worst.max(relative_error(got, case.value.unwrap()));
+        }
+        println!("{quantity}: batch kernel worst relative error {worst:.2e}");
+        assert!(worst <= 1e-14, "{quantity}: {worst:e}");
+    }
+    let p = granshear::Params::default();
+    let kernel = HeapKernel::new(&p, HeapColumn::Flux).unwrap();
+    let (low, high) = (p.mu.atan(), (p.mu + 1.0 / p.dilatancy).atan());
+    for outside in [low - 1e-3, high + 1e-3, f64::NAN] {
+        assert_eq!(kernel.at(outside), None, "θ = {outside}");
+        assert!(Heap::new(&p, outside).is_err());
+    }
+}

@@ -174,7 +174,7 @@ def main():
         "The NumPy form loses digits as θ → θmax because K = 1 − (μN/μT)(tanθ − μ) cancels "
         "(and s = sinθ − μ cosθ as θ → θmin). granshear's array path takes s = sin(θ − θmin)/cosθmin "
         "and K = (μN/μT) sin(θmax − θ)/(cosθ cosθmax) with θmin, θmax in double-double once per "
-        "parameter set (`python/src/heap_kernel.rs`): full relative precision up to the edges for "
+        "parameter set (`src/analytic/heap_batch.rs`): full relative precision up to the edges for "
         "three libm calls an angle. The scalar overhead is Python's keyword call (vectorcall, abi3 ≥ 3.10), "
         "matching the keywords against the last request's (a repeat reuses its checked `PreparedEval`, "
         "`python/src/last_request.rs`), the request layer's outcome and the float; the profile's is moving six 10⁴-arrays into NumPy (no copy) and the metadata dict.",

@@ -18,13 +18,12 @@
 
 use crate::chunks::for_each_chunk;
 use crate::errors::{emit_warnings, to_py_error, Stack};
-use crate::heap_kernel::{HeapColumn, HeapKernel};
 use crate::last_request;
+use granshear::analytic::heap_batch::{HeapColumn, HeapKernel};
 use granshear::api::{EvalOutcome, Name, PreparedEval, Settings, Value};
 use granshear::eval::{refuse_unused, Input, Quantity, Unit};
 use granshear::model::inputs::ParamSpec;
 use granshear::model::mu_i::MuIParams;
-use granshear::model::ngf::NgfParams;
 use granshear::{Error, Params};
 use numpy::ndarray::IxDyn;
 use numpy::{AllowTypeChange, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods};

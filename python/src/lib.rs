@@ -15,7 +15,6 @@ mod batch;
 mod chunks;
 mod errors;
 mod fit;
-mod heap_kernel;
 mod last_request;
 mod library;
 

@@ -3,7 +3,7 @@
 //!
 //! | flow | module | closed forms |
 //! |---|---|---|
-//! | heap | [`heap`] | θmin, θmax, K(θ), L(θ) (eq. ltetha), φ_heap(z) (eq. plog), the velocity fit (eq. vsimpl), V_heap(0) and Q_heap (eqs. vheap, qheap) in exact series form |
+//! | heap | [`heap`], [`heap_batch`] (many angles) | θmin, θmax, K(θ), L(θ) (eq. ltetha), φ_heap(z) (eq. plog), the velocity fit (eq. vsimpl), V_heap(0) and Q_heap (eqs. vheap, qheap) in exact series form |
 //! | rough plate | [`plate`] | the small-h flux (eq. qsimp) |
 //! | plane shear, no gravity | [`plane`] | static test, shear rate, P(S), S/P |
 //! | plane shear, gravity | [`gravity`] | L0, L, static and moving φ(z), φ*, the mass-conserving φ(0) |
@@ -16,6 +16,7 @@ pub mod chute;
 pub mod glass_beads;
 pub mod gravity;
 pub mod heap;
+pub mod heap_batch;
 pub mod logistic;
 pub mod mu_i;
 pub mod ngf;

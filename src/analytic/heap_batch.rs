@@ -1,9 +1,10 @@
 //! A batch kernel for the heap's closed forms over many angles: L(θ) (eq. ltetha), V(0)
-//! (eq. vheap) and Q (eq. qheap) for one parameter set.
+//! (eq. vheap) and Q (eq. qheap) for one parameter set, the batch path of
+//! `granshear.eval("heap-…", theta=array)` and of any Rust caller with many angles.
 //!
-//! Why: `eval("heap-flux", theta=array)` should cost about what the NumPy closed form
-//! s^{1/2} K^{-5/2} c_Q costs, while keeping every digit near θmin and θmax, where that form
-//! cancels. The library's `Heap` keeps the digits by forming tanθ − μ and tanθmax − tanθ in
+//! Why: an array call should cost about what the NumPy closed form s^{1/2} K^{-5/2} c_Q
+//! costs, while keeping every digit near θmin and θmax, where that form cancels.
+//! [`Heap`](super::heap::Heap) keeps the digits by forming tanθ − μ and tanθmax − tanθ in
 //! double-double when either is small (≈ 500 ns an angle). Here the two small factors come
 //! from the angle differences instead, with θmin = atan μ and θmax = atan(μ + μT/μN) held
 //! in double-double once per parameter set:
@@ -14,13 +15,16 @@
 //!
 //! θ − θmin and θmax − θ are each two correctly rounded operations on the double θ, so both
 //! factors keep full relative precision (a few ulps) over the whole of (θmin, θmax), for
-//! three libm calls an angle. The values agree with the library's to a few ulps, not bit for
-//! bit; `python/tests/test_broadcast.py` bounds the difference and the mpmath references
-//! bound both. Angles outside the open range are left to the library, which names them.
+//! three libm calls an angle. The values agree with `Heap`'s to a few ulps, not bit for
+//! bit. How tested: `tests/heap_fast.rs` holds the kernel against the mpmath references
+//! (within 1e-14, edges included) and against `Heap`; `python/tests/test_broadcast.py`
+//! through the Python package. Angles outside the open range give `None`: the caller asks
+//! `Heap`, which names them.
 
-use granshear::analytic::heap;
-use granshear::special::double_double::{tan as tan_dd, DoubleDouble};
-use granshear::{Error, Params};
+use super::heap;
+use crate::error::Error;
+use crate::model::Params;
+use crate::special::double_double::{tan as tan_dd, DoubleDouble};
 
 /// Which closed form the kernel returns.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -55,6 +59,15 @@ pub struct HeapKernel {
 
 impl HeapKernel {
     /// The kernel of one column for a valid parameter set.
+    ///
+    /// ```
+    /// use granshear::{Params, analytic::{heap::Heap, heap_batch::{HeapColumn, HeapKernel}}};
+    /// let kernel = HeapKernel::new(&Params::default(), HeapColumn::Flux)?;
+    /// let (fast, exact) = (kernel.at(0.45).unwrap(), Heap::new(&Params::default(), 0.45)?.flux());
+    /// assert!((fast / exact - 1.0).abs() < 1e-14);
+    /// assert_eq!(kernel.at(0.1), None); // below θmin
+    /// # Ok::<(), granshear::Error>(())
+    /// ```
     pub fn new(params: &Params, column: HeapColumn) -> Result<Self, Error> {
         params.validate()?;
         let tan_max =
