@@ -7,7 +7,9 @@
 //! - the general solver (finite volumes + Richardson) against the closed form, its error
 //!   estimate bounding the true error;
 //! - the Bagnold limit V(0)/V_B(0) = 1 − (3/2)ξ/h + O((ξ/h)²) against the crate's μ(I);
-//! - the dynamic form: at rest at and below h_stop, flowing above, tending to the steady form;
+//! - the dynamic form: at rest at and below h_stop, flowing above, tending to the steady form,
+//!   and its flowing state against `tools/reference/ngf_dynamic.py` (mpmath: spectral
+//!   elements in √z with Newton, and Frobenius-started Taylor shooting) within its estimate;
 //! - the typed errors of the model's edges.
 
 use granshear::analytic::{mu_i::incline::Incline as Bagnold, ngf::incline::Incline};
@@ -36,7 +38,11 @@ struct File {
 }
 
 fn load() -> Vec<Case> {
-    let path = format!("{}/tests/data/ngf_incline.json", env!("CARGO_MANIFEST_DIR"));
+    load_file("ngf_incline.json")
+}
+
+fn load_file(name: &str) -> Vec<Case> {
+    let path = format!("{}/tests/data/{name}", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
     serde_json::from_str::<File>(&text).unwrap().cases
 }
@@ -178,4 +184,34 @@ fn the_edges_are_typed_errors() {
         evaluate_with(Quantity::NgfHStop, &Params::default(), &inputs, &Options::default()),
         "theta",
     );
+}
+
+#[test]
+fn the_dynamic_form_matches_mpmath_within_its_estimate() {
+    let cases = load_file("ngf_dynamic.json");
+    assert!(cases.len() >= 40, "{} cases", cases.len());
+    let mut worst: BTreeMap<&str, (f64, f64)> = BTreeMap::new();
+    let mut failures = Vec::new();
+    for case in &cases {
+        let q = Quantity::from_name(&case.quantity).unwrap();
+        let options = Options { ngf: case.params, ..Options::default() };
+        let e = evaluate_with(q, &Params::default(), &case.inputs, &options).unwrap();
+        let (got, estimate) = (e.value.unwrap(), e.error_estimate.unwrap());
+        let error = (got - case.value).abs();
+        // Rounding the inputs alone moves the value by about cond·ε; near h_stop cond is 10⁶.
+        let allowed = estimate.max(1e-12 * case.value).max(8.0 * case.cond * f64::EPSILON * case.value);
+        let entry = worst.entry(case.quantity.as_str()).or_default();
+        entry.0 = entry.0.max(error / case.value);
+        entry.1 = entry.1.max(estimate / case.value);
+        if error > allowed || estimate > 1e-7 * case.value {
+            failures.push(format!(
+                "{} {:?} [{}]: got {got} want {} (error {error:e}, estimate {estimate:e}, cond {:e})",
+                case.quantity, case.inputs, case.note, case.value, case.cond
+            ));
+        }
+    }
+    for (quantity, (error, estimate)) in &worst {
+        println!("dynamic {quantity:28} worst relative error {error:.1e}, worst relative estimate {estimate:.1e}");
+    }
+    assert!(failures.is_empty(), "{} of {} cases:\n{}", failures.len(), cases.len(), failures.join("\n"));
 }

@@ -13,7 +13,7 @@ computed by two independent routes, which must agree to 1e-25 before it is writt
   quadratures over s of g_loc(s) against the analytically integrated kernel.
 
 Also written: h_stop = (pi/2) xi(tan theta), the dynamic form's onset (docs/MODEL.md),
-from mpmath's xi. (The dynamic form's flowing state has no mpmath reference yet.)
+from mpmath's xi. (The dynamic form's flowing state: tools/reference/ngf_dynamic.py.)
 
 Grain units (D = g = rho_p = 1). Inputs are binary64 numbers taken exactly.
 Run from the repository root: python3 tools/reference/ngf.py (a few minutes).
