@@ -11,7 +11,7 @@
 //!
 //! $$ s = \sin\theta - \mu\cos\theta = \frac{\sin(\theta - \theta_{min})}{\cos\theta_{min}},
 //!    \qquad K = \frac{\mu_N}{\mu_T}(\tan\theta_{max} - \tan\theta)
-//!      = \frac{\mu_N}{\mu_T}\frac{\sin(\theta_{max} - \theta)}{\cos\theta\,\cos\theta_{max}}. $$
+//!      = \frac{\mu_N}{\mu_T}\frac{\sin(\theta_{max} - \theta)}{\cos\theta\\,\cos\theta_{max}}. $$
 //!
 //! θ − θmin and θmax − θ are each two correctly rounded operations on the double θ, so both
 //! factors keep full relative precision (a few ulps) over the whole of (θmin, θmax), for
