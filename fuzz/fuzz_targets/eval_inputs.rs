@@ -8,14 +8,20 @@
 //! after μ(φm) so that the committed corpus keeps its meaning). A number's first byte chooses its reading: odd, the raw
 //! bits of an f64 (NaN, ±∞, subnormals, huge values); even, a value in the plausible
 //! range of that slot, so that most runs reach the solvers rather than the range checks.
+//! After those, five more slots give μ(I)'s μs, μ2, I0, φ (also the nonlocal fluidity's
+//! local law) and NGF's A, and bits 2 and 3 of byte 1 the NGF form (dynamic) and wall
+//! (dirichlet); an input too short to reach them keeps the defaults, so that the corpus
+//! committed before them keeps its meaning.
 #![no_main]
 
 use granshear::eval::{evaluate_with, Inputs, Method, Options, Quantity};
+use granshear::model::mu_i::MuIParams;
+use granshear::model::ngf::{NgfForm, NgfParams, NgfWall};
 use granshear::Params;
 use libfuzzer_sys::fuzz_target;
 
 /// (low, high) of the plausible reading of each number slot.
-const PLAUSIBLE: [(f64, f64); 19] = [
+const PLAUSIBLE: [(f64, f64); 24] = [
     (0.0, 1.0),  // phi_m
     (0.0, 1.0),  // phi_max
     (1e-3, 1e3), // f0
@@ -35,7 +41,15 @@ const PLAUSIBLE: [(f64, f64); 19] = [
     (0.0, 2.0),  // mu_loose
     (0.0, 1.0),  // inertial_number
     (0.0, 1e2),  // half_width
+    (0.0, 1.5),  // mu_s
+    (0.0, 2.0),  // mu_2
+    (1e-3, 1e2), // i0
+    (0.0, 1.0),  // phi
+    (1e-3, 1e2), // ngf_a
 ];
+
+/// The first byte past the slots of the paper's parameters, the inputs and μ(φm).
+const LOCAL_LAW_START: usize = 4 + 8 * 19;
 
 fn number(data: &[u8], slot: usize) -> f64 {
     let mut bytes = [0u8; 8];
@@ -83,10 +97,17 @@ fuzz_target!(|data: &[u8]| {
         inertial_number: (given >> 10 & 1 == 1).then(|| number(data, 17)),
         half_width: (given >> 11 & 1 == 1).then(|| number(data, 18)),
     };
-    let options = Options {
+    let mut options = Options {
         method: if flags & 1 == 1 { Method::Numeric } else { Method::Analytic },
         mu_loose: (flags & 2 == 2).then(|| number(data, 16)),
         ..Options::default()
     };
+    if data.len() > LOCAL_LAW_START {
+        let local = MuIParams { mu_s: number(data, 19), mu_2: number(data, 20), i0: number(data, 21), phi: number(data, 22) };
+        let form = if flags & 4 == 4 { NgfForm::Dynamic } else { NgfForm::Steady };
+        let wall = if flags & 8 == 8 { NgfWall::Dirichlet } else { NgfWall::Neumann };
+        options.mu_i = local;
+        options.ngf = NgfParams { ngf_wall: wall, ..NgfParams::with_local(&local, number(data, 23), form) };
+    }
     let _ = evaluate_with(quantity, &params, &inputs, &options);
 });
