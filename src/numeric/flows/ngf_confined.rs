@@ -40,6 +40,7 @@
 //! 10⁻²⁵), the error estimates against the true errors, and the deep creep tail against
 //! ξ(μ(y)).
 
+use crate::analytic::mu_i::chute::Chute as LocalChute;
 use crate::error::{check, Error, Range, Result};
 use crate::model::ngf::{NgfParams, NgfWall};
 use crate::numeric::bvp::{refine, solve, Boundary, Mesh, Solution, Source};
@@ -188,14 +189,8 @@ impl Confined {
     /// ```
     pub fn chute(params: &NgfParams, p: f64, half_width: f64) -> Result<Self> {
         params.validate()?;
-        check("p", p, Range::open(0.0, f64::INFINITY), "")?;
-        let limit = params.mu_2 * p / params.phi;
-        check(
-            "half_width",
-            half_width,
-            Range::open(0.0, limit),
-            "(0, mu_2 P/phi): beyond, no stationary state",
-        )?;
+        // The statics, hence the valid P and W, are μ(I)'s chute's: one set of checks.
+        LocalChute::new(&params.local(), p, half_width)?;
         let stresses = Stresses::Chute { p, phi: params.phi };
         Confined::new(params, stresses, half_width, (Boundary::Neumann, boundary(params.ngf_wall)))
     }
