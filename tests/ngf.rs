@@ -211,7 +211,9 @@ fn the_dynamic_form_matches_mpmath_within_its_estimate() {
         }
     }
     for (quantity, (error, estimate)) in &worst {
-        println!("dynamic {quantity:28} worst relative error {error:.1e}, worst relative estimate {estimate:.1e}");
+        println!(
+            "dynamic {quantity:28} worst relative error {error:.1e}, worst relative estimate {estimate:.1e}"
+        );
     }
     assert!(failures.is_empty(), "{} of {} cases:\n{}", failures.len(), cases.len(), failures.join("\n"));
 }
