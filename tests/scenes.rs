@@ -345,7 +345,7 @@ fn the_nonlocal_section_states_what_its_curves_and_the_fit_give() {
     assert_eq!(stems, ["ngf-1-incline", "ngf-2-walls"]);
     // The fitted A is `granshear fit`'s, and is the least-squares A of the linear model
     // h_stop = A k(θ), computed here independently of the fit machinery.
-    let fit = fit_amplitude().unwrap();
+    let fit = fit_amplitude(false).unwrap();
     let beads = GlassBeads::default();
     let ngf = granshear::model::ngf::NgfParams { ngf_a: 1.0, ..Default::default() };
     let (mut kh, mut kk) = (0.0, 0.0);

@@ -9,7 +9,7 @@
 //! What (two figures, a page wide):
 //! - `ngf-1-incline`: (a) h_stop(θ) of NGF's dynamic form with A = 0.48 and with A fitted
 //!   to the glass-bead law by `granshear fit`'s own path ([`fit_columns`], θ = 22–30° in
-//!   steps of 2°, unweighted), beside the glass-bead law; (b) the Froude number against
+//!   steps of 2°, unweighted and with σ = 10 % of h_stop), beside the glass-bead law; (b) the Froude number against
 //!   h/h_stop at 25°: NGF (steady and dynamic), μ(I)'s Bagnold layer and the flow rule
 //!   Fr = β h/h_stop; (c) velocity profiles at 25° and h = 2 h_stop of NGF, μ(I) and the
 //!   paper's model (its plate layer, μ and μN/μT calibrated to μs and μ2);
@@ -55,20 +55,31 @@ const GRAVITY: (f64, f64, f64) = (20.0, 0.6, 0.9);
 const PHI_W: f64 = 0.52;
 const PRESSURES: [f64; 6] = [1.0, 2.0, 4.0, 8.0, 16.0, 32.0];
 
-/// The fit of A to the glass-bead h_stop law at [`FIT_ANGLES`], through `granshear fit`.
+/// The relative uncertainty of the weighted fit: σ = 10 % of h_stop at each angle.
+pub const RELATIVE_SIGMA: f64 = 0.1;
+
+/// The fit of A to the glass-bead h_stop law at [`FIT_ANGLES`], through `granshear fit`:
+/// unweighted (least squares in D), or `relative` (σ = [`RELATIVE_SIGMA`] h_stop, least
+/// squares in the relative misfit, as a `sigma` column gives it).
 ///
 /// ```
-/// let fit = granshear::report::nonlocal::fit_amplitude()?;
-/// assert_eq!(fit.names, ["ngf_a"]);
-/// assert!(fit.values[0] > 0.48 && fit.standard_errors[0] > 0.0);
+/// use granshear::report::nonlocal::fit_amplitude;
+/// let (plain, relative) = (fit_amplitude(false)?, fit_amplitude(true)?);
+/// assert_eq!(plain.names, ["ngf_a"]);
+/// assert!(plain.values[0] > 0.48 && plain.standard_errors[0] > 0.0 && !plain.weighted);
+/// assert!(relative.weighted && relative.values[0] < plain.values[0]); // the thin layers count
 /// # Ok::<(), granshear::Error>(())
 /// ```
-pub fn fit_amplitude() -> Result<FitResult> {
+pub fn fit_amplitude(relative: bool) -> Result<FitResult> {
     let beads = GlassBeads::default();
     let h: Vec<f64> = FIT_ANGLES.iter().map(|t| beads.h_stop(t.to_radians())).collect::<Result<_>>()?;
     let args =
         FitArgs { quantity: Some("ngf-h-stop".into()), free: vec!["ngf_a".into()], ..FitArgs::default() };
-    fit_columns(&args, vec![("theta".into(), FIT_ANGLES.to_vec()), ("value".into(), h)])
+    let mut columns = vec![("theta".into(), FIT_ANGLES.to_vec()), ("value".into(), h.clone())];
+    if relative {
+        columns.push(("sigma".into(), h.iter().map(|v| RELATIVE_SIGMA * v).collect()));
+    }
+    fit_columns(&args, columns)
 }
 
 /// NGF's h_stop at θ (radians) with amplitude `a`.
@@ -83,9 +94,13 @@ fn log_rms(pairs: &[(f64, f64)]) -> f64 {
 }
 
 /// The incline figure and its sentences.
-fn incline_figure(local: &MuIParams, fitted: &FitResult) -> Result<(Figure, Vec<String>)> {
+fn incline_figure(
+    local: &MuIParams,
+    fitted: &FitResult,
+    relative: &FitResult,
+) -> Result<(Figure, Vec<String>)> {
     let beads = GlassBeads::default();
-    let (a0, a) = (NgfParams::default().ngf_a, fitted.values[0]);
+    let (a0, a, a_rel) = (NgfParams::default().ngf_a, fitted.values[0], relative.values[0]);
     let mut notes = Vec::new();
     // (a) h_stop(θ) from 21.5° to 31.5°.
     let thetas = uniform_grid(21.5, 31.5, 41);
@@ -94,7 +109,7 @@ fn incline_figure(local: &MuIParams, fitted: &FitResult) -> Result<(Figure, Vec<
     let at = |amplitude: f64| -> Result<Vec<(f64, f64)>> {
         thetas.iter().map(|&t| Ok((t, ngf_h_stop(local, amplitude, t.to_radians())?))).collect()
     };
-    let (start, best) = (at(a0)?, at(a)?);
+    let (start, best, best_rel) = (at(a0)?, at(a)?, at(a_rel)?);
     let misfit =
         |curve: &[(f64, f64)]| log_rms(&curve.iter().zip(&law).map(|(c, l)| (c.1, l.1)).collect::<Vec<_>>());
     let implied = |t: f64| -> Result<f64> {
@@ -104,7 +119,9 @@ fn incline_figure(local: &MuIParams, fitted: &FitResult) -> Result<(Figure, Vec<
         "h_stop: the fit of A to the glass-bead law at θ = {}° (unweighted, `granshear fit ngf-h-stop --free ngf_a`) \
          gives A = {} ± {} with residual RMS {} D (least squares in D, which the thickest layers, at the \
          smallest angle, dominate); over 21.5–31.5° the misfit rms |ln(h_stop,NGF/h_stop,data)| is {} \
-         with A = {a0} and {} with the fitted A. No single A fits: NGF's h_stop diverges as (tanθ − μs)^(−1/2), \
+         with A = {a0} and {} with the fitted A. Weighted by σ = {} % of h_stop (least squares in the \
+         relative misfit, a `sigma` column), the fit gives A = {} ± {} (χ²/dof = {}) and the misfit {}. \
+         No single A fits: NGF's h_stop diverges as (tanθ − μs)^(−1/2), \
          the law's as (tanθ − μs)^(−1), and the A each angle implies runs from {} at 21.5° to {} at 31.5°. \
          The paper's model and μ(I) have no h_stop at all",
         FIT_ANGLES.iter().map(|t| sig(*t)).collect::<Vec<_>>().join(", "),
@@ -113,6 +130,11 @@ fn incline_figure(local: &MuIParams, fitted: &FitResult) -> Result<(Figure, Vec<
         sig(fitted.residual_rms),
         sig(misfit(&start)),
         sig(misfit(&best)),
+        sig(100.0 * RELATIVE_SIGMA),
+        sig(a_rel),
+        sig(relative.standard_errors[0]),
+        sig(relative.reduced_chi2),
+        sig(misfit(&best_rel)),
         sig(implied(21.5)?),
         sig(implied(31.5)?)
     ));
@@ -122,7 +144,10 @@ fn incline_figure(local: &MuIParams, fitted: &FitResult) -> Result<(Figure, Vec<
         vec![
             Series::new("glass-bead law", law).with_role(Role::Law).keyed("data"),
             Series::new(format!("NGF, A = {a0}"), start).keyed("ngf"),
-            Series::new(format!("NGF, A = {} (fit)", sig(a)), best).dashed().keyed("ngf-fit"),
+            Series::new(format!("NGF, A = {} (fit in D)", sig(a)), best).dashed().keyed("ngf-fit"),
+            Series::new(format!("NGF, A = {} (relative fit)", sig(a_rel)), best_rel)
+                .dashed()
+                .keyed("ngf-fit-relative"),
         ],
     )
     .log_y();
@@ -333,8 +358,8 @@ fn walls_figure(local: &MuIParams) -> Result<(Figure, Vec<String>)> {
 /// The section (Markdown) and its figures' files as (stem, figure).
 pub fn section() -> Result<(String, Vec<(&'static str, Figure)>)> {
     let local = MuIParams::default();
-    let fitted = fit_amplitude()?;
-    let (incline, incline_notes) = incline_figure(&local, &fitted)?;
+    let (fitted, relative) = (fit_amplitude(false)?, fit_amplitude(true)?);
+    let (incline, incline_notes) = incline_figure(&local, &fitted, &relative)?;
     let (walls, walls_notes) = walls_figure(&local)?;
     let mut md = String::new();
     let _ = writeln!(md, "## Beyond the paper, part two: the nonlocal granular fluidity\n");
