@@ -18,7 +18,7 @@ use crate::analytic::ngf::incline::Incline;
 use crate::error::{check, Error, Range, Result};
 use crate::model::inputs::Input;
 use crate::model::ngf::NgfForm;
-use crate::numeric::flows::ngf::{dynamic_incline, h_stop, InclineSolution};
+use crate::numeric::flows::ngf::{dynamic_incline, dynamic_incline_profile, h_stop, InclineSolution};
 use crate::numeric::flows::ngf_confined::{Confined, Solved};
 use crate::numeric::profile::Profile;
 
@@ -322,17 +322,13 @@ fn plate_profile(request: &Request, grid: ProfileGrid) -> Result<Profile> {
         }
         NgfForm::Dynamic => {
             let p = crate::analytic::mu_i::grid(flow.h(), grid.points)?;
-            let mut velocity = Vec::with_capacity(p.len());
-            let mut error = 0.0f64;
-            let mut warnings = Vec::new();
-            for &depth in &p {
-                let s = dynamic_incline(&flow, Some(depth))?;
-                if s.at_rest && warnings.is_empty() {
-                    warnings.push(format!("at rest: h = {} ≤ h_stop = {}", flow.h(), h_stop(&flow)));
-                }
-                velocity.push(s.velocity.unwrap_or(0.0));
-                error = error.max(s.error_estimates.last().copied().unwrap_or(0.0));
-            }
+            // One solve per mesh for the whole grid, not one per depth.
+            let (velocity, error, at_rest) = dynamic_incline_profile(&flow, &p)?;
+            let warnings = if at_rest {
+                vec![format!("at rest: h = {} ≤ h_stop = {}", flow.h(), h_stop(&flow))]
+            } else {
+                Vec::new()
+            };
             (p, velocity, error, warnings)
         }
     };

@@ -122,6 +122,34 @@ impl Solution {
         out
     }
 
+    /// ∫_y^{z_last} w dz at each of `ys`, for values w at the nodes: the cubic Hermite
+    /// interpolant of the nodal trapezoid integrals and their slopes −w (fourth order between
+    /// nodes, below the trapezoid's second).
+    ///
+    /// ```
+    /// use granshear::numeric::bvp::Solution;
+    /// let s = Solution { z: vec![0.0, 1.0, 2.0], g: vec![0.0; 3], iterations: 1 };
+    /// let v = s.integral_to_end_at(&[1.0, 1.0, 1.0], &[0.0, 0.5, 2.0]);
+    /// assert_eq!(v, vec![2.0, 1.5, 0.0]);
+    /// ```
+    pub fn integral_to_end_at(&self, w: &[f64], ys: &[f64]) -> Vec<f64> {
+        let to_end = self.trapezoid_to_end(w);
+        let z = &self.z;
+        ys.iter()
+            .map(|&y| {
+                let i = z.partition_point(|&node| node <= y).clamp(1, z.len() - 1) - 1;
+                let (a, b) = (z[i], z[i + 1]);
+                let (h, t) = (b - a, ((y - a) / (b - a)).clamp(0.0, 1.0));
+                let (v0, v1, d0, d1) = (to_end[i], to_end[i + 1], -w[i] * h, -w[i + 1] * h);
+                let (t2, t3) = (t * t, t * t * t);
+                v0 * (2.0 * t3 - 3.0 * t2 + 1.0)
+                    + d0 * (t3 - 2.0 * t2 + t)
+                    + v1 * (3.0 * t2 - 2.0 * t3)
+                    + d1 * (t3 - t2)
+            })
+            .collect()
+    }
+
     /// ∫ f(z_i) w_i over the nodes by the trapezoid rule, for values w at the nodes.
     pub fn trapezoid(&self, w: &[f64], f: impl Fn(f64) -> f64) -> f64 {
         (0..self.z.len() - 1)

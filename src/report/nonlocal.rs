@@ -36,7 +36,7 @@ use crate::model::mu_i::MuIParams;
 use crate::model::ngf::{NgfParams, NgfWall};
 use crate::model::Params;
 use crate::numeric::flows::friction_law::calibrated_params;
-use crate::numeric::flows::ngf::{dynamic_incline, h_stop};
+use crate::numeric::flows::ngf::{dynamic_incline, dynamic_incline_profile, h_stop};
 use crate::numeric::flows::ngf_confined::Confined;
 use crate::numeric::grid::{log_grid, uniform_grid};
 use crate::profile::{flow_profile, Flow};
@@ -209,10 +209,8 @@ fn incline_figure(
     let flow = Incline::new(&steady_params, theta, h)?;
     let depths = uniform_grid(0.0, h, 41);
     let ngf: Vec<(f64, f64)> = depths.iter().map(|&z| Ok((z, flow.velocity(z)?))).collect::<Result<_>>()?;
-    let ngf_dynamic: Vec<(f64, f64)> = depths
-        .iter()
-        .map(|&z| Ok((z, dynamic_incline(&flow, Some(z))?.velocity.unwrap_or(0.0))))
-        .collect::<Result<_>>()?;
+    let ngf_dynamic: Vec<(f64, f64)> =
+        depths.iter().copied().zip(dynamic_incline_profile(&flow, &depths)?.0).collect();
     let local_flow = Bagnold::new(local, theta, h)?;
     let mu_i: Vec<(f64, f64)> =
         depths.iter().map(|&z| Ok((z, local_flow.velocity(z)?))).collect::<Result<_>>()?;

@@ -150,6 +150,44 @@ pub fn h_stop(flow: &Incline) -> f64 {
     std::f64::consts::FRAC_PI_2 * flow.xi()
 }
 
+/// V(z) of the dynamic form's flowing state at every depth of `depths` from one solve per
+/// mesh (not one per depth), with one absolute error estimate for all (at least 10⁻⁹ of
+/// V(0), the floor the extrapolation stops at); zeros and `true` at rest (h ≤ h_stop).
+///
+/// ```
+/// use granshear::{analytic::ngf::incline::Incline, model::ngf::NgfParams, numeric::flows::ngf};
+/// let flow = Incline::new(&NgfParams::default(), 25f64.to_radians(), 30.0)?;
+/// let (v, error, at_rest) = ngf::dynamic_incline_profile(&flow, &[0.0, 10.0, 30.0])?;
+/// let one = ngf::dynamic_incline(&flow, Some(10.0))?.velocity.unwrap();
+/// assert!(!at_rest && (v[1] - one).abs() <= 2.0 * error && v[2] == 0.0);
+/// # Ok::<(), granshear::Error>(())
+/// ```
+pub fn dynamic_incline_profile(flow: &Incline, depths: &[f64]) -> Result<(Vec<f64>, f64, bool)> {
+    let surface = dynamic_incline(flow, None)?;
+    if surface.at_rest {
+        return Ok((vec![0.0; depths.len()], 0.0, true));
+    }
+    let c = flow.local_coefficient();
+    let source = Dynamic { c, inverse_xi2: 1.0 / (flow.xi() * flow.xi()) };
+    let steady = Steady { c, inverse_xi2: source.inverse_xi2 };
+    let (h, mu) = (flow.h(), flow.theta().tan());
+    let ends = (Boundary::Neumann, Boundary::Dirichlet);
+    let floor = DYNAMIC_TOLERANCE * surface.surface_velocity;
+    let refined = refine(
+        |nodes| {
+            let mesh = mesh(h, flow.xi(), None, nodes);
+            let guess = solve(&steady, &mesh, ends, &vec![0.0; mesh.z.len()])?.g;
+            let solution = solve(&source, &mesh, ends, &guess)?;
+            let rates: Vec<f64> = solution.g.iter().map(|g| mu * g).collect();
+            Ok(solution.integral_to_end_at(&rates, depths))
+        },
+        DYNAMIC_TOLERANCE,
+        floor,
+    )?;
+    let error = refined.error_estimates.iter().fold(floor, |m, e| m.max(*e));
+    Ok((refined.values, error, false))
+}
+
 /// The dynamic form's steady state on the incline: at rest (V = 0 exactly, `at_rest`) for
 /// h ≤ h_stop, else the flowing branch by Newton from g = g_loc(1 − z/h).
 ///

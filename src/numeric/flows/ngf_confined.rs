@@ -392,23 +392,7 @@ impl Confined {
 
     /// ∫_y^L μ g at each of `ys` by the cubic Hermite interpolant of the nodal values.
     fn interpolated(&self, solution: &Solution, ys: &[f64]) -> Vec<f64> {
-        let rates = self.rates(solution);
-        let to_end = solution.trapezoid_to_end(&rates);
-        let z = &solution.z;
-        ys.iter()
-            .map(|&y| {
-                let i = z.partition_point(|&node| node <= y).clamp(1, z.len() - 1) - 1;
-                let (a, b) = (z[i], z[i + 1]);
-                let (h, t) = (b - a, ((y - a) / (b - a)).clamp(0.0, 1.0));
-                // V′ = −μ g.
-                let (v0, v1, d0, d1) = (to_end[i], to_end[i + 1], -rates[i] * h, -rates[i + 1] * h);
-                let (t2, t3) = (t * t, t * t * t);
-                v0 * (2.0 * t3 - 3.0 * t2 + 1.0)
-                    + d0 * (t3 - 2.0 * t2 + t)
-                    + v1 * (3.0 * t2 - 2.0 * t3)
-                    + d1 * (t3 - t2)
-            })
-            .collect()
+        solution.integral_to_end_at(&self.rates(solution), ys)
     }
 
     /// The width d from the end y = L within which the velocity difference reaches
