@@ -133,12 +133,11 @@ pub fn run(args: &FitArgs) -> Result<String> {
     let text = if args.json {
         let span: serde_json::Map<String, serde_json::Value> =
             ranges.iter().map(|(name, lo, hi)| (name.clone(), serde_json::json!([lo, hi]))).collect();
-        let what = match (&args.quantity, &args.profile) {
+        let mut what = match (&args.quantity, &args.profile) {
             (Some(q), _) => serde_json::json!({ "quantity": q }),
             (_, Some(f)) => serde_json::json!({ "profile": f, "column": args.column }),
             _ => serde_json::json!({}),
         };
-        let mut what = what;
         if let Some(map) = what.as_object_mut() {
             map.insert("data".into(), serde_json::json!({ "points": data.values.len(), "ranges": span }));
         }
@@ -176,7 +175,14 @@ fn input_ranges(data: &Dataset) -> Vec<(String, f64, f64)> {
     let span = |k: usize| {
         data.rows.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| (lo.min(r[k]), hi.max(r[k])))
     };
-    data.columns.iter().enumerate().map(|(k, name)| (name.clone(), span(k).0, span(k).1)).collect()
+    data.columns
+        .iter()
+        .enumerate()
+        .map(|(k, name)| {
+            let (lo, hi) = span(k);
+            (name.clone(), lo, hi)
+        })
+        .collect()
 }
 
 /// `granshear fit` on data in memory instead of [`FitArgs::data`]'s file (the Python

@@ -371,12 +371,13 @@ pub fn refine(values: impl Fn(usize) -> Result<Vec<f64>>, tolerance: f64, floor:
                 .zip(&estimates)
                 .map(|(r, e)| if *e <= floor { 0.0 } else { e / r.abs() })
                 .fold(0.0f64, f64::max);
-            match &best {
-                Some((least, _)) if worst >= *least => {
+            match best.take() {
+                Some((least, kept)) if worst >= least => {
                     since_best.push(extrapolated.clone());
                     if since_best.len() >= STALLED_LEVELS {
-                        return stalled(best.take().map(|b| b.1), &since_best);
+                        return stalled(kept, &since_best);
                     }
+                    best = Some((least, kept));
                 }
                 _ => {
                     best = Some((worst, level));
@@ -391,8 +392,7 @@ pub fn refine(values: impl Fn(usize) -> Result<Vec<f64>>, tolerance: f64, floor:
 }
 
 /// The best level of a stalled extrapolation, its estimates widened to the later scatter.
-fn stalled(best: Option<Refined>, later: &[Vec<f64>]) -> Result<Refined> {
-    let Some(mut best) = best else { return Err(not_converged(0.0)) };
+fn stalled(mut best: Refined, later: &[Vec<f64>]) -> Result<Refined> {
     for (k, estimate) in best.error_estimates.iter_mut().enumerate() {
         let value = best.values[k];
         *estimate = later.iter().fold(*estimate, |m, values| m.max((values[k] - value).abs()));

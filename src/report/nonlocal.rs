@@ -269,27 +269,32 @@ fn walls_figure(local: &MuIParams) -> Result<(Figure, Vec<String>)> {
     let mut series = vec![Series::new("model", paper).keyed("model")];
     let depths = uniform_grid(0.0, h, points);
     let mut creep = Vec::new();
-    let mut yield_depth = 0.0;
+    // The yield depth is the statics', the same under either wall condition.
+    let yield_depth =
+        Confined::gravity(&NgfParams::default().over(local), h, s, pressure)?.yield_point().unwrap_or(h);
+    let below = 5.0f64.min(h - yield_depth);
     for (wall, dashed) in [(NgfWall::Neumann, false), (NgfWall::Dirichlet, true)] {
         let params = NgfParams { ngf_wall: wall, ..NgfParams::default() }.over(local);
         let flow = Confined::gravity(&params, h, s, pressure)?;
-        let (v, _) = flow.velocities(&depths)?;
+        // The grid and the two depths the sentence quotes, from one extrapolation.
+        let mut at = depths.clone();
+        at.extend([yield_depth, yield_depth + below]);
+        let (mut v, _) = flow.velocities(&at)?;
+        let quoted = v.split_off(depths.len());
+        let top = v[0];
         let curve: Vec<(f64, f64)> = depths.iter().copied().zip(v).filter(|p| p.1 > 0.0).collect();
-        yield_depth = flow.yield_point().unwrap_or(h);
-        let below = 5.0f64.min(h - yield_depth);
         let length = flow.decay_length(yield_depth + below)?.value;
-        let (at_yield, deeper) = (flow.velocities(&[yield_depth, yield_depth + below])?.0, below);
         creep.push(format!(
             "{} walls: V(z_y)/V(0) = {}, V(z_y + {} D)/V(0) = {}, decay length −γ̇/γ̇′ = {} D there",
             wall.name(),
-            sig(at_yield[0] / curve[0].1),
-            sig(deeper),
-            sig(at_yield[1] / curve[0].1),
+            sig(quoted[0] / top),
+            sig(below),
+            sig(quoted[1] / top),
             sig(length)
         ));
         let label = format!("NGF, {} walls", wall.name());
-        let s = Series::new(label, curve).keyed(format!("ngf-{}", wall.name()));
-        series.push(if dashed { s.dashed() } else { s });
+        let ngf_series = Series::new(label, curve).keyed(format!("ngf-{}", wall.name()));
+        series.push(if dashed { ngf_series.dashed() } else { ngf_series });
     }
     let mut creep_panel = Panel::new("z/D", "(V(z) − V(h))/√(gD)", series).log_y();
     if let Some(z) = depth {

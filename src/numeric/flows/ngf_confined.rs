@@ -198,15 +198,15 @@ impl Confined {
     fn new(params: &NgfParams, stresses: Stresses, length: f64, ends: (Boundary, Boundary)) -> Result<Self> {
         // μ is monotone along y: the yield point is where it crosses μs, if inside.
         let (first, last) = (stresses.friction(0.0), stresses.friction(length));
+        if !(first.is_finite() && last.is_finite()) {
+            return Err(Error::Overflow { name: "p", detail: "the friction at a wall".to_string() });
+        }
         let yield_point = match stresses {
             Stresses::Gravity { s, p, phi } => (s / params.mu_s - p) / phi,
             Stresses::Chute { p, phi } => params.mu_s * p / phi,
         };
         let crosses = (first - params.mu_s) * (last - params.mu_s) < 0.0;
         let yield_point = (crosses && yield_point > 0.0 && yield_point < length).then_some(yield_point);
-        if !(first.is_finite() && last.is_finite()) {
-            return Err(Error::Overflow { name: "p", detail: "the friction at a wall".to_string() });
-        }
         Ok(Confined { params: *params, stresses, length, ends, yield_point })
     }
 
@@ -314,7 +314,7 @@ impl Confined {
         if self.at_rest() {
             return Ok(Solved::exact(0.0));
         }
-        self.refined(&[], |_, solution, _| Ok(vec![self.integral(solution)]))
+        self.refined(&[], |solution, _| Ok(vec![self.integral(solution)]))
     }
 
     /// ∫ μ g over the whole mesh (trapezoid).
@@ -342,7 +342,7 @@ impl Confined {
                 "the layer is at rest (μ ≤ μs throughout): no shear rate decays".into(),
             ));
         }
-        self.refined(&[y], |_, solution, index| {
+        self.refined(&[y], |solution, index| {
             let i = index[0];
             let (yi, g) = (solution.z[i], solution.g[i]);
             let rate = self.stresses.friction(yi) * g;
@@ -375,8 +375,10 @@ impl Confined {
         if self.at_rest() {
             return Ok((vec![0.0; ys.len()], 0.0));
         }
-        // Values near the far end tend to 0: the estimate is relative to the largest.
-        let scale = self.velocity_drop()?.value;
+        // Values near the far end tend to 0: the floor is relative to the largest, V(0) − V(L),
+        // which one moderate mesh gives well enough for a floor (a second extrapolation
+        // would double the work).
+        let scale = self.integral(&self.solve(&[], 1025)?.0);
         let refined = refine(
             |nodes| {
                 let (solution, _) = self.solve(&[], nodes)?;
@@ -428,7 +430,7 @@ impl Confined {
             Some(y) if (guess - y).abs() <= 1e-6 * self.length => y,
             _ => guess,
         };
-        self.refined(&[point], |_, solution, index| {
+        self.refined(&[point], |solution, index| {
             let rates = self.rates(solution);
             let to_end = solution.trapezoid_to_end(&rates);
             let k = index[0];
@@ -457,12 +459,12 @@ impl Confined {
     fn refined(
         &self,
         points: &[f64],
-        values: impl Fn(&Self, &Solution, &[usize]) -> Result<Vec<f64>>,
+        values: impl Fn(&Solution, &[usize]) -> Result<Vec<f64>>,
     ) -> Result<Solved> {
         let refined = refine(
             |nodes| {
                 let (solution, index) = self.solve(points, nodes)?;
-                values(self, &solution, &index)
+                values(&solution, &index)
             },
             TOLERANCE,
             0.0,
