@@ -24,13 +24,14 @@ import os
 
 from mpmath import mp, mpf
 
+from reference_common import NGF_GLASS, NGF_WIDE
+
 mp.dps = 40
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "data")
 GENERATOR = "tools/reference/ngf.py"
 
-GLASS = dict(mu_s=float(mp.tan(mp.radians(20.9))), mu_2=float(mp.tan(mp.radians(32.76))), i0=0.279, phi=0.6,
-             ngf_a=0.48, ngf_form="steady")
-WIDE = dict(mu_s=0.38, mu_2=0.64, i0=0.3, phi=1.0, ngf_a=1.1, ngf_form="steady")
+GLASS = dict(NGF_GLASS, ngf_form="steady")
+WIDE = dict(NGF_WIDE, ngf_form="steady")
 SETS = [("glass", GLASS), ("wide", WIDE)]
 
 

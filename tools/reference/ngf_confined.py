@@ -67,6 +67,8 @@ from multiprocessing import Pool
 
 from mpmath import mp, mpf
 
+from reference_common import NGF_GLASS, NGF_WIDE
+
 mp.dps = 40  # for the parameter sets, as in ngf.py; each route sets its own precision
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "data")
 GENERATOR = "tools/reference/ngf_confined.py"
@@ -74,9 +76,8 @@ BASE_DPS = 50
 AGREE = mpf(10) ** -25
 CONVERGED = mpf(10) ** -30
 
-GLASS = dict(mu_s=float(mp.tan(mp.radians(20.9))), mu_2=float(mp.tan(mp.radians(32.76))), i0=0.279, phi=0.6,
-             ngf_a=0.48)
-WIDE = dict(mu_s=0.38, mu_2=0.64, i0=0.3, phi=1.0, ngf_a=1.1)
+GLASS = dict(NGF_GLASS)
+WIDE = dict(NGF_WIDE)
 SETS = {"glass": GLASS, "wide": WIDE}
 
 

@@ -45,13 +45,14 @@ import time
 
 from mpmath import mp, mpf
 
+from reference_common import NGF_GLASS, NGF_WIDE
+
 mp.dps = 50
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "data")
 GENERATOR = "tools/reference/ngf_dynamic.py"
 
-GLASS = dict(mu_s=float(mp.tan(mp.radians(20.9))), mu_2=float(mp.tan(mp.radians(32.76))), i0=0.279, phi=0.6,
-             ngf_a=0.48, ngf_form="dynamic")
-WIDE = dict(mu_s=0.38, mu_2=0.64, i0=0.3, phi=1.0, ngf_a=1.1, ngf_form="dynamic")
+GLASS = dict(NGF_GLASS, ngf_form="dynamic")
+WIDE = dict(NGF_WIDE, ngf_form="dynamic")
 SETS = [("glass", GLASS), ("wide", WIDE)]
 PKEYS = ("mu_s", "mu_2", "i0", "phi", "ngf_a")
 

@@ -15,6 +15,14 @@ OUT_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__
 
 PARAM_KEYS = ("phi_m", "phi_max", "f0", "mu_t0", "mu", "dilatancy")
 
+# The nonlocal fluidity's two parameter sets (ngf.py, ngf_dynamic.py, ngf_confined.py):
+# glass beads (Jop's local law, Henann & Kamrin's A) and a wide set; each generator adds its
+# ngf_form. tan 20.9° and tan 32.76° are rounded from 40 digits, whatever the caller's dps.
+with mp.workdps(40):
+    NGF_GLASS = dict(mu_s=float(mp.tan(mp.radians(20.9))), mu_2=float(mp.tan(mp.radians(32.76))), i0=0.279,
+                     phi=0.6, ngf_a=0.48)
+NGF_WIDE = dict(mu_s=0.38, mu_2=0.64, i0=0.3, phi=1.0, ngf_a=1.1)
+
 # The parameter sets every generator covers (closed_forms.py adds a loose one).
 SETS = [
     ("3d", dict(phi_m=0.5, phi_max=0.65, f0=1.0, mu_t0=1.0, mu=0.36, dilatancy=4.7)),
