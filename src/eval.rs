@@ -4,10 +4,10 @@
 //! [`Params`] and [`Inputs`] and returns an [`Evaluation`] that says how it was computed.
 //! Angles are radians here (the CLI converts from and to degrees).
 //!
-//! The quantities are rows of [`crate::flows::quantity`]; each is computed by its flow,
-//! which [`Quantity::flow`] finds in the registry [`crate::flows::ALL`]: this module only
-//! checks the inputs, chooses the path (closed form, general path for the paper's closure,
-//! general path for another closure) and dispatches, holding no per-flow code.
+//! Each quantity is declared once, in its flow's file (`src/flows/`), with the functions that
+//! compute it; this module only checks the inputs, chooses the path (closed form, general
+//! path for the paper's closure, general path for another closure) and calls that path's
+//! function, holding no per-flow or per-quantity code.
 //!
 //! ```
 //! use granshear::{Params, eval::{evaluate, Inputs, Quantity}};
@@ -19,11 +19,11 @@
 //! ```
 
 use crate::error::{Error, Result};
-use crate::flows::spec::Request;
+use crate::flows::{no_general_path, Request};
 use crate::model::{PaperClosure, Params};
 
 pub use crate::flows::quantity::{refuse_unused, Evaluation, Quantity};
-pub use crate::flows::spec::{Method, Options, Rheology};
+pub use crate::flows::request::{Method, Options, Rheology};
 pub use crate::model::inputs::{Input, Inputs, Unit};
 
 /// Computes `quantity` for `params` from the inputs it needs, by the default method
@@ -70,10 +70,10 @@ pub fn evaluate_with(
     params.validate()?;
     refuse_unused(quantity.name(), inputs, quantity.inputs())?;
     let spec = options.closure_spec()?;
-    let flow = quantity.flow();
     let request = Request::new(quantity.name(), params, &options.mu_i, inputs).with_ngf(&options.ngf);
-    let Some(general) = flow.general else {
-        // A model with closed forms only (μ(I), the glass-bead fits) reads no closure.
+    if quantity.rheology() != Rheology::Paper {
+        // Another model (μ(I), the nonlocal fluidity, the glass-bead fits) reads no closure
+        // of the paper's and has closed forms only.
         if !spec.is_paper() {
             return Err(Error::Conflict {
                 first: "closure",
@@ -84,19 +84,19 @@ pub fn evaluate_with(
                 ),
             });
         }
-        if options.method == Method::Numeric {
+        let closed = quantity.closed_form().filter(|_| options.method != Method::Numeric);
+        let Some(closed) = closed else {
             return Err(Error::Unavailable {
                 quantity: quantity.name().to_string(),
                 reason: "it is a closed form with no numeric path; use the default method".to_string(),
             });
-        }
-        return (flow.closed_form)(quantity, &request);
-    };
-    if !spec.is_paper() {
-        return (general.any)(quantity, &spec.build(params)?, &request);
+        };
+        return closed(&request);
     }
-    if options.method == Method::Numeric || !quantity.has_closed_form() {
-        return (general.paper)(quantity, &PaperClosure::new(*params)?, &request);
+    match (quantity.closed_form(), quantity.general()) {
+        (Some(closed), _) if spec.is_paper() && options.method == Method::Analytic => closed(&request),
+        (_, Some(general)) if spec.is_paper() => (general.paper)(&PaperClosure::new(*params)?, &request),
+        (_, Some(general)) => (general.any)(&spec.build(params)?, &request),
+        (_, None) => Err(no_general_path(quantity)),
     }
-    (flow.closed_form)(quantity, &request)
 }

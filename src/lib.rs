@@ -37,7 +37,7 @@
 //! | vertical chute | [`flows::chute`] | [`analytic::chute`] | [`numeric::flows::chute`] | P, φw |
 //!
 //! Each flow registers itself in its problem type's file (a
-//! [`flows::spec::FlowSpec`]: its quantities, how each is computed, its profile), and
+//! [`flows::FlowSpec`]: its quantities, how each is computed, its profile), and
 //! [`flows::ALL`] lists them; [`eval`], [`profile`], [`fit`], the CLI and the Python package
 //! dispatch through that registry. The μ(I) flows ([`flows::mu_i`]) and the glass-bead fits
 //! ([`flows::glass_beads`]) register the same way.

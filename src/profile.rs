@@ -9,7 +9,7 @@
 
 use crate::error::{check, Error, Range, Result};
 use crate::eval::{refuse_unused, Input, Inputs, Options, Rheology};
-use crate::flows::spec::{FlowSpec, ProfileCompute, ProfileGrid, ProfileSpec, Request};
+use crate::flows::{FlowSpec, ProfileCompute, ProfileGrid, ProfileSpec, Request};
 use crate::model::{PaperClosure, Params};
 use crate::numeric::profile::Profile;
 

@@ -1,17 +1,14 @@
-//! The flow registry (`granshear::flows::ALL`) and the quantity table agree: every quantity
-//! is computed by exactly one flow, and the paths its row claims (`closed`, `general`,
-//! `both`) are the paths its flow gives — a quantity whose row says `closed` is refused by
-//! the general path, and one whose row says `general` or `both` gets a value there. This is
-//! the guard for "adding a flow": a row without its code, or code without its row, fails
-//! here rather than at a user's command line.
+//! The flow registry (`granshear::flows::ALL`): every quantity belongs to exactly one flow,
+//! names are unique, and every path a quantity declares in its flow's `flow!` block gives a
+//! value at valid inputs (and a path it does not declare is refused). Which paths it has is
+//! which functions its declaration sets, so there is no table to agree with; this is the
+//! guard that a declared function answers rather than a user's command line.
 
 mod common;
 
 use common::valid_inputs;
 use granshear::eval::{evaluate_with, Method, Options, Quantity, Rheology};
-use granshear::flows::spec::Request;
-use granshear::model::mu_i::MuIParams;
-use granshear::model::PaperClosure;
+use granshear::model::ClosureSpec;
 use granshear::report::profile::Flow;
 use granshear::{Error, Params};
 
@@ -34,44 +31,67 @@ fn every_quantity_belongs_to_exactly_one_flow() {
 fn a_quantity_has_a_path() {
     for &q in Quantity::ALL {
         assert!(q.has_closed_form() || q.has_general_path(), "{}: neither path", q.name());
-        if q.flow().general.is_none() {
-            assert!(!q.has_general_path(), "{}: its flow has no general path", q.name());
+        // Only the paper's model has a general path: the other models read no closure.
+        if q.rheology() != Rheology::Paper {
+            assert!(!q.has_general_path(), "{}: another model with a general path", q.name());
         }
     }
+}
+
+#[test]
+fn names_are_unique_and_debug_is_the_constant() {
+    let mut names: Vec<&str> = Quantity::ALL.iter().map(|q| q.name()).collect();
+    names.sort_unstable();
+    let before = names.len();
+    names.dedup();
+    assert_eq!(names.len(), before, "two quantities share a name");
+    assert_eq!(format!("{:?}", Quantity::GravityPhiTop), "GravityPhiTop");
+    assert_eq!(Quantity::from_name("gravity-phi-top").unwrap(), Quantity::GravityPhiTop);
+    assert_ne!(Quantity::GravityPhiTop, Quantity::GravityPhiBottom);
 }
 
 /// Whether an error is the refusal of a path the quantity does not have.
 fn refused(result: &Result<granshear::eval::Evaluation, Error>) -> bool {
     matches!(result, Err(Error::Unavailable { reason, .. })
-        if reason.contains("no general-closure counterpart") || reason.contains("has no closed form"))
+        if reason.contains("no general-closure counterpart") || reason.contains("no numeric path"))
 }
 
+/// Every path a quantity declares gives a value at valid inputs, and the general path's two
+/// instantiations agree: the paper's closure (`--method numeric`) and the same law built as
+/// another closure (linear friction from μ to μ, a constant μ), which takes the `any` path.
 #[test]
-fn the_rows_claim_the_paths_the_flows_give() {
-    let (params, mu_i) = (Params::default(), MuIParams::default());
-    let paper = PaperClosure::new(params).unwrap();
+fn the_declared_paths_give_values() {
+    let params = Params::default();
+    let numeric = Options { method: Method::Numeric, ..Options::default() };
+    let same_law =
+        Options { closure: ClosureSpec::LinearFriction { mu_loose: params.mu }, ..Options::default() };
     let mut checked = (0, 0);
     for &q in Quantity::ALL {
         let inputs = valid_inputs(q);
-        let request = Request::new(q.name(), &params, &mu_i, &inputs);
-        let flow = q.flow();
         if q.has_closed_form() {
-            let closed = (flow.closed_form)(q, &request);
-            assert!(!refused(&closed), "{}: row says closed, flow refuses: {closed:?}", q.name());
+            // The model may answer with its own error (μ(I)'s heap has no stationary state
+            // past μs), never with the refusal of a path it lacks.
+            let closed = evaluate_with(q, &params, &inputs, &Options::default());
+            assert!(
+                !matches!(closed, Err(Error::Unavailable { .. })),
+                "{}: declares a closed form: {closed:?}",
+                q.name()
+            );
             checked.0 += 1;
         }
-        if let Some(general) = flow.general {
-            let result = (general.paper)(q, &paper, &request);
-            let any =
-                (general.any)(q, &granshear::model::ClosureSpec::Paper.build(&params).unwrap(), &request);
-            if q.has_general_path() {
-                let value =
-                    result.unwrap_or_else(|e| panic!("{}: row says general, flow gives {e}", q.name()));
-                assert_eq!(any.ok(), Some(value), "{}: the two instantiations differ", q.name());
-                checked.1 += 1;
-            } else {
-                assert!(refused(&result) && refused(&any), "{}: row says closed only: {result:?}", q.name());
-            }
+        if q.rheology() != Rheology::Paper {
+            continue;
+        }
+        let (paper, any) =
+            (evaluate_with(q, &params, &inputs, &numeric), evaluate_with(q, &params, &inputs, &same_law));
+        if q.has_general_path() {
+            let paper = paper.unwrap_or_else(|e| panic!("{}: declares a general path, gives {e}", q.name()));
+            let any = any.unwrap_or_else(|e| panic!("{}: the any-closure path gives {e}", q.name()));
+            let (a, b) = (paper.value.unwrap_or(0.0), any.value.unwrap_or(0.0));
+            assert!((a - b).abs() <= 1e-10 * a.abs().max(1e-300), "{}: {a} against {b}", q.name());
+            checked.1 += 1;
+        } else {
+            assert!(refused(&paper) && refused(&any), "{}: declares closed only: {paper:?}", q.name());
         }
     }
     println!("closed forms asked: {}, general paths asked: {}", checked.0, checked.1);

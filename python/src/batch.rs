@@ -196,12 +196,12 @@ impl Batch<'_> {
     /// three libm calls an angle. `None` when it does not apply or an angle is out of range
     /// (the general loop then names it). A scalar call stays one library evaluation.
     fn heap_kernel(&self) -> Option<HeapKernel> {
-        let column = match self.request.quantity {
-            Quantity::HeapThickness => HeapColumn::Thickness,
-            Quantity::HeapSurfaceVelocity => HeapColumn::SurfaceVelocity,
-            Quantity::HeapFlux => HeapColumn::Flux,
-            _ => return None,
-        };
+        let columns = [
+            (Quantity::HeapThickness, HeapColumn::Thickness),
+            (Quantity::HeapSurfaceVelocity, HeapColumn::SurfaceVelocity),
+            (Quantity::HeapFlux, HeapColumn::Flux),
+        ];
+        let column = columns.into_iter().find(|&(q, _)| q == self.request.quantity)?.1;
         let default = granshear::eval::Options::default();
         let options = &self.request.options;
         let plain = options.method == default.method

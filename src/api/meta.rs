@@ -1,7 +1,7 @@
 //! The parts every outcome's JSON shares: the parameters of the model asked, the closure
 //! and the schema version.
 
-use crate::flows::spec::{Options, Rheology};
+use crate::eval::{Options, Rheology};
 use crate::model::ngf::NgfParams;
 use crate::model::{ClosureSpec, Params};
 use serde::Serialize;

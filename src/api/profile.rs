@@ -12,7 +12,7 @@
 use super::meta::{ClosureMeta, ModelParams, SCHEMA_VERSION};
 use super::settings::Settings;
 use crate::error::{Error, Result};
-use crate::flows::spec::Rheology;
+use crate::eval::Rheology;
 use crate::model::inputs::Inputs;
 use crate::numeric::flows::profile::Profile;
 use crate::profile::{flow_profile, Flow};

@@ -12,7 +12,7 @@
 
 use super::names::Name;
 use crate::error::{Error, Result};
-use crate::flows::spec::{Method, Options, Rheology};
+use crate::eval::{Method, Options, Rheology};
 use crate::model::inputs::{Input, Inputs, ParamSpec, Unit, MU_I_PARAMETERS, NGF_PARAMETERS, PARAMETERS};
 use crate::model::mu_i::MuIParams;
 use crate::model::ngf::{NgfForm, NgfParams, NgfWall};

@@ -366,14 +366,21 @@ impl QuantityFit {
     /// The free parameter (index) the quantity is a power law in, with the exponent, if
     /// it is the only one of its table entry that is free.
     fn power_law(&self) -> Option<(usize, f64)> {
-        let table: &[(usize, f64)] = match self.quantity {
-            Quantity::HeapThickness
-            | Quantity::GravityStaticLength
-            | Quantity::GravityMovingLength
-            | Quantity::ChuteLayerLength => &[(2, 1.0)],
-            Quantity::HeapSurfaceVelocity => &[(2, 1.5), (3, -0.5)],
-            Quantity::HeapFlux => &[(2, 2.5), (3, -0.5)],
-            _ => &[],
+        let lengths = [
+            Quantity::HeapThickness,
+            Quantity::GravityStaticLength,
+            Quantity::GravityMovingLength,
+            Quantity::ChuteLayerLength,
+        ];
+        let q = self.quantity;
+        let table: &[(usize, f64)] = if lengths.contains(&q) {
+            &[(2, 1.0)]
+        } else if q == Quantity::HeapSurfaceVelocity {
+            &[(2, 1.5), (3, -0.5)]
+        } else if q == Quantity::HeapFlux {
+            &[(2, 2.5), (3, -0.5)]
+        } else {
+            &[]
         };
         if self.setup.options.mu_loose.is_some() {
             return None;

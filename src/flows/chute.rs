@@ -2,11 +2,9 @@
 //! wall compaction φw, as one problem.
 
 use super::estimate::Estimate;
-use super::quantity::{Evaluation, Quantity};
-use super::spec::{
-    no_closed_form, no_general_path, paper, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
-    Request, Rheology,
-};
+use super::quantity::Evaluation;
+use super::request::{Request, Rheology};
+use super::spec::{flow, paper, ProfileCompute, ProfileGrid, ProfileSpec};
 use crate::analytic::chute::{self as closed, VerticalChute};
 use crate::error::Result;
 use crate::model::inputs::Input;
@@ -102,87 +100,93 @@ fn plug_half_width_estimate<C: Closure + ?Sized>(solver: &ChuteSolver<'_, C>) ->
     Estimate::estimated(width, error, 0)
 }
 
-/// The chute's registration: the plug, the shear layer, the velocity jump, and its profile.
-pub static FLOW: FlowSpec = FlowSpec {
-    name: "chute",
-    rheology: Rheology::Paper,
-    quantities: &[
-        Quantity::ChutePhiStar,
-        Quantity::ChutePlugHalfWidth,
-        Quantity::ChuteLayerLength,
-        Quantity::ChuteLayerWidth,
-        Quantity::ChutePhi,
-        Quantity::ChuteVelocityFit,
-        Quantity::ChuteVelocityJump,
-    ],
-    closed_form,
-    general: Some(GeneralPath { paper: general::<PaperClosure>, any: general::<AnyClosure> }),
-    profile: Some(ProfileSpec {
+flow! {
+    /// The chute's registration: the plug, the shear layer, the velocity jump, and its profile.
+    pub static FLOW = "chute", Rheology::Paper, profile: Some(ProfileSpec {
         inputs: &[Input::P, Input::PhiW],
         method: "numeric: DOP853 on eq. denschute, running integral on eq. velochute",
         depth: false,
         compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
-    }),
-};
-
-fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    let (params, need) = (request.params, |input| request.need(input));
-    let exact = Evaluation::closed_form;
-    Ok(match quantity {
-        Quantity::ChutePhiStar => {
-            exact(closed::plug_compaction(params, need(Input::P)?)?.phi, "closed form: P = F(phi*)")
-        }
-        Quantity::ChutePlugHalfWidth => {
-            exact(closed::plug_half_width(params, need(Input::P)?)?, "closed form: z* = mu F(phi*)/phi*")
-        }
-        Quantity::ChuteLayerLength => {
-            exact(closed::layer_length(params)?, "closed form: L* = muT F0/(muN phi_M)")
-        }
-        Quantity::ChuteLayerWidth => {
-            let flow = ChuteFlow::new(params, ClosureSpec::Paper, need(Input::P)?, need(Input::PhiW)?)?;
-            Evaluation::estimated(paper(flow.closed_form())?.layer_width, "closed form: shear-layer width")
-        }
-        Quantity::ChutePhi => exact(
-            closed::compaction(params, need(Input::P)?, need(Input::Z)?)?.phi,
-            "closed form (eq. eq:phic)",
-        ),
-        Quantity::ChuteVelocityFit => exact(
-            VerticalChute::new(params, need(Input::P)?, need(Input::PhiW)?)?.velocity_fit(need(Input::Z)?)?,
-            "paper's fit (eq. eq:fit)",
-        ),
-        _ => return Err(no_closed_form(quantity)),
-    })
+    });
+    ChutePhiStar = "chute-phi-star", [P], One, "φ*, plug compaction, P = F(φ*)",
+        closed: phi_star_closed, general: phi_star;
+    ChutePlugHalfWidth = "chute-plug-half-width", [P], Length, "z* = μF(φ*)/φ*, plug half-width",
+        closed: plug_half_width_closed, general: plug_half_width;
+    ChuteLayerLength = "chute-layer-length", [], Length, "L* = μT F0/(μN φM), shear-layer length",
+        closed: layer_length_closed;
+    ChuteLayerWidth = "chute-layer-width", [P, PhiW], Length, "zw − z*, shear-layer width from φw",
+        closed: layer_width_closed, general: layer_width;
+    ChutePhi = "chute-phi", [P, Z], One, "φ(z) from the mid-plane (eq. eq:phic)",
+        closed: phi_closed;
+    ChuteVelocityFit = "chute-velocity-fit", [P, PhiW, Z], One,
+        "(V − Vw)/(Vplug − Vw) by the paper's fit (eq. eq:fit)",
+        closed: velocity_fit_closed;
+    ChuteVelocityJump = "chute-velocity-jump", [P, PhiW], Velocity, "Vplug − Vw across the shear layer",
+        general: velocity_jump;
 }
 
-fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
-    let need = |input| request.need(input);
-    let chute = || ChuteSolver::new(closure, need(Input::P)?);
-    // The solver and the wall once, and only the quantity asked (ChuteFlow::solve would
-    // find φ* twice and compute the layer width and the jump both).
-    let at_wall = || -> Result<(ChuteSolver<'_, C>, f64)> {
-        let (solver, phi_w) = (chute()?, need(Input::PhiW)?);
-        solver.check_wall(phi_w)?;
-        Ok((solver, phi_w))
-    };
-    Ok(match quantity {
-        Quantity::ChutePhiStar => {
-            let chute = chute()?;
-            Evaluation::solved(chute.plug().phi, chute.plug_error(), "numeric: Brent on P = F(phi*)")
-        }
-        Quantity::ChutePlugHalfWidth => Evaluation::estimated(
-            plug_half_width_estimate(&chute()?),
-            "numeric: Brent on P = F(phi*), z* = mu P/phi*",
-        ),
-        Quantity::ChuteLayerWidth => {
-            let (solver, phi_w) = at_wall()?;
-            Evaluation::estimated(solver.layer_width(phi_w)?.into(), "numeric: tanh-sinh on eq. denschute")
-        }
-        Quantity::ChuteVelocityJump => {
-            let (solver, phi_w) = at_wall()?;
-            Evaluation::estimated(solver.velocity_jump(phi_w)?.into(), "numeric: tanh-sinh on eq. velochute")
-        }
-        _ => return Err(no_general_path(quantity)),
-    })
+fn phi_star_closed(request: &Request) -> Result<Evaluation> {
+    let phi = closed::plug_compaction(request.params, request.need(Input::P)?)?.phi;
+    Ok(Evaluation::closed_form(phi, "closed form: P = F(phi*)"))
+}
+
+fn plug_half_width_closed(request: &Request) -> Result<Evaluation> {
+    let width = closed::plug_half_width(request.params, request.need(Input::P)?)?;
+    Ok(Evaluation::closed_form(width, "closed form: z* = mu F(phi*)/phi*"))
+}
+
+fn layer_length_closed(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(closed::layer_length(request.params)?, "closed form: L* = muT F0/(muN phi_M)"))
+}
+
+fn layer_width_closed(request: &Request) -> Result<Evaluation> {
+    let (p, phi_w) = (request.need(Input::P)?, request.need(Input::PhiW)?);
+    let flow = ChuteFlow::new(request.params, ClosureSpec::Paper, p, phi_w)?;
+    Ok(Evaluation::estimated(paper(flow.closed_form())?.layer_width, "closed form: shear-layer width"))
+}
+
+fn phi_closed(request: &Request) -> Result<Evaluation> {
+    let phi = closed::compaction(request.params, request.need(Input::P)?, request.need(Input::Z)?)?.phi;
+    Ok(Evaluation::closed_form(phi, "closed form (eq. eq:phic)"))
+}
+
+fn velocity_fit_closed(request: &Request) -> Result<Evaluation> {
+    let chute = VerticalChute::new(request.params, request.need(Input::P)?, request.need(Input::PhiW)?)?;
+    Ok(Evaluation::closed_form(chute.velocity_fit(request.need(Input::Z)?)?, "paper's fit (eq. eq:fit)"))
+}
+
+// The general path builds the solver and checks the wall once, and computes only the
+// quantity asked (ChuteFlow::solve would find φ* twice and give the layer width and the
+// jump both).
+
+fn phi_star<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    let chute = ChuteSolver::new(closure, request.need(Input::P)?)?;
+    Ok(Evaluation::solved(chute.plug().phi, chute.plug_error(), "numeric: Brent on P = F(phi*)"))
+}
+
+fn plug_half_width<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    let chute = ChuteSolver::new(closure, request.need(Input::P)?)?;
+    Ok(Evaluation::estimated(
+        plug_half_width_estimate(&chute),
+        "numeric: Brent on P = F(phi*), z* = mu P/phi*",
+    ))
+}
+
+/// The solver at the request's P, and φw checked against it.
+fn at_wall<'c, C: Closure>(closure: &'c C, request: &Request) -> Result<(ChuteSolver<'c, C>, f64)> {
+    let (solver, phi_w) = (ChuteSolver::new(closure, request.need(Input::P)?)?, request.need(Input::PhiW)?);
+    solver.check_wall(phi_w)?;
+    Ok((solver, phi_w))
+}
+
+fn layer_width<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    let (solver, phi_w) = at_wall(closure, request)?;
+    Ok(Evaluation::estimated(solver.layer_width(phi_w)?.into(), "numeric: tanh-sinh on eq. denschute"))
+}
+
+fn velocity_jump<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    let (solver, phi_w) = at_wall(closure, request)?;
+    Ok(Evaluation::estimated(solver.velocity_jump(phi_w)?.into(), "numeric: tanh-sinh on eq. velochute"))
 }
 
 /// The chute's profile from the mid-plane to the wall; V is (V − Vw)/(Vplug − Vw).

@@ -4,34 +4,35 @@
 //! closure. Tested by `tests/scenes.rs` (the laws recomputed from their formulas) and
 //! through `granshear::eval`.
 
-use super::quantity::{Evaluation, Quantity};
-use super::spec::{no_closed_form, FlowSpec, Request, Rheology};
+use super::quantity::Evaluation;
+use super::request::{Request, Rheology};
+use super::spec::flow;
 use crate::analytic::glass_beads::GlassBeads;
 use crate::error::Result;
 use crate::model::inputs::Input;
 
-/// The glass-bead fits.
-pub static FLOW: FlowSpec = FlowSpec {
-    name: "glass-beads",
-    rheology: Rheology::Data,
-    quantities: &[Quantity::DataHStop, Quantity::DataFlowRuleVelocity],
-    closed_form,
-    general: None,
-    profile: None,
-};
+flow! {
+    /// The glass-bead fits.
+    pub static FLOW = "glass-beads", Rheology::Data, profile: None;
+    DataHStop = "data-h-stop", [Theta], Length,
+        "h_stop(θ) of glass beads, θ1 = 20.9°, θ2 = 32.76°, A = 1.65 (Pouliquen 1999; Forterre & Pouliquen 2003)",
+        closed: h_stop;
+    DataFlowRuleVelocity = "data-flow-rule-velocity", [Theta, H], Velocity,
+        "ū = β (h/h_stop) √(g h cosθ), β = 0.136 (Pouliquen 1999; Forterre & Pouliquen 2003)",
+        closed: flow_rule_velocity;
+}
 
-fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    let beads = GlassBeads::default();
-    let theta = request.need(Input::Theta)?;
-    Ok(match quantity {
-        Quantity::DataHStop => Evaluation::closed_form(
-            beads.h_stop(theta)?,
-            "fit to glass-bead data (Pouliquen 1999; Forterre & Pouliquen 2003)",
-        ),
-        Quantity::DataFlowRuleVelocity => Evaluation::closed_form(
-            beads.mean_velocity(theta, request.need(Input::H)?)?,
-            "flow rule Fr = beta h/h_stop (Pouliquen 1999; Forterre & Pouliquen 2003)",
-        ),
-        _ => return Err(no_closed_form(quantity)),
-    })
+fn h_stop(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(
+        GlassBeads::default().h_stop(request.need(Input::Theta)?)?,
+        "fit to glass-bead data (Pouliquen 1999; Forterre & Pouliquen 2003)",
+    ))
+}
+
+fn flow_rule_velocity(request: &Request) -> Result<Evaluation> {
+    let (theta, h) = (request.need(Input::Theta)?, request.need(Input::H)?);
+    Ok(Evaluation::closed_form(
+        GlassBeads::default().mean_velocity(theta, h)?,
+        "flow rule Fr = beta h/h_stop (Pouliquen 1999; Forterre & Pouliquen 2003)",
+    ))
 }

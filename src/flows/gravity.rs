@@ -4,11 +4,9 @@
 //! ([`crate::numeric::gravity::GravityShear`]) are read into.
 
 use super::estimate::Estimate;
-use super::quantity::{Evaluation, Quantity};
-use super::spec::{
-    no_closed_form, no_general_path, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
-    Request, Rheology,
-};
+use super::quantity::Evaluation;
+use super::request::{Request, Rheology};
+use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
 use crate::analytic::gravity::{self as closed, GravityLayer};
 use crate::error::Result;
 use crate::model::inputs::Input;
@@ -142,115 +140,148 @@ impl<C: Closure> GravityFlow<C> {
     }
 }
 
-/// The registration of plane shear with gravity: the compaction lengths, φ*, the logistic
-/// profiles, the solved layer, and its profile.
-pub static FLOW: FlowSpec = FlowSpec {
-    name: "gravity",
-    rheology: Rheology::Paper,
-    quantities: &[
-        Quantity::GravityStaticLength,
-        Quantity::GravityMovingLength,
-        Quantity::GravityPhiStar,
-        Quantity::GravityStaticPhi,
-        Quantity::GravityMovingPhi,
-        Quantity::GravityPhiTopUniform,
-        Quantity::GravityPhiTop,
-        Quantity::GravityPhiBottom,
-        Quantity::GravityLocalizationDepth,
-        Quantity::GravityVelocityDrop,
-    ],
-    closed_form,
-    general: Some(GeneralPath { paper: general::<PaperClosure>, any: general::<AnyClosure> }),
-    profile: Some(ProfileSpec {
+flow! {
+    /// The registration of plane shear with gravity: the compaction lengths, φ*, the logistic
+    /// profiles, the solved layer, and its profile.
+    pub static FLOW = "gravity", Rheology::Paper, profile: Some(ProfileSpec {
         inputs: &[Input::H, Input::Phi0, Input::S],
         method: "numeric: mass conservation by Brent, moving and static laws, running integral for V",
         depth: false,
         compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
-    }),
-};
+    });
+    GravityStaticLength = "gravity-static-length", [], Length, "L0 = F0/φM, static compaction length",
+        closed: static_length_closed;
+    GravityMovingLength = "gravity-moving-length", [], Length,
+        "L = L0/(1 + μ μN/μT), moving compaction length",
+        closed: moving_length_closed;
+    GravityPhiStar = "gravity-phi-star", [S], One, "φ* with S = μF(φ*)",
+        closed: phi_star_closed, general: phi_star;
+    GravityStaticPhi = "gravity-static-phi", [Phi0, Z], One, "φ0(z), static profile through φ0(0)",
+        closed: static_phi_closed;
+    GravityMovingPhi = "gravity-moving-phi", [PhiTop, Z], One, "φ(z), moving profile through φ(0)",
+        closed: moving_phi_closed;
+    GravityPhiTopUniform = "gravity-phi-top-uniform", [H, Phi0], One,
+        "φ(0) by mass conservation if the whole layer moves (closed form)",
+        closed: phi_top_uniform_closed;
+    GravityPhiTop = "gravity-phi-top", [H, Phi0, S], One, "φ(0) by mass conservation, with localization",
+        closed: phi_top_closed, general: phi_top;
+    GravityPhiBottom = "gravity-phi-bottom", [H, Phi0, S], One, "φ(h) at the lower plate, with localization",
+        closed: phi_bottom_closed, general: phi_bottom;
+    GravityLocalizationDepth = "gravity-localization-depth", [H, Phi0, S], Length,
+        "depth where the shear stops (null if none)",
+        closed: localization_depth_closed, general: localization_depth;
+    GravityVelocityDrop = "gravity-velocity-drop", [H, Phi0, S], Velocity, "V(0) − V(h)",
+        general: velocity_drop;
+}
 
 /// h, φ0(0) and S of a request.
 fn layer_inputs(request: &Request) -> Result<(f64, f64, f64)> {
     Ok((request.need(Input::H)?, request.need(Input::Phi0)?, request.need(Input::S)?))
 }
 
-fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    let (params, need) = (request.params, |input| request.need(input));
-    let exact = Evaluation::closed_form;
-    Ok(match quantity {
-        Quantity::GravityStaticLength => exact(closed::static_length(params)?, "closed form: L0 = F0/phi_M"),
-        Quantity::GravityMovingLength => {
-            exact(closed::moving_length(params)?, "closed form: L = L0/(1 + mu muN/muT)")
-        }
-        Quantity::GravityPhiStar => {
-            exact(closed::phi_star(params, need(Input::S)?)?.phi, "closed form: S = mu F(phi*)")
-        }
-        Quantity::GravityStaticPhi => exact(
-            closed::static_profile(params, need(Input::Phi0)?, need(Input::Z)?)?.phi,
-            "closed form: static logistic profile",
-        ),
-        Quantity::GravityMovingPhi => exact(
-            closed::moving_profile(params, need(Input::PhiTop)?, need(Input::Z)?)?.phi,
-            "closed form: moving logistic profile",
-        ),
-        Quantity::GravityPhiTopUniform => exact(
-            closed::phi_top_uniform(params, need(Input::H)?, need(Input::Phi0)?)?.phi,
-            "closed form: mass conservation of two logistic profiles",
-        ),
-        Quantity::GravityPhiTop | Quantity::GravityPhiBottom | Quantity::GravityLocalizationDepth => {
-            let (h, phi0, s) = layer_inputs(request)?;
-            // The closed-form layer alone: building the general solver (GravityFlow::new)
-            // only to validate cost more than the closed forms themselves.
-            let solution = GravitySolution::from_layer(&closed::layer(params, h, phi0, s)?, params.phi_m);
-            // Only a localized layer needs the root search; at rest or moving all the way
-            // down the layer is the closed forms alone.
-            let method = match solution.state {
-                ShearState::Localized => "closed-form masses of the logistic profiles, Brent on ln(u(0)/u*)",
-                _ => "closed form: logistic profiles (at rest, or moving through the whole layer)",
-            };
-            layer_evaluation(quantity, solution, method)
-        }
-        _ => return Err(no_closed_form(quantity)),
+fn static_length_closed(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(closed::static_length(request.params)?, "closed form: L0 = F0/phi_M"))
+}
+
+fn moving_length_closed(request: &Request) -> Result<Evaluation> {
+    let length = closed::moving_length(request.params)?;
+    Ok(Evaluation::closed_form(length, "closed form: L = L0/(1 + mu muN/muT)"))
+}
+
+fn phi_star_closed(request: &Request) -> Result<Evaluation> {
+    let phi = closed::phi_star(request.params, request.need(Input::S)?)?.phi;
+    Ok(Evaluation::closed_form(phi, "closed form: S = mu F(phi*)"))
+}
+
+fn static_phi_closed(request: &Request) -> Result<Evaluation> {
+    let found = closed::static_profile(request.params, request.need(Input::Phi0)?, request.need(Input::Z)?)?;
+    Ok(Evaluation::closed_form(found.phi, "closed form: static logistic profile"))
+}
+
+fn moving_phi_closed(request: &Request) -> Result<Evaluation> {
+    let found =
+        closed::moving_profile(request.params, request.need(Input::PhiTop)?, request.need(Input::Z)?)?;
+    Ok(Evaluation::closed_form(found.phi, "closed form: moving logistic profile"))
+}
+
+fn phi_top_uniform_closed(request: &Request) -> Result<Evaluation> {
+    let found = closed::phi_top_uniform(request.params, request.need(Input::H)?, request.need(Input::Phi0)?)?;
+    Ok(Evaluation::closed_form(found.phi, "closed form: mass conservation of two logistic profiles"))
+}
+
+/// Which value of a solved layer a quantity reads.
+type Pick = fn(&GravitySolution) -> Option<Estimate>;
+
+/// A value of the closed-form layer at the request's h, φ0(0) and S.
+fn layer_closed(request: &Request, pick: Pick) -> Result<Evaluation> {
+    let (h, phi0, s) = layer_inputs(request)?;
+    let params = request.params;
+    // The closed-form layer alone: building the general solver (GravityFlow::new) only to
+    // validate cost more than the closed forms themselves.
+    let solution = GravitySolution::from_layer(&closed::layer(params, h, phi0, s)?, params.phi_m);
+    // Only a localized layer needs the root search; at rest or moving all the way down the
+    // layer is the closed forms alone.
+    let method = match solution.state {
+        ShearState::Localized => "closed-form masses of the logistic profiles, Brent on ln(u(0)/u*)",
+        _ => "closed form: logistic profiles (at rest, or moving through the whole layer)",
+    };
+    Ok(layer_evaluation(solution, pick, method))
+}
+
+fn phi_top_closed(request: &Request) -> Result<Evaluation> {
+    layer_closed(request, |s| Some(s.phi_top))
+}
+
+fn phi_bottom_closed(request: &Request) -> Result<Evaluation> {
+    layer_closed(request, |s| Some(s.phi_bottom))
+}
+
+fn localization_depth_closed(request: &Request) -> Result<Evaluation> {
+    layer_closed(request, |s| s.localization_depth)
+}
+
+fn phi_star<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    Ok(match phi_star_estimated(closure, request.need(Input::S)?)? {
+        Some((star, error)) => Evaluation::solved(star.phi, error, "numeric: Brent on S = mu F(phi*)"),
+        // Without friction at φM the layer always moves: φ* = φM exactly, no root.
+        None => Evaluation::solved(closure.phi_max(), 0.0, "exact: phi* = phi_M without friction at phi_M"),
     })
 }
 
-fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
-    Ok(match quantity {
-        Quantity::GravityPhiStar => match phi_star_estimated(closure, request.need(Input::S)?)? {
-            Some((star, error)) => Evaluation::solved(star.phi, error, "numeric: Brent on S = mu F(phi*)"),
-            // Without friction at φM the layer always moves: φ* = φM exactly, no root.
-            None => {
-                Evaluation::solved(closure.phi_max(), 0.0, "exact: phi* = phi_M without friction at phi_M")
-            }
-        },
-        Quantity::GravityPhiTop
-        | Quantity::GravityPhiBottom
-        | Quantity::GravityLocalizationDepth
-        | Quantity::GravityVelocityDrop => {
-            let (h, phi0, s) = layer_inputs(request)?;
-            layer_evaluation(
-                quantity,
-                GravityFlow::with_closure(closure, h, phi0, s)?.solve()?,
-                "numeric: Brent on mass conservation, DOP853 on the moving and static laws",
-            )
-        }
-        _ => return Err(no_general_path(quantity)),
-    })
+/// A value of the layer solved on the general path for `closure`.
+fn layer_general<C: Closure>(closure: &C, request: &Request, pick: Pick) -> Result<Evaluation> {
+    let (h, phi0, s) = layer_inputs(request)?;
+    Ok(layer_evaluation(
+        GravityFlow::with_closure(closure, h, phi0, s)?.solve()?,
+        pick,
+        "numeric: Brent on mass conservation, DOP853 on the moving and static laws",
+    ))
 }
 
-/// φ(0), φ(h), the localization depth or the velocity drop of a solved layer, with its
-/// warnings and the note that a layer at rest did not move.
-fn layer_evaluation(quantity: Quantity, solution: GravitySolution, method: &'static str) -> Evaluation {
+fn phi_top<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    layer_general(closure, request, |s| Some(s.phi_top))
+}
+
+fn phi_bottom<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    layer_general(closure, request, |s| Some(s.phi_bottom))
+}
+
+fn localization_depth<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    layer_general(closure, request, |s| s.localization_depth)
+}
+
+fn velocity_drop<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    layer_general(closure, request, |s| s.velocity_drop)
+}
+
+/// The value `pick` reads of a solved layer (φ(0), φ(h), the localization depth or the
+/// velocity drop), with its warnings and the note that a layer at rest did not move.
+fn layer_evaluation(solution: GravitySolution, pick: Pick, method: &'static str) -> Evaluation {
+    let estimate = pick(&solution);
     let mut warnings = solution.warnings;
     if solution.state == ShearState::Static {
         warnings.push("S <= mu F(phi0(0)): the whole layer is at rest".to_string());
     }
-    let estimate = match quantity {
-        Quantity::GravityPhiTop => Some(solution.phi_top),
-        Quantity::GravityPhiBottom => Some(solution.phi_bottom),
-        Quantity::GravityLocalizationDepth => solution.localization_depth,
-        _ => solution.velocity_drop,
-    };
     Evaluation {
         value: estimate.map(|e| e.value),
         method,

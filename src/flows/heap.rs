@@ -1,11 +1,9 @@
 //! The heap: a layer flowing down a free surface at angle θ (section 2.1), as one problem.
 
 use super::estimate::Estimate;
-use super::quantity::{Evaluation, Quantity};
-use super::spec::{
-    no_closed_form, no_general_path, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
-    Request, Rheology,
-};
+use super::quantity::Evaluation;
+use super::request::{Request, Rheology};
+use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
 use crate::analytic::heap::{self as closed_heap, Heap as ClosedHeap};
 use crate::error::{check, Range, Result};
 use crate::model::inputs::Input;
@@ -95,106 +93,143 @@ impl<C: Closure> HeapFlow<C> {
     }
 }
 
-/// The heap's registration: θmin, θmax and the heap quantities, and its profile.
-pub static FLOW: FlowSpec = FlowSpec {
-    name: "heap",
-    rheology: Rheology::Paper,
-    quantities: &[
-        Quantity::ThetaMin,
-        Quantity::ThetaMax,
-        Quantity::HeapThickness,
-        Quantity::HeapPhi,
-        Quantity::HeapVelocityFit,
-        Quantity::HeapVelocityCoefficient,
-        Quantity::HeapFluxCoefficient,
-        Quantity::HeapSurfaceVelocity,
-        Quantity::HeapFlux,
-        Quantity::HeapVelocity,
-    ],
-    closed_form,
-    general: Some(GeneralPath { paper: general::<PaperClosure>, any: general::<AnyClosure> }),
-    profile: Some(ProfileSpec {
+flow! {
+    /// The heap's registration: θmin, θmax and the heap quantities, and its profile.
+    pub static FLOW = "heap", Rheology::Paper, profile: Some(ProfileSpec {
         inputs: &[Input::Theta],
         method: "numeric: DOP853 on eq. dens, cumulative quadrature on eq. velo",
         depth: true,
         compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
-    }),
-};
-
-fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    let params = request.params;
-    let heap = || ClosedHeap::new(params, request.need(Input::Theta)?);
-    let closed = Evaluation::closed_form;
-    Ok(match quantity {
-        Quantity::ThetaMin => closed(closed_heap::theta_min(params)?, "closed form: tan(theta_min) = mu"),
-        Quantity::ThetaMax => {
-            closed(closed_heap::theta_max(params)?, "closed form: tan(theta_max) = mu + muT/muN")
-        }
-        Quantity::HeapThickness => closed(heap()?.thickness(), "closed form (eq. ltetha)"),
-        Quantity::HeapPhi => {
-            closed(heap()?.compaction(request.need(Input::Z)?)?.phi, "closed form (eq. plog)")
-        }
-        Quantity::HeapVelocityFit => {
-            closed(heap()?.velocity_fit(request.need(Input::Z)?)?, "paper's fit (eq. vsimpl)")
-        }
-        Quantity::HeapVelocityCoefficient => {
-            closed(closed_heap::velocity_coefficient(params)?, "exact series: Gamma(3/2) Li_{3/2}(x)/Delta")
-        }
-        Quantity::HeapFluxCoefficient => {
-            closed(closed_heap::flux_coefficient(params)?, "exact series: Gamma(5/2) Li_{5/2}(x)/Delta")
-        }
-        // Each quantity computes only itself: the closed heap validates θ as the general
-        // solver would (θmin < θ < θmax), without building that solver.
-        Quantity::HeapSurfaceVelocity => {
-            closed(heap()?.surface_velocity(), "closed form (eq. vheap), exact series")
-        }
-        Quantity::HeapFlux => {
-            let flux = heap()?.flux();
-            closed_heap::finite_or_overflow(flux, "heap-flux", "f0 (Q grows like F0^{5/2}/muT0^{1/2})")?;
-            closed(flux, "closed form (eq. qheap), exact series")
-        }
-        _ => return Err(no_closed_form(quantity)),
-    })
+    });
+    ThetaMin = "theta-min", [], Angle, "θmin = atan μ, the lowest flowing angle",
+        closed: theta_min_closed, general: theta_min;
+    ThetaMax = "theta-max", [], Angle, "θmax = atan(μ + μT/μN), the highest stationary angle",
+        closed: theta_max_closed, general: theta_max;
+    HeapThickness = "heap-thickness", [Theta], Length, "L(θ), thickness of the flowing layer (eq. ltetha)",
+        closed: thickness_closed;
+    HeapPhi = "heap-phi", [Theta, Z], One, "φ_heap(z), compaction at depth z (eq. plog)",
+        closed: phi_closed, general: phi;
+    HeapVelocityFit = "heap-velocity-fit", [Theta, Z], One, "V/V(0) by the paper's fit (eq. vsimpl)",
+        closed: velocity_fit_closed;
+    HeapVelocityCoefficient = "heap-velocity-coefficient", [], One,
+        "∫(F/μT)^½ F′ dφ/φ with F0 = μT0 = 1 (eq. vheap), exact series",
+        closed: velocity_coefficient_closed;
+    HeapFluxCoefficient = "heap-flux-coefficient", [], One,
+        "∫(F³/μT)^½ F′ dφ/φ with F0 = μT0 = 1 (eq. qheap), exact series",
+        closed: flux_coefficient_closed;
+    HeapSurfaceVelocity = "heap-surface-velocity", [Theta], Velocity, "V_heap(0), free-surface velocity (eq. vheap)",
+        closed: surface_velocity_closed, general: surface_velocity;
+    HeapFlux = "heap-flux", [Theta], Flux, "Q_heap, grain volume flux (eq. qheap)",
+        closed: flux_closed, general: flux;
+    HeapVelocity = "heap-velocity", [Theta, Z], Velocity, "V_heap(z), exact velocity at depth z (eq. vprof)",
+        general: velocity;
 }
 
-fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
-    let theta = || request.need(Input::Theta);
-    let surface = || FreeSurface::new(closure, theta()?);
-    Ok(match quantity {
-        // atan of the closure's bounds on tanθ (no root): the rounding of the bound carried
-        // through atan (d atanx = dx/(1 + x²)) and of atan itself.
-        Quantity::ThetaMin | Quantity::ThetaMax => {
-            let (low, high) = closure.free_surface_tan_range();
-            let (tan, method) = if quantity == Quantity::ThetaMin {
-                (low, "closed form in the closure: theta_min = atan(sup mu)")
-            } else {
-                (high, "closed form in the closure: theta_max = atan(inf(mu + muT/muN))")
-            };
-            closed_heap::no_stationary_range(low.atan(), high.atan())?;
-            let theta = tan.atan();
-            // x/(1 + x²) as 1/(1/x + x): finite for x = 0 and x = ∞ (μ + μT/μN overflowing).
-            let rounding = 2.0 * f64::EPSILON * (theta + 1.0 / (tan.recip() + tan));
-            Evaluation::solved(theta, rounding, method)
-        }
-        Quantity::HeapPhi => {
-            let found = surface()?.compactions(&[request.need(Input::Z)?])?;
-            // The ODE's error in u, plus the rounding of φ = φM − u itself (an ulp of φM).
-            let estimate = found.gap_errors[0] + 2.0 * f64::EPSILON * closure.phi_max();
-            Evaluation::solved(found.points[0].phi, estimate, "numeric: DOP853 on eq. dens")
-        }
-        Quantity::HeapVelocity => Evaluation::estimated(
-            surface()?.velocity_at_depth(request.need(Input::Z)?)?.into(),
-            "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo",
-        ),
-        // One solver, one integral: HeapFlow::solve would validate twice and give both.
-        Quantity::HeapSurfaceVelocity => {
-            Evaluation::estimated(surface()?.surface_velocity().into(), "numeric: tanh-sinh on eq. vheap")
-        }
-        Quantity::HeapFlux => {
-            Evaluation::estimated(surface()?.flux().into(), "numeric: tanh-sinh on eq. qheap")
-        }
-        _ => return Err(no_general_path(quantity)),
-    })
+// The closed forms. Each quantity computes only itself: the closed heap validates θ as the
+// general solver would (θmin < θ < θmax), without building that solver.
+
+/// The closed heap at the request's θ.
+fn closed_heap(request: &Request) -> Result<ClosedHeap> {
+    ClosedHeap::new(request.params, request.need(Input::Theta)?)
+}
+
+fn theta_min_closed(request: &Request) -> Result<Evaluation> {
+    let theta = closed_heap::theta_min(request.params)?;
+    Ok(Evaluation::closed_form(theta, "closed form: tan(theta_min) = mu"))
+}
+
+fn theta_max_closed(request: &Request) -> Result<Evaluation> {
+    let theta = closed_heap::theta_max(request.params)?;
+    Ok(Evaluation::closed_form(theta, "closed form: tan(theta_max) = mu + muT/muN"))
+}
+
+fn thickness_closed(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(closed_heap(request)?.thickness(), "closed form (eq. ltetha)"))
+}
+
+fn phi_closed(request: &Request) -> Result<Evaluation> {
+    let phi = closed_heap(request)?.compaction(request.need(Input::Z)?)?.phi;
+    Ok(Evaluation::closed_form(phi, "closed form (eq. plog)"))
+}
+
+fn velocity_fit_closed(request: &Request) -> Result<Evaluation> {
+    let ratio = closed_heap(request)?.velocity_fit(request.need(Input::Z)?)?;
+    Ok(Evaluation::closed_form(ratio, "paper's fit (eq. vsimpl)"))
+}
+
+fn velocity_coefficient_closed(request: &Request) -> Result<Evaluation> {
+    let coefficient = closed_heap::velocity_coefficient(request.params)?;
+    Ok(Evaluation::closed_form(coefficient, "exact series: Gamma(3/2) Li_{3/2}(x)/Delta"))
+}
+
+fn flux_coefficient_closed(request: &Request) -> Result<Evaluation> {
+    let coefficient = closed_heap::flux_coefficient(request.params)?;
+    Ok(Evaluation::closed_form(coefficient, "exact series: Gamma(5/2) Li_{5/2}(x)/Delta"))
+}
+
+fn surface_velocity_closed(request: &Request) -> Result<Evaluation> {
+    let velocity = closed_heap(request)?.surface_velocity();
+    Ok(Evaluation::closed_form(velocity, "closed form (eq. vheap), exact series"))
+}
+
+fn flux_closed(request: &Request) -> Result<Evaluation> {
+    let flux = closed_heap(request)?.flux();
+    closed_heap::finite_or_overflow(flux, "heap-flux", "f0 (Q grows like F0^{5/2}/muT0^{1/2})")?;
+    Ok(Evaluation::closed_form(flux, "closed form (eq. qheap), exact series"))
+}
+
+// The general path, for any closure.
+
+/// θmin or θmax: atan of the closure's bound on tanθ (no root), with the rounding of the
+/// bound carried through atan (d atan x = dx/(1 + x²)) and of atan itself.
+fn stationary_bound<C: Closure>(closure: &C, upper: bool) -> Result<Evaluation> {
+    let (low, high) = closure.free_surface_tan_range();
+    let (tan, method) = if upper {
+        (high, "closed form in the closure: theta_max = atan(inf(mu + muT/muN))")
+    } else {
+        (low, "closed form in the closure: theta_min = atan(sup mu)")
+    };
+    closed_heap::no_stationary_range(low.atan(), high.atan())?;
+    let theta = tan.atan();
+    // x/(1 + x²) as 1/(1/x + x): finite for x = 0 and x = ∞ (μ + μT/μN overflowing).
+    let rounding = 2.0 * f64::EPSILON * (theta + 1.0 / (tan.recip() + tan));
+    Ok(Evaluation::solved(theta, rounding, method))
+}
+
+fn theta_min<C: Closure>(closure: &C, _: &Request) -> Result<Evaluation> {
+    stationary_bound(closure, false)
+}
+
+fn theta_max<C: Closure>(closure: &C, _: &Request) -> Result<Evaluation> {
+    stationary_bound(closure, true)
+}
+
+/// The general solver at the request's θ.
+fn surface<'c, C: Closure>(closure: &'c C, request: &Request) -> Result<FreeSurface<'c, C>> {
+    FreeSurface::new(closure, request.need(Input::Theta)?)
+}
+
+fn phi<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    let found = surface(closure, request)?.compactions(&[request.need(Input::Z)?])?;
+    // The ODE's error in u, plus the rounding of φ = φM − u itself (an ulp of φM).
+    let estimate = found.gap_errors[0] + 2.0 * f64::EPSILON * closure.phi_max();
+    Ok(Evaluation::solved(found.points[0].phi, estimate, "numeric: DOP853 on eq. dens"))
+}
+
+fn velocity<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    let velocity = surface(closure, request)?.velocity_at_depth(request.need(Input::Z)?)?;
+    Ok(Evaluation::estimated(velocity.into(), "numeric: DOP853 on eq. dens, tanh-sinh on eq. velo"))
+}
+
+// One solver, one integral: HeapFlow::solve would give both V(0) and Q.
+
+fn surface_velocity<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    let velocity = surface(closure, request)?.surface_velocity();
+    Ok(Evaluation::estimated(velocity.into(), "numeric: tanh-sinh on eq. vheap"))
+}
+
+fn flux<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::estimated(surface(closure, request)?.flux().into(), "numeric: tanh-sinh on eq. qheap"))
 }
 
 /// The heap's profile down to `depth`·L(θ).

@@ -17,13 +17,14 @@
 //!
 //! ## The registry
 //!
-//! Each flow also registers itself: its file ends in one `static FLOW:`
-//! [`FlowSpec`] that lists its quantities and carries the functions computing
-//! them (closed form, general path) and its profile, and [`ALL`] below lists every flow.
-//! `eval`, `profile`, `fit`, the CLI and the Python package read these, so adding a flow is
-//! its file, its line here, its rows in the quantity table ([`quantity`]) and its tests
-//! (docs/developing.md, "Adding a flow"). The μ(I) rheology ([`mu_i`]) and the glass-bead fits
-//! ([`glass_beads`]) register the same way, with closed forms only.
+//! Each flow also registers itself: its file ends in one `flow!` block declaring its
+//! [`FlowSpec`] (name, model, profile) and each of its quantities once, with the functions
+//! computing it (closed form, general path), and [`ALL`] below lists every flow.
+//! `eval`, `profile`, `fit`, the CLI and the Python package read these, so adding a quantity
+//! is one entry in its flow's `flow!` block, and adding a flow is its file, its line here and
+//! its tests (docs/developing.md, "Adding a flow"). The μ(I) rheology ([`mu_i`]), the
+//! nonlocal fluidity ([`ngf`]) and the glass-bead fits ([`glass_beads`]) register the same
+//! way, with closed forms only.
 
 pub mod chute;
 pub mod estimate;
@@ -34,13 +35,15 @@ pub mod mu_i;
 pub mod ngf;
 pub mod plane;
 pub mod plate;
-pub mod quantity;
-pub mod spec;
+pub(crate) mod quantity;
+pub(crate) mod request;
+mod spec;
 
 pub use estimate::Estimate;
 use quantity::Quantity;
-use spec::{FlowSpec, Rheology};
-use std::sync::OnceLock;
+pub use request::Request;
+pub(crate) use spec::{flow, no_general_path};
+pub use spec::{FlowSpec, ProfileCompute, ProfileGrid, ProfileSpec};
 
 /// Every flow, in the order `granshear profile` lists them.
 ///
@@ -64,37 +67,52 @@ pub static ALL: &[&FlowSpec] = &[
     &glass_beads::FLOW,
 ];
 
+/// The number of quantities the flows of `flows` declare.
+const fn count(flows: &[&FlowSpec]) -> usize {
+    let (mut n, mut i) = (0, 0);
+    while i < flows.len() {
+        n += flows[i].quantities.len();
+        i += 1;
+    }
+    n
+}
+
+/// The quantities of `flows`, flow by flow, in one array (built at compile time).
+const fn gather<const N: usize>(flows: &[&FlowSpec]) -> [Quantity; N] {
+    let mut all = [Quantity::ThetaMin; N];
+    let (mut k, mut i) = (0, 0);
+    while i < flows.len() {
+        let mut j = 0;
+        while j < flows[i].quantities.len() {
+            all[k] = flows[i].quantities[j];
+            k += 1;
+            j += 1;
+        }
+        i += 1;
+    }
+    all
+}
+
 impl Quantity {
-    /// The flow that computes it: the one in [`ALL`] that lists it.
+    /// Every quantity, flow by flow in the order of [`ALL`], as docs/quantities.md lists them.
+    ///
+    /// ```
+    /// use granshear::eval::Quantity;
+    /// assert_eq!(&Quantity::ALL[..2], [Quantity::ThetaMin, Quantity::ThetaMax]);
+    /// ```
+    pub const ALL: &'static [Quantity] = &gather::<{ count(ALL) }>(ALL);
+
+    /// The flow that declares it.
     ///
     /// ```
     /// assert_eq!(granshear::eval::Quantity::HeapFlux.flow().name, "heap");
     /// ```
     pub fn flow(self) -> &'static FlowSpec {
-        // Found once per quantity; `tests/registry.rs` checks that every quantity has
-        // exactly one flow, so the lookup cannot miss.
-        static FLOW_OF: OnceLock<Vec<&'static FlowSpec>> = OnceLock::new();
-        let table = FLOW_OF.get_or_init(|| {
-            Quantity::ALL
-                .iter()
-                .map(|q| {
-                    let found = ALL.iter().find(|f| f.quantities.contains(q));
-                    *found.unwrap_or_else(|| panic!("{} is listed by no flow in flows::ALL", q.name()))
-                })
-                .collect()
-        });
-        table[self as usize]
-    }
-
-    /// The model it belongs to, its flow's.
-    ///
-    /// ```
-    /// use granshear::eval::{Quantity, Rheology};
-    /// assert_eq!(Quantity::MuIPlateFlux.rheology(), Rheology::MuI);
-    /// assert_eq!(Quantity::PlaneEffectiveFriction.rheology(), Rheology::Paper);
-    /// assert_eq!(Quantity::DataHStop.rheology(), Rheology::Data);
-    /// ```
-    pub fn rheology(self) -> Rheology {
-        self.flow().rheology
+        // A quantity's constant names its flow; `tests/registry.rs` checks that every flow
+        // that declares quantities is in ALL (and Quantity::ALL is gathered from ALL).
+        let flow = ALL.iter().find(|f| f.name == self.0.flow);
+        flow.unwrap_or_else(|| {
+            panic!("{} is declared by flow {}, which flows::ALL lacks", self.0.name, self.0.flow)
+        })
     }
 }

@@ -6,8 +6,9 @@
 //! by `tests/mu_i.rs` (the closed forms against mpmath) and through `granshear::eval` and
 //! `granshear::profile`.
 
-use super::quantity::{Evaluation, Quantity};
-use super::spec::{no_closed_form, FlowSpec, ProfileCompute, ProfileGrid, ProfileSpec, Request, Rheology};
+use super::quantity::Evaluation;
+use super::request::{Request, Rheology};
+use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
 use crate::analytic::mu_i::{chute::Chute, heap, incline::Incline, plane::PlaneShear};
 use crate::error::Result;
 use crate::model::inputs::Input;
@@ -16,113 +17,123 @@ use crate::numeric::profile::Profile;
 /// Why a profile of μ(I) takes no closure.
 const NO_CLOSURE: &str = "mu(I) takes no closure of the paper's model";
 
-/// μ(I) on a rough incline: the Bagnold profile.
-pub static PLATE: FlowSpec = FlowSpec {
-    name: "mui-plate",
-    rheology: Rheology::MuI,
-    quantities: &[Quantity::MuIPlateVelocity, Quantity::MuIPlateSurfaceVelocity, Quantity::MuIPlateFlux],
-    closed_form: plate,
-    general: None,
-    profile: Some(ProfileSpec {
+flow! {
+    /// μ(I) on a rough incline: the Bagnold profile.
+    pub static PLATE = "mui-plate", Rheology::MuI, profile: Some(ProfileSpec {
         inputs: &[Input::Theta, Input::H],
         method: "closed form (mu(I) Bagnold profile, Jop et al. 2006)",
         depth: false,
         compute: ProfileCompute::ClosedForm { compute: plate_profile, refusal: NO_CLOSURE },
-    }),
-};
+    });
+    MuIPlateVelocity = "mui-plate-velocity", [Theta, H, Z], Velocity,
+        "μ(I) V(z) = ⅔ I_θ √(φ cosθ)(h^{3/2} − z^{3/2}), rough incline (Jop, Forterre & Pouliquen 2006)",
+        closed: plate_velocity;
+    MuIPlateSurfaceVelocity = "mui-plate-surface-velocity", [Theta, H], Velocity,
+        "μ(I) V(0) on a rough incline (Jop et al. 2006; checked against Basilisk bagnold_periodic.c)",
+        closed: plate_surface_velocity;
+    MuIPlateFlux = "mui-plate-flux", [Theta, H], Flux,
+        "μ(I) Q = ⅖ φ I_θ √(φ cosθ) h^{5/2}, rough incline (Jop et al. 2006)",
+        closed: plate_flux;
+}
 
-/// μ(I) in plane shear without gravity.
-pub static PLANE: FlowSpec = FlowSpec {
-    name: "mui-plane",
-    rheology: Rheology::MuI,
-    quantities: &[Quantity::MuIPlaneShearRate, Quantity::MuIPlaneFriction],
-    closed_form: plane,
-    general: None,
-    profile: None,
-};
+flow! {
+    /// μ(I) in plane shear without gravity.
+    pub static PLANE = "mui-plane", Rheology::MuI, profile: None;
+    MuIPlaneShearRate = "mui-plane-shear-rate", [S, P], ShearRate,
+        "μ(I) γ̇ = I√P with μ(I) = S/P, plane shear (0 at rest; Jop et al. 2006)",
+        closed: plane_shear_rate;
+    MuIPlaneFriction = "mui-plane-friction", [S, P], One,
+        "μ(I) = S/P of a stationary plane shear, S < μ2 P (Jop et al. 2006)",
+        closed: plane_friction;
+}
 
-/// μ(I) in a vertical chute between walls at ±W.
-pub static CHUTE: FlowSpec = FlowSpec {
-    name: "mui-chute",
-    rheology: Rheology::MuI,
-    quantities: &[
-        Quantity::MuIChutePlugHalfWidth,
-        Quantity::MuIChuteLayerWidth,
-        Quantity::MuIChutePlugVelocity,
-    ],
-    closed_form: chute,
-    general: None,
-    profile: Some(ProfileSpec {
+flow! {
+    /// μ(I) in a vertical chute between walls at ±W.
+    pub static CHUTE = "mui-chute", Rheology::MuI, profile: Some(ProfileSpec {
         inputs: &[Input::P, Input::HalfWidth],
         method: "closed form (mu(I) vertical chute, plane Basilisk bagnoldtube.c)",
         depth: false,
         compute: ProfileCompute::ClosedForm { compute: chute_profile, refusal: NO_CLOSURE },
-    }),
-};
+    });
+    MuIChutePlugHalfWidth = "mui-chute-plug-half-width", [P, HalfWidth], Length,
+        "μ(I) x* = μs P/φ, plug half-width of a vertical chute (plane Basilisk bagnoldtube.c)",
+        closed: chute_plug_half_width;
+    MuIChuteLayerWidth = "mui-chute-layer-width", [P, HalfWidth], Length,
+        "μ(I) W − x*, sheared-layer width of a vertical chute (plane bagnoldtube.c)",
+        closed: chute_layer_width;
+    MuIChutePlugVelocity = "mui-chute-plug-velocity", [P, HalfWidth], Velocity,
+        "μ(I) V_plug − Vw = I0 √P L J(0, s_w), vertical chute (plane bagnoldtube.c)",
+        closed: chute_plug_velocity;
+}
 
-/// μ(I) on a heap: at rest, or no localized stationary state.
-pub static HEAP: FlowSpec = FlowSpec {
-    name: "mui-heap",
-    rheology: Rheology::MuI,
-    quantities: &[Quantity::MuIHeapSurfaceVelocity],
-    closed_form: heap_quantity,
-    general: None,
-    profile: None,
-};
+flow! {
+    /// μ(I) on a heap: at rest, or no localized stationary state.
+    pub static HEAP = "mui-heap", Rheology::MuI, profile: None;
+    MuIHeapSurfaceVelocity = "mui-heap-surface-velocity", [Theta], Velocity,
+        "μ(I) heap: 0 at rest (tanθ ≤ μs), else no localized stationary state (an error)",
+        closed: heap_surface_velocity;
+}
 
 fn incline(request: &Request) -> Result<Incline> {
     Incline::new(request.mu_i, request.need(Input::Theta)?, request.need(Input::H)?)
 }
 
-fn plate(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    let closed = Evaluation::closed_form;
-    Ok(match quantity {
-        Quantity::MuIPlateVelocity => closed(
-            incline(request)?.velocity(request.need(Input::Z)?)?,
-            "closed form: V = (2/3) I_theta sqrt(phi cos theta) (h^3/2 - z^3/2)",
-        ),
-        Quantity::MuIPlateSurfaceVelocity => closed(
-            incline(request)?.surface_velocity(),
-            "closed form: V(0) = (2/3) I_theta sqrt(phi cos theta) h^3/2",
-        ),
-        Quantity::MuIPlateFlux => {
-            closed(incline(request)?.flux(), "closed form: Q = (2/5) phi I_theta sqrt(phi cos theta) h^5/2")
-        }
-        _ => return Err(no_closed_form(quantity)),
-    })
+fn plate_velocity(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(
+        incline(request)?.velocity(request.need(Input::Z)?)?,
+        "closed form: V = (2/3) I_theta sqrt(phi cos theta) (h^3/2 - z^3/2)",
+    ))
 }
 
-fn plane(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    let plane = PlaneShear::new(request.mu_i, request.need(Input::S)?, request.need(Input::P)?)?;
-    Ok(match quantity {
-        Quantity::MuIPlaneShearRate => Evaluation::closed_form(
-            plane.shear_rate(),
-            "closed form: I = I0 (S - mu_s P)/(mu_2 P - S), rate = I sqrt(P)",
-        ),
-        Quantity::MuIPlaneFriction => Evaluation::closed_form(plane.friction(), "closed form: mu(I) = S/P"),
-        _ => return Err(no_closed_form(quantity)),
-    })
+fn plate_surface_velocity(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(
+        incline(request)?.surface_velocity(),
+        "closed form: V(0) = (2/3) I_theta sqrt(phi cos theta) h^3/2",
+    ))
 }
 
-fn chute(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    let chute = Chute::new(request.mu_i, request.need(Input::P)?, request.need(Input::HalfWidth)?)?;
-    let closed = Evaluation::closed_form;
-    Ok(match quantity {
-        Quantity::MuIChutePlugHalfWidth => closed(chute.plug_half_width(), "closed form: x* = mu_s P/phi"),
-        Quantity::MuIChuteLayerWidth => {
-            closed(chute.shear_layer_width(), "closed form: W - x*, x* = mu_s P/phi")
-        }
-        Quantity::MuIChutePlugVelocity => {
-            closed(chute.plug_velocity(), "closed form: V_plug - V_w = I0 sqrt(P) L J(0, s_w)")
-        }
-        _ => return Err(no_closed_form(quantity)),
-    })
+fn plate_flux(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(
+        incline(request)?.flux(),
+        "closed form: Q = (2/5) phi I_theta sqrt(phi cos theta) h^5/2",
+    ))
 }
 
-fn heap_quantity(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    if quantity != Quantity::MuIHeapSurfaceVelocity {
-        return Err(no_closed_form(quantity));
-    }
+fn plane_shear(request: &Request) -> Result<PlaneShear> {
+    PlaneShear::new(request.mu_i, request.need(Input::S)?, request.need(Input::P)?)
+}
+
+fn plane_shear_rate(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(
+        plane_shear(request)?.shear_rate(),
+        "closed form: I = I0 (S - mu_s P)/(mu_2 P - S), rate = I sqrt(P)",
+    ))
+}
+
+fn plane_friction(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(plane_shear(request)?.friction(), "closed form: mu(I) = S/P"))
+}
+
+fn chute(request: &Request) -> Result<Chute> {
+    Chute::new(request.mu_i, request.need(Input::P)?, request.need(Input::HalfWidth)?)
+}
+
+fn chute_plug_half_width(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(chute(request)?.plug_half_width(), "closed form: x* = mu_s P/phi"))
+}
+
+fn chute_layer_width(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(chute(request)?.shear_layer_width(), "closed form: W - x*, x* = mu_s P/phi"))
+}
+
+fn chute_plug_velocity(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(
+        chute(request)?.plug_velocity(),
+        "closed form: V_plug - V_w = I0 sqrt(P) L J(0, s_w)",
+    ))
+}
+
+fn heap_surface_velocity(request: &Request) -> Result<Evaluation> {
     Ok(Evaluation::closed_form(
         heap::surface_velocity(request.mu_i, request.need(Input::Theta)?)?,
         "closed form: at rest for tan(theta) <= mu_s",

@@ -12,8 +12,9 @@
 //! against `tools/reference/ngf.py` and `ngf_confined.py` (mpmath) and through
 //! `granshear::eval` and `granshear::profile`.
 
-use super::quantity::{Evaluation, Quantity};
-use super::spec::{no_closed_form, FlowSpec, ProfileCompute, ProfileGrid, ProfileSpec, Request, Rheology};
+use super::quantity::Evaluation;
+use super::request::{Request, Rheology};
+use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
 use crate::analytic::ngf::incline::Incline;
 use crate::error::{check, Error, Range, Result};
 use crate::model::inputs::Input;
@@ -22,68 +23,65 @@ use crate::numeric::flows::ngf::{dynamic_incline, dynamic_incline_profile, h_sto
 use crate::numeric::flows::ngf_confined::{Confined, Solved};
 use crate::numeric::profile::Profile;
 
-/// NGF on a rough incline.
-pub static PLATE: FlowSpec = FlowSpec {
-    name: "ngf-plate",
-    rheology: Rheology::Ngf,
-    quantities: &[
-        Quantity::NgfPlateVelocity,
-        Quantity::NgfPlateSurfaceVelocity,
-        Quantity::NgfPlateFlux,
-        Quantity::NgfHStop,
-    ],
-    closed_form: plate,
-    general: None,
-    profile: Some(ProfileSpec {
+/// Why a profile of the nonlocal fluidity takes no closure.
+const NO_CLOSURE: &str = "NGF takes no closure of the paper's model";
+
+flow! {
+    /// NGF on a rough incline.
+    pub static PLATE = "ngf-plate", Rheology::Ngf, profile: Some(ProfileSpec {
         inputs: &[Input::Theta, Input::H],
         method: "NGF incline: steady form in closed form (erfcx/Dawson), dynamic form by finite volumes",
         depth: false,
-        compute: ProfileCompute::ClosedForm {
-            compute: plate_profile,
-            refusal: "NGF takes no closure of the paper's model",
-        },
-    }),
-};
+        compute: ProfileCompute::ClosedForm { compute: plate_profile, refusal: NO_CLOSURE },
+    });
+    NgfPlateVelocity = "ngf-plate-velocity", [Theta, H, Z], Velocity,
+        "NGF V(z) on a rough incline (Kamrin & Koval 2012; steady: erfcx/Dawson closed form, dynamic: BVP)",
+        closed: plate_velocity;
+    NgfPlateSurfaceVelocity = "ngf-plate-surface-velocity", [Theta, H], Velocity,
+        "NGF V(0) on a rough incline; → μ(I)'s Bagnold V(0)·(1 − (3/2)ξ/h) as h/ξ → ∞",
+        closed: plate_surface_velocity;
+    NgfPlateFlux = "ngf-plate-flux", [Theta, H], Flux,
+        "NGF Q = ∫ φ V dz on a rough incline (Kamrin & Koval 2012)",
+        closed: plate_flux;
+    NgfHStop = "ngf-h-stop", [Theta], Length,
+        "NGF h_stop = (π/2) ξ(tanθ), onset of the dynamic form on a rough incline (Henann & Kamrin 2013, our ξ)",
+        closed: plate_h_stop;
+}
 
-/// NGF in plane shear with gravity: the paper's geometry under the upper plate's pressure P.
-pub static GRAVITY: FlowSpec = FlowSpec {
-    name: "ngf-gravity",
-    rheology: Rheology::Ngf,
-    quantities: &[
-        Quantity::NgfGravityVelocityDrop,
-        Quantity::NgfGravityYieldDepth,
-        Quantity::NgfGravityCreepLength,
-    ],
-    closed_form: gravity,
-    general: None,
-    profile: Some(ProfileSpec {
+flow! {
+    /// NGF in plane shear with gravity: the paper's geometry under the upper plate's pressure P.
+    pub static GRAVITY = "ngf-gravity", Rheology::Ngf, profile: Some(ProfileSpec {
         inputs: &[Input::H, Input::S, Input::P],
         method: CONFINED,
         depth: false,
-        compute: ProfileCompute::ClosedForm {
-            compute: gravity_profile,
-            refusal: "NGF takes no closure of the paper's model",
-        },
-    }),
-};
+        compute: ProfileCompute::ClosedForm { compute: gravity_profile, refusal: NO_CLOSURE },
+    });
+    NgfGravityVelocityDrop = "ngf-gravity-velocity-drop", [H, S, P], Velocity,
+        "NGF V(0) − V(h), plane shear with gravity under the upper plate's pressure P (Kamrin & Koval 2012; creeps below z_y)",
+        closed: gravity_velocity_drop;
+    NgfGravityYieldDepth = "ngf-gravity-yield-depth", [H, S, P], Length,
+        "NGF z_y = (S/μs − P)/φ where μ = S/(P + φz) = μs (null if μ > μs throughout)",
+        closed: gravity_yield_depth;
+    NgfGravityCreepLength = "ngf-gravity-creep-length", [H, S, P, Z], Length,
+        "NGF −γ̇/γ̇′ at a depth z below z_y: the creep tail's local decay length (→ ξ(μ) deep down)",
+        closed: gravity_creep_length;
+}
 
-/// NGF in a vertical chute between walls at ±W.
-pub static CHUTE: FlowSpec = FlowSpec {
-    name: "ngf-chute",
-    rheology: Rheology::Ngf,
-    quantities: &[Quantity::NgfChutePlugVelocity, Quantity::NgfChuteLayerWidth],
-    closed_form: chute,
-    general: None,
-    profile: Some(ProfileSpec {
+flow! {
+    /// NGF in a vertical chute between walls at ±W.
+    pub static CHUTE = "ngf-chute", Rheology::Ngf, profile: Some(ProfileSpec {
         inputs: &[Input::P, Input::HalfWidth],
         method: CONFINED,
         depth: false,
-        compute: ProfileCompute::ClosedForm {
-            compute: chute_profile,
-            refusal: "NGF takes no closure of the paper's model",
-        },
-    }),
-};
+        compute: ProfileCompute::ClosedForm { compute: chute_profile, refusal: NO_CLOSURE },
+    });
+    NgfChutePlugVelocity = "ngf-chute-plug-velocity", [P, HalfWidth], Velocity,
+        "NGF V_plug − Vw, vertical chute between walls at ±W (Kamrin & Koval 2012)",
+        closed: chute_plug_velocity;
+    NgfChuteLayerWidth = "ngf-chute-layer-width", [P, HalfWidth], Length,
+        "NGF wall-layer width: from the wall to where V − Vw is 99 % of V_plug − Vw",
+        closed: chute_layer_width;
+}
 
 /// The flows that read `ngf_wall` (the incline's rough base is always g = 0).
 pub const WALLED: &[&str] = &["ngf-gravity", "ngf-chute"];
@@ -159,42 +157,45 @@ fn yield_depth(flow: &Confined, request: &Request) -> Result<Evaluation> {
 const GRAVITY_REST: &str = "at rest: S/P <= mu_s, mu < mu_s throughout, so g = 0 and nothing creeps";
 const CHUTE_REST: &str = "at rest: phi W/P <= mu_s, the walls hold the whole chute, so g = 0";
 
-fn gravity(quantity: Quantity, request: &Request) -> Result<Evaluation> {
+fn gravity_velocity_drop(request: &Request) -> Result<Evaluation> {
     let flow = confined_gravity(request)?;
-    Ok(match quantity {
-        Quantity::NgfGravityVelocityDrop => confined(flow.velocity_drop()?, &flow, GRAVITY_REST),
-        Quantity::NgfGravityYieldDepth => yield_depth(&flow, request)?,
-        Quantity::NgfGravityCreepLength => {
-            // z first: a missing or non-finite z is named before the flow is asked.
-            let below = check("z", request.need(Input::Z)?, Range::at_least(0.0), "below the yield depth")?;
-            let h = flow.length();
-            let top = match (flow.at_rest(), flow.yield_point()) {
-                (true, _) => return Err(Error::NoSolution(GRAVITY_REST.to_string())),
-                (false, Some(y)) => y,
-                (false, None) => {
-                    return Err(Error::InvalidInput {
-                        name: "s",
-                        reason: format!(
-                            "sheared throughout: mu > mu_s down to the lower plate at h = {h}, so no creeping zone \
-                             (lower S or raise P or h)"
-                        ),
-                    })
-                }
-            };
-            let z = check("z", below, Range::closed(0.0, h - top), "[0, h - z_y], below the yield depth")?;
-            confined(flow.decay_length(top + z)?, &flow, GRAVITY_REST)
-        }
-        _ => return Err(no_closed_form(quantity)),
-    })
+    Ok(confined(flow.velocity_drop()?, &flow, GRAVITY_REST))
 }
 
-fn chute(quantity: Quantity, request: &Request) -> Result<Evaluation> {
+fn gravity_yield_depth(request: &Request) -> Result<Evaluation> {
+    yield_depth(&confined_gravity(request)?, request)
+}
+
+fn gravity_creep_length(request: &Request) -> Result<Evaluation> {
+    let flow = confined_gravity(request)?;
+    // z before the flow's state: a missing or non-finite z is named first.
+    let below = check("z", request.need(Input::Z)?, Range::at_least(0.0), "below the yield depth")?;
+    let h = flow.length();
+    let top = match (flow.at_rest(), flow.yield_point()) {
+        (true, _) => return Err(Error::NoSolution(GRAVITY_REST.to_string())),
+        (false, Some(y)) => y,
+        (false, None) => {
+            return Err(Error::InvalidInput {
+                name: "s",
+                reason: format!(
+                    "sheared throughout: mu > mu_s down to the lower plate at h = {h}, so no creeping zone \
+                     (lower S or raise P or h)"
+                ),
+            })
+        }
+    };
+    let z = check("z", below, Range::closed(0.0, h - top), "[0, h - z_y], below the yield depth")?;
+    Ok(confined(flow.decay_length(top + z)?, &flow, GRAVITY_REST))
+}
+
+fn chute_plug_velocity(request: &Request) -> Result<Evaluation> {
     let flow = confined_chute(request)?;
-    Ok(match quantity {
-        Quantity::NgfChutePlugVelocity => confined(flow.velocity_drop()?, &flow, CHUTE_REST),
-        Quantity::NgfChuteLayerWidth => confined(flow.layer_width(LAYER_FRACTION)?, &flow, CHUTE_REST),
-        _ => return Err(no_closed_form(quantity)),
-    })
+    Ok(confined(flow.velocity_drop()?, &flow, CHUTE_REST))
+}
+
+fn chute_layer_width(request: &Request) -> Result<Evaluation> {
+    let flow = confined_chute(request)?;
+    Ok(confined(flow.layer_width(LAYER_FRACTION)?, &flow, CHUTE_REST))
 }
 
 /// The gravity shear from the upper plate (z = 0) to the lower (z = h); V is V(z) − V(h).
@@ -265,50 +266,50 @@ fn dynamic(solution: &InclineSolution, value: f64, estimate: f64, flow: &Incline
     evaluation
 }
 
-fn plate(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    let steady = request.ngf.ngf_form == NgfForm::Steady;
-    Ok(match quantity {
-        Quantity::NgfHStop => {
-            // h_stop needs θ only: the layer's thickness is what it bounds.
-            let flow = Incline::new(request.ngf, request.need(Input::Theta)?, 1.0)?;
-            Evaluation::closed_form(
-                h_stop(&flow),
-                "closed form: h_stop = (pi/2) xi(tan theta) (dynamic form's onset)",
-            )
-        }
-        Quantity::NgfPlateSurfaceVelocity if steady => Evaluation::closed_form(
-            incline(request)?.surface_velocity(),
+fn plate_h_stop(request: &Request) -> Result<Evaluation> {
+    // h_stop needs θ only: the layer's thickness is what it bounds.
+    let flow = Incline::new(request.ngf, request.need(Input::Theta)?, 1.0)?;
+    Ok(Evaluation::closed_form(
+        h_stop(&flow),
+        "closed form: h_stop = (pi/2) xi(tan theta) (dynamic form's onset)",
+    ))
+}
+
+fn plate_surface_velocity(request: &Request) -> Result<Evaluation> {
+    let flow = incline(request)?;
+    if request.ngf.ngf_form == NgfForm::Steady {
+        return Ok(Evaluation::closed_form(
+            flow.surface_velocity(),
             "closed form (steady NGF): V(0) = I_theta sqrt(phi cos theta) xi^3/2 B0(h/xi)",
-        ),
-        Quantity::NgfPlateFlux if steady => Evaluation::closed_form(
-            incline(request)?.flux(),
+        ));
+    }
+    let s = dynamic_incline(&flow, None)?;
+    Ok(dynamic(&s, s.surface_velocity, s.error_estimates[0], &flow))
+}
+
+fn plate_flux(request: &Request) -> Result<Evaluation> {
+    let flow = incline(request)?;
+    if request.ngf.ngf_form == NgfForm::Steady {
+        return Ok(Evaluation::closed_form(
+            flow.flux(),
             "closed form (steady NGF): Q = phi I_theta sqrt(phi cos theta) xi^5/2 BQ(h/xi)",
-        ),
-        Quantity::NgfPlateVelocity if steady => Evaluation::closed_form(
-            incline(request)?.velocity(request.need(Input::Z)?)?,
+        ));
+    }
+    let s = dynamic_incline(&flow, None)?;
+    Ok(dynamic(&s, s.flux, s.error_estimates[1], &flow))
+}
+
+fn plate_velocity(request: &Request) -> Result<Evaluation> {
+    let flow = incline(request)?;
+    if request.ngf.ngf_form == NgfForm::Steady {
+        return Ok(Evaluation::closed_form(
+            flow.velocity(request.need(Input::Z)?)?,
             "closed form (steady NGF): V(z) by variation of parameters (erfcx, Dawson)",
-        ),
-        Quantity::NgfPlateSurfaceVelocity | Quantity::NgfPlateFlux => {
-            let flow = incline(request)?;
-            let s = dynamic_incline(&flow, None)?;
-            match quantity {
-                Quantity::NgfPlateFlux => dynamic(&s, s.flux, s.error_estimates[1], &flow),
-                _ => dynamic(&s, s.surface_velocity, s.error_estimates[0], &flow),
-            }
-        }
-        Quantity::NgfPlateVelocity => {
-            let flow = incline(request)?;
-            let z = crate::error::check(
-                "z",
-                request.need(Input::Z)?,
-                crate::error::Range::closed(0.0, flow.h()),
-                "(0 <= z <= h)",
-            )?;
-            let s = dynamic_incline(&flow, Some(z))?;
-            dynamic(&s, s.velocity.unwrap_or(0.0), s.error_estimates.last().copied().unwrap_or(0.0), &flow)
-        }
-        _ => return Err(no_closed_form(quantity)),
-    })
+        ));
+    }
+    let z = check("z", request.need(Input::Z)?, Range::closed(0.0, flow.h()), "(0 <= z <= h)")?;
+    let s = dynamic_incline(&flow, Some(z))?;
+    Ok(dynamic(&s, s.velocity.unwrap_or(0.0), s.error_estimates.last().copied().unwrap_or(0.0), &flow))
 }
 
 /// The incline's profile: z = depth below the free surface to h, uniform φ.

@@ -4,15 +4,13 @@
 //! γ̇ = μT^{−1/2} (S − μP)^{1/2} where S > μF, else P = F and γ̇ = 0.
 
 use super::estimate::Estimate;
-use super::quantity::{Evaluation, Quantity};
-use super::spec::{
-    no_closed_form, no_general_path, paper, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
-    Request, Rheology,
-};
+use super::quantity::Evaluation;
+use super::request::{Request, Rheology};
+use super::spec::{flow, paper, ProfileCompute, ProfileGrid, ProfileSpec};
 use crate::analytic::plane::PlaneShear;
 use crate::error::{check, Range, Result};
 use crate::model::inputs::Input;
-use crate::model::{AnyClosure, Closure, ClosureSpec, Compaction, PaperClosure, Params};
+use crate::model::{AnyClosure, Closure, ClosureSpec, Compaction, Params};
 use crate::numeric::friction_law::{max_inertial_number, plane_effective_friction};
 use crate::numeric::grid::uniform_grid;
 use crate::numeric::profile::Profile;
@@ -98,22 +96,10 @@ impl<C: Closure> PlaneFlow<C> {
     }
 }
 
-/// The registration of plane shear without gravity: P(S), γ̇, S/P of the paper's closure,
-/// the friction law μ_eff(I) of any closure, and the profile.
-pub static FLOW: FlowSpec = FlowSpec {
-    name: "plane",
-    rheology: Rheology::Paper,
-    quantities: &[
-        Quantity::PlanePressure,
-        Quantity::PlaneShearRate,
-        Quantity::PlaneFriction,
-        Quantity::PlaneEffectiveFriction,
-        Quantity::PlaneEffectiveCompaction,
-        Quantity::PlaneMaxInertialNumber,
-    ],
-    closed_form,
-    general: Some(GeneralPath { paper: general::<PaperClosure>, any: general::<AnyClosure> }),
-    profile: Some(ProfileSpec {
+flow! {
+    /// The registration of plane shear without gravity: P(S), γ̇, S/P of the paper's closure,
+    /// the friction law μ_eff(I) of any closure, and the profile.
+    pub static FLOW = "plane", Rheology::Paper, profile: Some(ProfileSpec {
         inputs: &[Input::Phi0, Input::S, Input::H],
         method: "closed form (section Without gravity)",
         depth: false,
@@ -121,47 +107,67 @@ pub static FLOW: FlowSpec = FlowSpec {
             compute: profile,
             refusal: "plane shear without gravity uses the paper's closure's closed forms",
         },
-    }),
-};
+    });
+    PlanePressure = "plane-pressure", [Phi0, S], Stress, "P(S), plate pressure without gravity",
+        closed: pressure_closed;
+    PlaneShearRate = "plane-shear-rate", [Phi0, S], ShearRate,
+        "dV/dz, uniform shear rate without gravity (0 at rest)",
+        closed: shear_rate_closed;
+    PlaneFriction = "plane-friction", [Phi0, S], One, "S/P, effective friction without gravity",
+        closed: friction_closed;
+    PlaneEffectiveFriction = "plane-effective-friction", [InertialNumber, P], One,
+        "μ_eff = S/P = μ + μT I², μN I² = 1 − F/P (eqs. tzzbis, txz), any closure",
+        general: effective_friction;
+    PlaneEffectiveCompaction = "plane-effective-compaction", [InertialNumber, P], One,
+        "φ with μN(φ) I² = 1 − F(φ)/P (eq. tzzbis), any closure",
+        general: effective_compaction;
+    PlaneMaxInertialNumber = "plane-max-inertial-number", [P], One,
+        "I_max = ((1 − F(φm)/P)/μN(φm))^½, largest I of a dense state (eq. tzzbis)",
+        general: max_inertial;
+}
 
-fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
+/// The closed forms of the paper's closure at the request's φ0 and S.
+fn closed_plane(request: &Request) -> Result<PlaneSolution> {
     let (phi0, s) = (request.need(Input::Phi0)?, request.need(Input::S)?);
-    let plane = paper(PlaneFlow::new(request.params, ClosureSpec::Paper, phi0, s)?.closed_form())?;
-    Ok(match quantity {
-        Quantity::PlanePressure => {
-            Evaluation::estimated(plane.pressure, "closed form: P(S) (section Without gravity)")
-        }
-        Quantity::PlaneShearRate => {
-            Evaluation::estimated(plane.shear_rate, "closed form (section Without gravity)")
-        }
-        Quantity::PlaneFriction => {
-            Evaluation::estimated(plane.friction, "closed form: S/P (section Without gravity)")
-        }
-        _ => return Err(no_closed_form(quantity)),
-    })
+    paper(PlaneFlow::new(request.params, ClosureSpec::Paper, phi0, s)?.closed_form())
 }
 
-fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
-    Ok(match quantity {
-        Quantity::PlaneEffectiveFriction | Quantity::PlaneEffectiveCompaction => {
-            let (i, p) = (request.need(Input::InertialNumber)?, request.need(Input::P)?);
-            friction_state(quantity, closure, i, p)?
-        }
-        Quantity::PlaneMaxInertialNumber => Evaluation::closed_form(
-            max_inertial_number(closure, request.need(Input::P)?)?,
-            "closed form in the closure: I_max^2 = (1 - F(phi_m)/P)/muN(phi_m)",
-        ),
-        _ => return Err(no_general_path(quantity)),
-    })
+fn pressure_closed(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::estimated(closed_plane(request)?.pressure, "closed form: P(S) (section Without gravity)"))
 }
 
-/// μ_eff or φ of the plane-shear state at (I, P) by [`plane_effective_friction`]. The root's
-/// bracket on u = φM − φ carries over to μ_eff(u) = μ(φ) + μT(φ) I² through the change of
-/// μ_eff across that bracket (plus rounding), and to φ directly.
-fn friction_state<C: Closure>(quantity: Quantity, closure: &C, i: f64, p: f64) -> Result<Evaluation> {
+fn shear_rate_closed(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::estimated(closed_plane(request)?.shear_rate, "closed form (section Without gravity)"))
+}
+
+fn friction_closed(request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::estimated(closed_plane(request)?.friction, "closed form: S/P (section Without gravity)"))
+}
+
+fn effective_friction<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    friction_state(closure, request, false)
+}
+
+fn effective_compaction<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    friction_state(closure, request, true)
+}
+
+fn max_inertial<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    Ok(Evaluation::closed_form(
+        max_inertial_number(closure, request.need(Input::P)?)?,
+        "closed form in the closure: I_max^2 = (1 - F(phi_m)/P)/muN(phi_m)",
+    ))
+}
+
+/// μ_eff (or φ, with `compaction`) of the plane-shear state at the request's (I, P) by
+/// [`plane_effective_friction`]. The root's bracket on u = φM − φ carries over to
+/// μ_eff(u) = μ(φ) + μT(φ) I² through the change of μ_eff across that bracket (plus
+/// rounding), and to φ directly.
+fn friction_state<C: Closure>(closure: &C, request: &Request, compaction: bool) -> Result<Evaluation> {
+    let (i, p) = (request.need(Input::InertialNumber)?, request.need(Input::P)?);
     let state = plane_effective_friction(closure, i, p)?;
     let gap_error = state.gap_error_estimate;
-    let (value, error) = if quantity == Quantity::PlaneEffectiveCompaction {
+    let (value, error) = if compaction {
         (state.compaction.phi, gap_error + 2.0 * f64::EPSILON * closure.phi_max())
     } else {
         let at = |u: f64| {

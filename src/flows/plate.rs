@@ -3,11 +3,9 @@
 //! an approximation; the general solve integrates the exact flux (eq. qplate).
 
 use super::estimate::Estimate;
-use super::quantity::{Evaluation, Quantity};
-use super::spec::{
-    no_closed_form, no_general_path, paper, FlowSpec, GeneralPath, ProfileCompute, ProfileGrid, ProfileSpec,
-    Request, Rheology,
-};
+use super::quantity::Evaluation;
+use super::request::{Request, Rheology};
+use super::spec::{flow, paper, ProfileCompute, ProfileGrid, ProfileSpec};
 use crate::analytic::heap::finite_or_overflow;
 use crate::analytic::plate::Plate as ClosedPlate;
 use crate::error::{check, Range, Result};
@@ -94,56 +92,50 @@ pub fn small_h_error(params: &Params, theta: f64, h: f64, vs: f64) -> Result<f64
     Ok((small_h - exact) / exact)
 }
 
-/// The plate's registration: its fluxes, the immature sliding angle, and its profile.
-pub static FLOW: FlowSpec = FlowSpec {
-    name: "plate",
-    rheology: Rheology::Paper,
-    quantities: &[Quantity::PlateFluxSmallH, Quantity::PlateFlux, Quantity::PlateSlidingAngle],
-    closed_form,
-    general: Some(GeneralPath { paper: general::<PaperClosure>, any: general::<AnyClosure> }),
-    profile: Some(ProfileSpec {
+flow! {
+    /// The plate's registration: its fluxes, the immature sliding angle, and its profile.
+    pub static FLOW = "plate", Rheology::Paper, profile: Some(ProfileSpec {
         inputs: &[Input::Theta, Input::H, Input::Vs],
         method: "numeric: DOP853 on eq. dens, cumulative quadrature on eq. velo",
         depth: false,
         compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
-    }),
-};
+    });
+    PlateFluxSmallH = "plate-flux-small-h", [Theta, H, Vs], Flux, "Q_plate for h/L ≲ 0.2 (eq. qsimp)",
+        closed: flux_small_h_closed;
+    PlateFlux = "plate-flux", [Theta, H, Vs], Flux, "Q_plate, exact flux of a core layer h (eq. qplate)",
+        general: flux;
+    PlateSlidingAngle = "plate-sliding-angle", [Theta, Q], Angle, "α with Q_heap(θ + α) = Q (immature sliding)",
+        general: sliding;
+}
 
 /// θ, h and Vs of a request.
 fn plate_inputs(request: &Request) -> Result<(f64, f64, f64)> {
     Ok((request.need(Input::Theta)?, request.need(Input::H)?, request.need(Input::Vs)?))
 }
 
-fn closed_form(quantity: Quantity, request: &Request) -> Result<Evaluation> {
-    if quantity != Quantity::PlateFluxSmallH {
-        return Err(no_closed_form(quantity));
-    }
+fn flux_small_h_closed(request: &Request) -> Result<Evaluation> {
     let (theta, h, vs) = plate_inputs(request)?;
     let plate = paper(PlateFlow::new(request.params, ClosureSpec::Paper, theta, h, vs)?.closed_form())?;
     finite_or_overflow(plate.flux.value, "plate-flux-small-h", "h or vs (Q grows like h^{5/2} and Vs h)")?;
     Ok(Evaluation::estimated(plate.flux, "small-h form (eq. qsimp)"))
 }
 
-fn general<C: Closure>(quantity: Quantity, closure: &C, request: &Request) -> Result<Evaluation> {
-    Ok(match quantity {
-        Quantity::PlateFlux => {
-            let (theta, h, vs) = plate_inputs(request)?;
-            Evaluation::estimated(
-                PlateFlow::with_closure(closure, theta, h, vs)?.solve()?.flux,
-                "numeric: DOP853 for phi(h), tanh-sinh on eq. qplate",
-            )
-        }
-        Quantity::PlateSlidingAngle => {
-            let theta_max = closure.free_surface_tan_range().1.atan();
-            let flux = |t: f64| Ok(FreeSurface::new(closure, t)?.flux().value);
-            let theta = request.need(Input::Theta)?;
-            let root = sliding_angle(flux, theta, theta_max, request.need(Input::Q)?)?;
-            // α = θ′ − θ carries the rounding of θ′ as well as the root's bracket.
-            let estimate = root.error_estimate + 4.0 * f64::EPSILON * (theta + root.value);
-            Evaluation::solved(root.value, estimate, "numeric: Brent on Q_heap(theta + alpha) = Q")
-        }
-        _ => return Err(no_general_path(quantity)),
-    })
+fn flux<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    let (theta, h, vs) = plate_inputs(request)?;
+    Ok(Evaluation::estimated(
+        PlateFlow::with_closure(closure, theta, h, vs)?.solve()?.flux,
+        "numeric: DOP853 for phi(h), tanh-sinh on eq. qplate",
+    ))
+}
+
+fn sliding<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {
+    let theta_max = closure.free_surface_tan_range().1.atan();
+    let flux = |t: f64| Ok(FreeSurface::new(closure, t)?.flux().value);
+    let theta = request.need(Input::Theta)?;
+    let root = sliding_angle(flux, theta, theta_max, request.need(Input::Q)?)?;
+    // α = θ′ − θ carries the rounding of θ′ as well as the root's bracket.
+    let estimate = root.error_estimate + 4.0 * f64::EPSILON * (theta + root.value);
+    Ok(Evaluation::solved(root.value, estimate, "numeric: Brent on Q_heap(theta + alpha) = Q"))
 }
 
 /// The core layer's profile, 0 ≤ z ≤ h above the slip velocity.

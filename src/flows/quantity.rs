@@ -1,16 +1,22 @@
-//! Every named quantity of the model, one row each ([`Quantity`]), and what evaluating one
-//! gives ([`Evaluation`]).
+//! A named quantity of the model ([`Quantity`]), what it is declared with
+//! ([`QuantitySpec`]), and what evaluating one gives ([`Evaluation`]).
 //!
-//! The `quantities!` macro turns the table into the enum and its lookups (name, inputs,
-//! unit, summary, whether the paper's closure gives it in closed form), so that a quantity
-//! is one row. Which flow computes it is the flow's business: each flow's
-//! [`FlowSpec`](super::spec::FlowSpec) lists its quantities, and [`Quantity::flow`] finds it
-//! in the registry [`crate::flows::ALL`]. Tested by the doctests, `tests/registry.rs` and
-//! every test that evaluates a quantity by name.
+//! A quantity is declared once, in its flow's file, by the `flow!` macro of
+//! [`crate::flows::spec`]: its name, inputs, unit and summary, and the functions that compute
+//! it — in closed form (`closed:`), on the general path for any closure (`general:`), or
+//! both. Which paths it has is which functions are set; nothing dispatches on it by a match,
+//! so there is no fallback arm to miss and no table to keep in step with the flows. Each
+//! declaration is an associated constant, `Quantity::HeapFlux`, and [`Quantity::ALL`]
+//! (in `flows/mod.rs`) gathers them from the registry at compile time.
+//!
+//! Tested by the doctests, `tests/registry.rs` (names unique, every quantity evaluable on
+//! the paths it declares) and every test that evaluates a quantity by name.
 
 use super::estimate::Estimate;
+use super::request::{Request, Rheology};
 use crate::error::{Error, Result};
 use crate::model::inputs::{Input, Inputs, Unit};
+use crate::model::{AnyClosure, PaperClosure};
 use serde::Serialize;
 
 /// The result of one evaluation.
@@ -66,152 +72,166 @@ impl Evaluation {
     }
 }
 
-/// Turns the quantity table into [`Quantity`] and its lookups. A row is
-/// `Variant = "cli-name", [inputs], Unit, PATHS, "summary";` where PATHS says how its flow
-/// computes it: `closed` in closed form only (the paper's closure, or the flow's own model),
-/// `general` on the general path only (for any closure), `both` either way.
-macro_rules! quantities {
-    ($( $variant:ident = $name:literal, [$($input:ident),*], $unit:ident, $form:ident, $summary:literal; )*) => {
-        /// A named quantity of the model.
-        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-        pub enum Quantity {
-            $( #[doc = $summary] $variant, )*
-        }
+/// A quantity computed by closed forms: of the paper's closure, or of its flow's own model.
+pub(crate) type ClosedFn = fn(&Request) -> Result<Evaluation>;
 
-        impl Quantity {
-            /// Every quantity, in the order of docs/quantities.md.
-            pub const ALL: &'static [Quantity] = &[$(Quantity::$variant),*];
-
-            /// The CLI name (`heap-thickness`, …).
-            ///
-            /// ```
-            /// assert_eq!(granshear::eval::Quantity::HeapFlux.name(), "heap-flux");
-            /// ```
-            pub fn name(self) -> &'static str {
-                match self { $(Quantity::$variant => $name,)* }
-            }
-
-            /// The inputs it needs.
-            ///
-            /// ```
-            /// use granshear::eval::{Input, Quantity};
-            /// assert_eq!(Quantity::HeapPhi.inputs(), &[Input::Theta, Input::Z]);
-            /// ```
-            pub fn inputs(self) -> &'static [Input] {
-                match self { $(Quantity::$variant => &[$(Input::$input),*],)* }
-            }
-
-            /// The unit of its value (an angle is radians in the library, degrees in the CLI).
-            ///
-            /// ```
-            /// use granshear::eval::{Quantity, Unit};
-            /// assert_eq!(Quantity::HeapFlux.unit(), Unit::Flux);
-            /// assert_eq!(Quantity::PlaneShearRate.unit().cli(), "√(g/D)");
-            /// ```
-            pub fn unit(self) -> Unit {
-                match self { $(Quantity::$variant => Unit::$unit,)* }
-            }
-
-            /// One line saying what it is.
-            ///
-            /// ```
-            /// assert!(granshear::eval::Quantity::HeapThickness.summary().contains("ltetha"));
-            /// ```
-            pub fn summary(self) -> &'static str {
-                match self { $(Quantity::$variant => $summary,)* }
-            }
-
-            /// Whether the paper's closure (or the flow's own model) gives it in closed form;
-            /// else only the general path does.
-            ///
-            /// ```
-            /// use granshear::eval::Quantity;
-            /// assert!(Quantity::HeapFlux.has_closed_form() && !Quantity::PlateFlux.has_closed_form());
-            /// ```
-            pub fn has_closed_form(self) -> bool {
-                match self { $(Quantity::$variant => quantities!(@closed $form),)* }
-            }
-
-            /// Whether its flow computes it on the general path, for any closure (else only
-            /// the closed form of the paper's closure or of the flow's own model gives it).
-            ///
-            /// ```
-            /// use granshear::eval::Quantity;
-            /// assert!(Quantity::HeapFlux.has_general_path() && !Quantity::HeapThickness.has_general_path());
-            /// ```
-            pub fn has_general_path(self) -> bool {
-                match self { $(Quantity::$variant => quantities!(@general $form),)* }
-            }
-        }
-    };
-    (@closed closed) => { true };
-    (@closed both) => { true };
-    (@closed general) => { false };
-    (@general closed) => { false };
-    (@general both) => { true };
-    (@general general) => { true };
+/// A quantity on the general path, for the paper's closure and for any closure: one generic
+/// function instantiated twice (no indirect call per closure evaluation for the paper's).
+#[derive(Clone, Copy)]
+pub(crate) struct GeneralFn {
+    /// For the paper's closure (statically dispatched).
+    pub(crate) paper: fn(&PaperClosure, &Request) -> Result<Evaluation>,
+    /// For any closure a [`ClosureSpec`](crate::model::ClosureSpec) builds.
+    pub(crate) any: fn(&AnyClosure, &Request) -> Result<Evaluation>,
 }
 
-quantities! {
-    ThetaMin = "theta-min", [], Angle, both, "θmin = atan μ, the lowest flowing angle";
-    ThetaMax = "theta-max", [], Angle, both, "θmax = atan(μ + μT/μN), the highest stationary angle";
-    HeapThickness = "heap-thickness", [Theta], Length, closed, "L(θ), thickness of the flowing layer (eq. ltetha)";
-    HeapPhi = "heap-phi", [Theta, Z], One, both, "φ_heap(z), compaction at depth z (eq. plog)";
-    HeapVelocityFit = "heap-velocity-fit", [Theta, Z], One, closed, "V/V(0) by the paper's fit (eq. vsimpl)";
-    HeapVelocityCoefficient = "heap-velocity-coefficient", [], One, closed, "∫(F/μT)^½ F′ dφ/φ with F0 = μT0 = 1 (eq. vheap), exact series";
-    HeapFluxCoefficient = "heap-flux-coefficient", [], One, closed, "∫(F³/μT)^½ F′ dφ/φ with F0 = μT0 = 1 (eq. qheap), exact series";
-    HeapSurfaceVelocity = "heap-surface-velocity", [Theta], Velocity, both, "V_heap(0), free-surface velocity (eq. vheap)";
-    HeapFlux = "heap-flux", [Theta], Flux, both, "Q_heap, grain volume flux (eq. qheap)";
-    HeapVelocity = "heap-velocity", [Theta, Z], Velocity, general, "V_heap(z), exact velocity at depth z (eq. vprof)";
-    PlateFluxSmallH = "plate-flux-small-h", [Theta, H, Vs], Flux, closed, "Q_plate for h/L ≲ 0.2 (eq. qsimp)";
-    PlateFlux = "plate-flux", [Theta, H, Vs], Flux, general, "Q_plate, exact flux of a core layer h (eq. qplate)";
-    PlateSlidingAngle = "plate-sliding-angle", [Theta, Q], Angle, general, "α with Q_heap(θ + α) = Q (immature sliding)";
-    PlanePressure = "plane-pressure", [Phi0, S], Stress, closed, "P(S), plate pressure without gravity";
-    PlaneShearRate = "plane-shear-rate", [Phi0, S], ShearRate, closed, "dV/dz, uniform shear rate without gravity (0 at rest)";
-    PlaneFriction = "plane-friction", [Phi0, S], One, closed, "S/P, effective friction without gravity";
-    GravityStaticLength = "gravity-static-length", [], Length, closed, "L0 = F0/φM, static compaction length";
-    GravityMovingLength = "gravity-moving-length", [], Length, closed, "L = L0/(1 + μ μN/μT), moving compaction length";
-    GravityPhiStar = "gravity-phi-star", [S], One, both, "φ* with S = μF(φ*)";
-    GravityStaticPhi = "gravity-static-phi", [Phi0, Z], One, closed, "φ0(z), static profile through φ0(0)";
-    GravityMovingPhi = "gravity-moving-phi", [PhiTop, Z], One, closed, "φ(z), moving profile through φ(0)";
-    GravityPhiTopUniform = "gravity-phi-top-uniform", [H, Phi0], One, closed, "φ(0) by mass conservation if the whole layer moves (closed form)";
-    GravityPhiTop = "gravity-phi-top", [H, Phi0, S], One, both, "φ(0) by mass conservation, with localization";
-    GravityPhiBottom = "gravity-phi-bottom", [H, Phi0, S], One, both, "φ(h) at the lower plate, with localization";
-    GravityLocalizationDepth = "gravity-localization-depth", [H, Phi0, S], Length, both, "depth where the shear stops (null if none)";
-    GravityVelocityDrop = "gravity-velocity-drop", [H, Phi0, S], Velocity, general, "V(0) − V(h)";
-    ChutePhiStar = "chute-phi-star", [P], One, both, "φ*, plug compaction, P = F(φ*)";
-    ChutePlugHalfWidth = "chute-plug-half-width", [P], Length, both, "z* = μF(φ*)/φ*, plug half-width";
-    ChuteLayerLength = "chute-layer-length", [], Length, closed, "L* = μT F0/(μN φM), shear-layer length";
-    ChuteLayerWidth = "chute-layer-width", [P, PhiW], Length, both, "zw − z*, shear-layer width from φw";
-    ChutePhi = "chute-phi", [P, Z], One, closed, "φ(z) from the mid-plane (eq. eq:phic)";
-    ChuteVelocityFit = "chute-velocity-fit", [P, PhiW, Z], One, closed, "(V − Vw)/(Vplug − Vw) by the paper's fit (eq. eq:fit)";
-    ChuteVelocityJump = "chute-velocity-jump", [P, PhiW], Velocity, general, "Vplug − Vw across the shear layer";
-    PlaneEffectiveFriction = "plane-effective-friction", [InertialNumber, P], One, general, "μ_eff = S/P = μ + μT I², μN I² = 1 − F/P (eqs. tzzbis, txz), any closure";
-    PlaneEffectiveCompaction = "plane-effective-compaction", [InertialNumber, P], One, general, "φ with μN(φ) I² = 1 − F(φ)/P (eq. tzzbis), any closure";
-    PlaneMaxInertialNumber = "plane-max-inertial-number", [P], One, general, "I_max = ((1 − F(φm)/P)/μN(φm))^½, largest I of a dense state (eq. tzzbis)";
-    MuIPlateVelocity = "mui-plate-velocity", [Theta, H, Z], Velocity, closed, "μ(I) V(z) = ⅔ I_θ √(φ cosθ)(h^{3/2} − z^{3/2}), rough incline (Jop, Forterre & Pouliquen 2006)";
-    MuIPlateSurfaceVelocity = "mui-plate-surface-velocity", [Theta, H], Velocity, closed, "μ(I) V(0) on a rough incline (Jop et al. 2006; checked against Basilisk bagnold_periodic.c)";
-    MuIPlateFlux = "mui-plate-flux", [Theta, H], Flux, closed, "μ(I) Q = ⅖ φ I_θ √(φ cosθ) h^{5/2}, rough incline (Jop et al. 2006)";
-    MuIPlaneShearRate = "mui-plane-shear-rate", [S, P], ShearRate, closed, "μ(I) γ̇ = I√P with μ(I) = S/P, plane shear (0 at rest; Jop et al. 2006)";
-    MuIPlaneFriction = "mui-plane-friction", [S, P], One, closed, "μ(I) = S/P of a stationary plane shear, S < μ2 P (Jop et al. 2006)";
-    MuIChutePlugHalfWidth = "mui-chute-plug-half-width", [P, HalfWidth], Length, closed, "μ(I) x* = μs P/φ, plug half-width of a vertical chute (plane Basilisk bagnoldtube.c)";
-    MuIChuteLayerWidth = "mui-chute-layer-width", [P, HalfWidth], Length, closed, "μ(I) W − x*, sheared-layer width of a vertical chute (plane bagnoldtube.c)";
-    MuIChutePlugVelocity = "mui-chute-plug-velocity", [P, HalfWidth], Velocity, closed, "μ(I) V_plug − Vw = I0 √P L J(0, s_w), vertical chute (plane bagnoldtube.c)";
-    MuIHeapSurfaceVelocity = "mui-heap-surface-velocity", [Theta], Velocity, closed, "μ(I) heap: 0 at rest (tanθ ≤ μs), else no localized stationary state (an error)";
-    NgfPlateVelocity = "ngf-plate-velocity", [Theta, H, Z], Velocity, closed, "NGF V(z) on a rough incline (Kamrin & Koval 2012; steady: erfcx/Dawson closed form, dynamic: BVP)";
-    NgfPlateSurfaceVelocity = "ngf-plate-surface-velocity", [Theta, H], Velocity, closed, "NGF V(0) on a rough incline; → μ(I)'s Bagnold V(0)·(1 − (3/2)ξ/h) as h/ξ → ∞";
-    NgfPlateFlux = "ngf-plate-flux", [Theta, H], Flux, closed, "NGF Q = ∫ φ V dz on a rough incline (Kamrin & Koval 2012)";
-    NgfHStop = "ngf-h-stop", [Theta], Length, closed, "NGF h_stop = (π/2) ξ(tanθ), onset of the dynamic form on a rough incline (Henann & Kamrin 2013, our ξ)";
-    NgfGravityVelocityDrop = "ngf-gravity-velocity-drop", [H, S, P], Velocity, closed, "NGF V(0) − V(h), plane shear with gravity under the upper plate's pressure P (Kamrin & Koval 2012; creeps below z_y)";
-    NgfGravityYieldDepth = "ngf-gravity-yield-depth", [H, S, P], Length, closed, "NGF z_y = (S/μs − P)/φ where μ = S/(P + φz) = μs (null if μ > μs throughout)";
-    NgfGravityCreepLength = "ngf-gravity-creep-length", [H, S, P, Z], Length, closed, "NGF −γ̇/γ̇′ at a depth z below z_y: the creep tail's local decay length (→ ξ(μ) deep down)";
-    NgfChutePlugVelocity = "ngf-chute-plug-velocity", [P, HalfWidth], Velocity, closed, "NGF V_plug − Vw, vertical chute between walls at ±W (Kamrin & Koval 2012)";
-    NgfChuteLayerWidth = "ngf-chute-layer-width", [P, HalfWidth], Length, closed, "NGF wall-layer width: from the wall to where V − Vw is 99 % of V_plug − Vw";
-    DataHStop = "data-h-stop", [Theta], Length, closed, "h_stop(θ) of glass beads, θ1 = 20.9°, θ2 = 32.76°, A = 1.65 (Pouliquen 1999; Forterre & Pouliquen 2003)";
-    DataFlowRuleVelocity = "data-flow-rule-velocity", [Theta, H], Velocity, closed, "ū = β (h/h_stop) √(g h cosθ), β = 0.136 (Pouliquen 1999; Forterre & Pouliquen 2003)";
+/// What a quantity is declared with, in its flow's file (the `flow!` macro).
+pub(crate) struct QuantitySpec {
+    /// Its Rust name (`HeapFlux`), for `Debug`.
+    pub(crate) variant: &'static str,
+    /// Its CLI name (`heap-flux`).
+    pub(crate) name: &'static str,
+    /// The inputs it reads.
+    pub(crate) inputs: &'static [Input],
+    /// The unit of its value.
+    pub(crate) unit: Unit,
+    /// One line saying what it is.
+    pub(crate) summary: &'static str,
+    /// The name of the flow that declares it.
+    pub(crate) flow: &'static str,
+    /// The model of that flow.
+    pub(crate) rheology: Rheology,
+    /// Its closed form, if it has one.
+    pub(crate) closed_form: Option<ClosedFn>,
+    /// Its general path, if it has one.
+    pub(crate) general: Option<GeneralFn>,
+}
+
+/// A named quantity of the model: `Quantity::HeapFlux`, …, [`Quantity::ALL`], or
+/// [`Quantity::from_name`].
+///
+/// ```
+/// use granshear::eval::{Input, Quantity, Unit};
+/// let q = Quantity::HeapFlux;
+/// assert_eq!((q.name(), q.inputs(), q.unit()), ("heap-flux", &[Input::Theta][..], Unit::Flux));
+/// assert_eq!(format!("{q:?}"), "HeapFlux");
+/// assert!(Quantity::ALL.contains(&q));
+/// ```
+#[derive(Clone, Copy)]
+pub struct Quantity(pub(crate) &'static QuantitySpec);
+
+impl PartialEq for Quantity {
+    fn eq(&self, other: &Self) -> bool {
+        // Names are unique (tests/registry.rs); the pointers are equal in practice, but a
+        // constant's data may be duplicated across codegen units, so the name decides.
+        std::ptr::eq(self.0, other.0) || self.0.name == other.0.name
+    }
+}
+
+impl Eq for Quantity {}
+
+impl std::hash::Hash for Quantity {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.0.name.hash(state);
+    }
+}
+
+impl std::fmt::Debug for Quantity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.0.variant)
+    }
+}
+
+impl std::fmt::Display for Quantity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.0.name)
+    }
 }
 
 impl Quantity {
+    /// The CLI name (`heap-thickness`, …).
+    ///
+    /// ```
+    /// assert_eq!(granshear::eval::Quantity::HeapFlux.name(), "heap-flux");
+    /// ```
+    pub fn name(self) -> &'static str {
+        self.0.name
+    }
+
+    /// The inputs it needs.
+    ///
+    /// ```
+    /// use granshear::eval::{Input, Quantity};
+    /// assert_eq!(Quantity::HeapPhi.inputs(), &[Input::Theta, Input::Z]);
+    /// ```
+    pub fn inputs(self) -> &'static [Input] {
+        self.0.inputs
+    }
+
+    /// The unit of its value (an angle is radians in the library, degrees in the CLI).
+    ///
+    /// ```
+    /// use granshear::eval::{Quantity, Unit};
+    /// assert_eq!(Quantity::HeapFlux.unit(), Unit::Flux);
+    /// assert_eq!(Quantity::PlaneShearRate.unit().cli(), "√(g/D)");
+    /// ```
+    pub fn unit(self) -> Unit {
+        self.0.unit
+    }
+
+    /// One line saying what it is.
+    ///
+    /// ```
+    /// assert!(granshear::eval::Quantity::HeapThickness.summary().contains("ltetha"));
+    /// ```
+    pub fn summary(self) -> &'static str {
+        self.0.summary
+    }
+
+    /// The model it belongs to, its flow's.
+    ///
+    /// ```
+    /// use granshear::eval::{Quantity, Rheology};
+    /// assert_eq!(Quantity::MuIPlateFlux.rheology(), Rheology::MuI);
+    /// assert_eq!(Quantity::PlaneEffectiveFriction.rheology(), Rheology::Paper);
+    /// assert_eq!(Quantity::DataHStop.rheology(), Rheology::Data);
+    /// ```
+    pub fn rheology(self) -> Rheology {
+        self.0.rheology
+    }
+
+    /// Whether the paper's closure (or the flow's own model) gives it in closed form;
+    /// else only the general path does.
+    ///
+    /// ```
+    /// use granshear::eval::Quantity;
+    /// assert!(Quantity::HeapFlux.has_closed_form() && !Quantity::PlateFlux.has_closed_form());
+    /// ```
+    pub fn has_closed_form(self) -> bool {
+        self.0.closed_form.is_some()
+    }
+
+    /// Whether it is computed on the general path, for any closure (else only the closed
+    /// form of the paper's closure or of the flow's own model gives it).
+    ///
+    /// ```
+    /// use granshear::eval::Quantity;
+    /// assert!(Quantity::HeapFlux.has_general_path() && !Quantity::HeapThickness.has_general_path());
+    /// ```
+    pub fn has_general_path(self) -> bool {
+        self.0.general.is_some()
+    }
+
+    /// Its closed form, if it has one.
+    pub(crate) fn closed_form(self) -> Option<ClosedFn> {
+        self.0.closed_form
+    }
+
+    /// Its general path, if it has one.
+    pub(crate) fn general(self) -> Option<GeneralFn> {
+        self.0.general
+    }
+
     /// Whether its value is an angle (radians in the library, degrees in the CLI).
     ///
     /// ```

@@ -80,7 +80,7 @@ pub fn relative_error(got: f64, want: f64) -> f64 {
 /// Values valid for every quantity at the default parameters.
 pub fn valid_values(quantity: Quantity) -> Inputs {
     let plane_shear =
-        matches!(quantity, Quantity::PlanePressure | Quantity::PlaneShearRate | Quantity::PlaneFriction);
+        [Quantity::PlanePressure, Quantity::PlaneShearRate, Quantity::PlaneFriction].contains(&quantity);
     // NGF's gravity shear: S/P = 0.5 > μs, a yield depth at 1.03 D in a 20 D layer.
     let ngf_gravity = quantity.name().starts_with("ngf-gravity-");
     let pick = |ngf: f64, other: f64| Some(if ngf_gravity { ngf } else { other });

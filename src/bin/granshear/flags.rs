@@ -5,7 +5,7 @@
 use clap::{Arg, ArgMatches, Command, FromArgMatches};
 use granshear::api::{Name, Settings, Value};
 use granshear::eval::{Input, Inputs, Unit};
-use granshear::flows::spec::FlowSpec;
+use granshear::flows::FlowSpec;
 use granshear::model::inputs::{ParamSpec, MU_I_PARAMETERS, NGF_PARAMETERS, PARAMETERS};
 use granshear::model::mu_i::MuIParams;
 use granshear::model::ngf::NgfParams;
