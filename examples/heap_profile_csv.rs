@@ -26,7 +26,7 @@ fn run() -> std::result::Result<(), Box<dyn std::error::Error>> {
     };
     let heap = HeapFlow::new(&Params::default(), ClosureSpec::Paper, theta_deg.to_radians())?;
     let thickness = heap.closed().map_or(1.0, |closed| closed.thickness());
-    let profile = heap.free_surface()?.profile(&uniform_grid(0.0, 5.0 * thickness, 201))?;
+    let profile = heap.solver()?.profile(&uniform_grid(0.0, 5.0 * thickness, 201))?;
     for warning in &profile.warnings {
         eprintln!("warning: {warning}");
     }

@@ -118,7 +118,7 @@ fn main() -> Result<()> {
     let paper_exact = reference.closed_form().ok_or(Error::InvalidInput {
         name: "closure",
         reason: "the paper's closure has a closed form".to_string(),
-    })?;
+    })??;
     println!("  V(0)    power law {}", show(&own_heap.surface_velocity));
     println!("          paper     {}", show(&paper_heap.surface_velocity));
     println!("          paper     {}", show(&paper_exact.surface_velocity));
@@ -127,8 +127,8 @@ fn main() -> Result<()> {
     println!("          paper     {}", show(&paper_exact.flux));
 
     let depths = [0.0, 1.0, 2.0, 4.0, 8.0, 16.0];
-    let own_profile = own.free_surface()?.profile(&depths)?;
-    let paper_profile = reference.free_surface()?.profile(&depths)?;
+    let own_profile = own.solver()?.profile(&depths)?;
+    let paper_profile = reference.solver()?.profile(&depths)?;
     println!(
         "  profile (V error ≤ {:.1e} / {:.1e}):",
         own_profile.velocity_error, paper_profile.velocity_error
@@ -157,7 +157,7 @@ fn main() -> Result<()> {
     if let (Some(own), Some(paper)) = (own_chute.velocity_jump, paper_chute.velocity_jump) {
         println!("  Vplug−Vw  power law {}\n            paper     {}", show(&own), show(&paper));
     }
-    if let Some(exact) = reference.closed_form() {
+    if let Some(exact) = reference.closed_form().transpose()? {
         println!("  paper, closed form: zw−z* = {}", show(&exact.layer_width));
     }
     Ok(())

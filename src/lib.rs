@@ -9,7 +9,7 @@
 //! ```
 //! use granshear::prelude::*;
 //! let heap = HeapFlow::new(&Params::default(), ClosureSpec::Paper, 25f64.to_radians())?;
-//! let profile = heap.free_surface()?.profile(&[0.0, 1.0, 2.0, 4.0, 8.0])?;
+//! let profile = heap.solver()?.profile(&[0.0, 1.0, 2.0, 4.0, 8.0])?;
 //! println!("{}", profile.to_csv()); // z, φ, u = φM − φ, V, τxz, τzz
 //! # assert!(profile.velocity[0] > profile.velocity[4]);
 //! # Ok::<(), granshear::Error>(())
@@ -104,7 +104,7 @@ pub mod prelude {
     pub use crate::flows::heap::{HeapFlow, HeapSolution};
     pub use crate::flows::plane::{PlaneFlow, PlaneSolution};
     pub use crate::flows::plate::{PlateFlow, PlateSolution};
-    pub use crate::flows::Estimate;
+    pub use crate::flows::{Estimate, FlowProblem};
     pub use crate::model::{
         AnyClosure, Closure, ClosureSpec, Compaction, LinearFrictionClosure, PaperClosure, Params, ShearState,
     };

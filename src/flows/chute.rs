@@ -2,6 +2,7 @@
 //! wall compaction φw, as one problem.
 
 use super::estimate::Estimate;
+use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
 use super::spec::{flow, paper, ProfileCompute, ProfileGrid, ProfileSpec};
@@ -15,9 +16,9 @@ use crate::numeric::profile::Profile;
 /// A chute under pressure P with wall compaction φw, for a closure.
 ///
 /// ```
-/// use granshear::{Params, flows::chute::ChuteFlow, model::ClosureSpec};
+/// use granshear::{Params, flows::{chute::ChuteFlow, FlowProblem}, model::ClosureSpec};
 /// let chute = ChuteFlow::new(&Params::default(), ClosureSpec::Paper, 3.0, 0.55)?;
-/// let (exact, general) = (chute.closed_form().unwrap(), chute.solve()?);
+/// let (exact, general) = (chute.closed_form().unwrap()?, chute.solve()?);
 /// assert!((general.layer_width.value / exact.layer_width.value - 1.0).abs() < 1e-12);
 /// assert!(exact.velocity_jump.is_none() && general.velocity_jump.is_some());
 /// # Ok::<(), granshear::Error>(())
@@ -64,30 +65,36 @@ impl<C: Closure> ChuteFlow<C> {
         Ok(ChuteFlow { closure, pressure, phi_w, closed: None })
     }
 
+    /// The general solver underneath, for profiles.
+    pub fn solver(&self) -> Result<ChuteSolver<'_, C>> {
+        ChuteSolver::new(&self.closure, self.pressure)
+    }
+}
+
+impl<C: Closure> FlowProblem for ChuteFlow<C> {
+    type Solution = ChuteSolution;
+
     /// The closed forms of the paper's closure.
-    pub fn closed_form(&self) -> Option<ChuteSolution> {
-        self.closed.map(|chute| ChuteSolution {
-            plug_compaction: Estimate::exact(chute.plug().phi),
-            plug_half_width: Estimate::exact(chute.plug_half_width()),
-            layer_width: Estimate::exact(chute.layer_width()),
-            velocity_jump: None,
+    fn closed_form(&self) -> Option<Result<ChuteSolution>> {
+        self.closed.map(|chute| {
+            Ok(ChuteSolution {
+                plug_compaction: Estimate::exact(chute.plug().phi),
+                plug_half_width: Estimate::exact(chute.plug_half_width()),
+                layer_width: Estimate::exact(chute.layer_width()),
+                velocity_jump: None,
+            })
         })
     }
 
     /// The general solve: Brent on P = F(φ*), tanh-sinh on eqs. denschute and velochute.
-    pub fn solve(&self) -> Result<ChuteSolution> {
-        let solver = self.general()?;
+    fn solve(&self) -> Result<ChuteSolution> {
+        let solver = self.solver()?;
         Ok(ChuteSolution {
             plug_compaction: Estimate::estimated(solver.plug().phi, solver.plug_error(), 0),
             plug_half_width: plug_half_width_estimate(&solver),
             layer_width: solver.layer_width(self.phi_w)?.into(),
             velocity_jump: Some(solver.velocity_jump(self.phi_w)?.into()),
         })
-    }
-
-    /// The general solver underneath, for profiles.
-    pub fn general(&self) -> Result<ChuteSolver<'_, C>> {
-        ChuteSolver::new(&self.closure, self.pressure)
     }
 }
 

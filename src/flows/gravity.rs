@@ -4,6 +4,7 @@
 //! ([`crate::numeric::gravity::GravityShear`]) are read into.
 
 use super::estimate::Estimate;
+use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
 use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
@@ -19,7 +20,7 @@ use crate::numeric::profile::Profile;
 /// A layer of height h, at rest with φ0(0) at the upper plate, under shear stress S.
 ///
 /// ```
-/// use granshear::{Params, flows::gravity::GravityFlow, model::{ClosureSpec, ShearState}};
+/// use granshear::{Params, flows::{gravity::GravityFlow, FlowProblem}, model::{ClosureSpec, ShearState}};
 /// let flow = GravityFlow::new(&Params::default(), ClosureSpec::Paper, 60.0, 0.55, 0.9)?;
 /// let (exact, general) = (flow.closed_form().unwrap()?, flow.solve()?);
 /// assert_eq!((exact.state, general.state), (ShearState::Localized, ShearState::Localized));
@@ -119,9 +120,18 @@ impl<C: Closure> GravityFlow<C> {
         Ok(GravityFlow { closure, h, phi0, s, params: None })
     }
 
+    /// The general solver underneath, for profiles.
+    pub fn solver(&self) -> Result<GravityShear<'_, C>> {
+        GravityShear::new(&self.closure, self.h, self.phi0, self.s)
+    }
+}
+
+impl<C: Closure> FlowProblem for GravityFlow<C> {
+    type Solution = GravitySolution;
+
     /// The closed-form layer of the paper's closure (closed-form masses, Brent on ln u(0),
     /// which can in principle fail to bracket, hence the inner `Result`).
-    pub fn closed_form(&self) -> Option<Result<GravitySolution>> {
+    fn closed_form(&self) -> Option<Result<GravitySolution>> {
         let params = self.params?;
         Some(
             closed::layer(&params, self.h, self.phi0, self.s)
@@ -130,13 +140,8 @@ impl<C: Closure> GravityFlow<C> {
     }
 
     /// The general solve: Brent on mass conservation, DOP853 on the moving and static laws.
-    pub fn solve(&self) -> Result<GravitySolution> {
-        Ok(GravitySolution::from_general(&self.general()?.solve()?))
-    }
-
-    /// The general solver underneath, for profiles.
-    pub fn general(&self) -> Result<GravityShear<'_, C>> {
-        GravityShear::new(&self.closure, self.h, self.phi0, self.s)
+    fn solve(&self) -> Result<GravitySolution> {
+        Ok(GravitySolution::from_general(&self.solver()?.solve()?))
     }
 }
 

@@ -1,6 +1,7 @@
 //! The heap: a layer flowing down a free surface at angle θ (section 2.1), as one problem.
 
 use super::estimate::Estimate;
+use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
 use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
@@ -15,9 +16,9 @@ use crate::numeric::profile::Profile;
 /// A heap at angle θ for a closure.
 ///
 /// ```
-/// use granshear::{Params, flows::heap::HeapFlow, model::ClosureSpec};
+/// use granshear::{Params, flows::{heap::HeapFlow, FlowProblem}, model::ClosureSpec};
 /// let heap = HeapFlow::new(&Params::default(), ClosureSpec::Paper, 0.45)?;
-/// let (exact, general) = (heap.closed_form().unwrap(), heap.solve()?);
+/// let (exact, general) = (heap.closed_form().unwrap()?, heap.solve()?);
 /// assert!((general.flux.value / exact.flux.value - 1.0).abs() < 1e-12);
 /// assert!(general.flux.error_estimate.is_some() && exact.flux.error_estimate.is_none());
 /// # Ok::<(), granshear::Error>(())
@@ -57,7 +58,7 @@ impl<C: Closure> HeapFlow<C> {
     /// Any closure (no closed form).
     ///
     /// ```
-    /// use granshear::{Params, flows::heap::HeapFlow, model::PaperClosure};
+    /// use granshear::{Params, flows::{heap::HeapFlow, FlowProblem}, model::PaperClosure};
     /// let closure = PaperClosure::new(Params::default())?;
     /// let heap = HeapFlow::with_closure(&closure, 0.45)?;
     /// assert!(heap.closed_form().is_none() && heap.solve()?.flux.value > 0.0);
@@ -68,28 +69,34 @@ impl<C: Closure> HeapFlow<C> {
         Ok(HeapFlow { closure, theta, closed: None })
     }
 
-    /// The closed forms (eqs. vheap, qheap in exact series form), for the paper's closure.
-    pub fn closed_form(&self) -> Option<HeapSolution> {
-        self.closed.map(|heap| HeapSolution {
-            surface_velocity: Estimate::exact(heap.surface_velocity()),
-            flux: Estimate::exact(heap.flux()),
-        })
-    }
-
-    /// The general solve: tanh-sinh on eqs. vheap and qheap for the closure.
-    pub fn solve(&self) -> Result<HeapSolution> {
-        let surface = self.free_surface()?;
-        Ok(HeapSolution { surface_velocity: surface.surface_velocity().into(), flux: surface.flux().into() })
-    }
-
     /// The general solver underneath, for profiles and values at a depth.
-    pub fn free_surface(&self) -> Result<FreeSurface<'_, C>> {
+    pub fn solver(&self) -> Result<FreeSurface<'_, C>> {
         FreeSurface::new(&self.closure, self.theta)
     }
 
     /// The closed form underneath, for the paper's closure.
     pub fn closed(&self) -> Option<&ClosedHeap> {
         self.closed.as_ref()
+    }
+}
+
+impl<C: Closure> FlowProblem for HeapFlow<C> {
+    type Solution = HeapSolution;
+
+    /// The closed forms (eqs. vheap, qheap in exact series form), for the paper's closure.
+    fn closed_form(&self) -> Option<Result<HeapSolution>> {
+        self.closed.map(|heap| {
+            Ok(HeapSolution {
+                surface_velocity: Estimate::exact(heap.surface_velocity()),
+                flux: Estimate::exact(heap.flux()),
+            })
+        })
+    }
+
+    /// The general solve: tanh-sinh on eqs. vheap and qheap for the closure.
+    fn solve(&self) -> Result<HeapSolution> {
+        let surface = self.solver()?;
+        Ok(HeapSolution { surface_velocity: surface.surface_velocity().into(), flux: surface.flux().into() })
     }
 }
 

@@ -6,11 +6,13 @@
 //! (`new` from [`Params`](crate::Params) and a [`ClosureSpec`](crate::model::ClosureSpec),
 //! or `with_closure` from any [`Closure`](crate::model::Closure)); then
 //!
-//! - `closed_form()` gives the paper's closed form, infallibly, as `Some` when the closure
-//!   is the paper's (`None` otherwise: there is no closed form to give);
+//! - `closed_form()` gives the paper's closed form, as `Some` when the closure is the
+//!   paper's (`None` otherwise: there is no closed form to give);
 //! - `solve()` gives the general-closure solution, for any closure;
+//! - `solver()` (heap, plate, gravity, chute) is the general solver underneath, for profiles
+//!   and values at a depth;
 //!
-//! and both return the same solution type, whose [`Estimate`]s carry an error estimate
+//! the first two through the one trait [`FlowProblem`], both returning the same solution type, whose [`Estimate`]s carry an error estimate
 //! where the method gives one (closed forms in floating point give none). Tested by the
 //! doctests here (closed form against general solve for the paper's closure) and through
 //! `granshear::eval`, which computes every flow quantity with them.
@@ -35,11 +37,13 @@ pub mod mu_i;
 pub mod ngf;
 pub mod plane;
 pub mod plate;
+mod problem;
 pub(crate) mod quantity;
 pub(crate) mod request;
 mod spec;
 
 pub use estimate::Estimate;
+pub use problem::FlowProblem;
 use quantity::Quantity;
 pub use request::Request;
 pub(crate) use spec::{flow, no_general_path};

@@ -4,6 +4,7 @@
 //! γ̇ = μT^{−1/2} (S − μP)^{1/2} where S > μF, else P = F and γ̇ = 0.
 
 use super::estimate::Estimate;
+use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
 use super::spec::{flow, paper, ProfileCompute, ProfileGrid, ProfileSpec};
@@ -18,9 +19,9 @@ use crate::numeric::profile::Profile;
 /// Plane shear of a layer at φ0 under S, for a closure.
 ///
 /// ```
-/// use granshear::{Params, flows::plane::PlaneFlow, model::ClosureSpec};
+/// use granshear::{Params, flows::{plane::PlaneFlow, FlowProblem}, model::ClosureSpec};
 /// let plane = PlaneFlow::new(&Params::default(), ClosureSpec::Paper, 0.6, 1.5)?;
-/// let (exact, general) = (plane.closed_form().unwrap(), plane.solve());
+/// let (exact, general) = (plane.closed_form().unwrap()?, plane.solve()?);
 /// assert!((general.pressure.value / exact.pressure.value - 1.0).abs() < 1e-14);
 /// assert!((general.shear_rate.value / exact.shear_rate.value - 1.0).abs() < 1e-14);
 /// # Ok::<(), granshear::Error>(())
@@ -67,18 +68,24 @@ impl<C: Closure> PlaneFlow<C> {
         let compaction = Compaction::from_phi(closure.phi_max(), phi0);
         Ok(PlaneFlow { closure, compaction, s, closed: None })
     }
+}
+
+impl<C: Closure> FlowProblem for PlaneFlow<C> {
+    type Solution = PlaneSolution;
 
     /// The closed forms of the paper's closure.
-    pub fn closed_form(&self) -> Option<PlaneSolution> {
-        self.closed.map(|plane| PlaneSolution {
-            pressure: Estimate::exact(plane.pressure()),
-            shear_rate: Estimate::exact(plane.shear_rate()),
-            friction: Estimate::exact(plane.friction()),
+    fn closed_form(&self) -> Option<Result<PlaneSolution>> {
+        self.closed.map(|plane| {
+            Ok(PlaneSolution {
+                pressure: Estimate::exact(plane.pressure()),
+                shear_rate: Estimate::exact(plane.shear_rate()),
+                friction: Estimate::exact(plane.friction()),
+            })
         })
     }
 
-    /// The algebraic balance for any closure (see the module docs); it cannot fail.
-    pub fn solve(&self) -> PlaneSolution {
+    /// The algebraic balance for any closure (see the module docs); it does not fail.
+    fn solve(&self) -> Result<PlaneSolution> {
         let (cl, c, s) = (&self.closure, self.compaction, self.s);
         let rest = cl.contact_stress(c);
         let (pressure, rate) = if s <= cl.friction(c) * rest {
@@ -88,11 +95,11 @@ impl<C: Closure> PlaneFlow<C> {
             let pressure = (ratio * s + rest) / (1.0 + cl.friction(c) * ratio);
             (pressure, cl.shear_mobility(c) * (s - cl.friction(c) * pressure).max(0.0).sqrt())
         };
-        PlaneSolution {
+        Ok(PlaneSolution {
             pressure: Estimate::exact(pressure),
             shear_rate: Estimate::exact(rate),
             friction: Estimate::exact(s / pressure),
-        }
+        })
     }
 }
 

@@ -3,6 +3,7 @@
 //! an approximation; the general solve integrates the exact flux (eq. qplate).
 
 use super::estimate::Estimate;
+use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
 use super::spec::{flow, paper, ProfileCompute, ProfileGrid, ProfileSpec};
@@ -18,9 +19,9 @@ use crate::numeric::profile::Profile;
 /// A plate at θ with a core layer of height h sliding at Vs, for a closure.
 ///
 /// ```
-/// use granshear::{Params, flows::plate::PlateFlow, model::ClosureSpec};
+/// use granshear::{Params, flows::{plate::PlateFlow, FlowProblem}, model::ClosureSpec};
 /// let plate = PlateFlow::new(&Params::default(), ClosureSpec::Paper, 0.45, 0.05, 0.0)?;
-/// let (small_h, exact) = (plate.closed_form().unwrap().flux, plate.solve()?.flux);
+/// let (small_h, exact) = (plate.closed_form().unwrap()?.flux, plate.solve()?.flux);
 /// assert!((small_h.value / exact.value - 1.0).abs() < 0.05); // eq. qsimp holds for h ≪ L
 /// # Ok::<(), granshear::Error>(())
 /// ```
@@ -63,15 +64,23 @@ impl<C: Closure> PlateFlow<C> {
         Ok(PlateFlow { closure, theta, h, vs, closed: None })
     }
 
+    /// The general solver underneath (the free surface at θ), for profiles.
+    pub fn solver(&self) -> Result<FreeSurface<'_, C>> {
+        FreeSurface::new(&self.closure, self.theta)
+    }
+}
+
+impl<C: Closure> FlowProblem for PlateFlow<C> {
+    type Solution = PlateSolution;
+
     /// The small-h flux (eq. qsimp), for the paper's closure.
-    pub fn closed_form(&self) -> Option<PlateSolution> {
-        self.closed.map(|plate| PlateSolution { flux: Estimate::exact(plate.flux_small_h()) })
+    fn closed_form(&self) -> Option<Result<PlateSolution>> {
+        self.closed.map(|plate| Ok(PlateSolution { flux: Estimate::exact(plate.flux_small_h()) }))
     }
 
     /// The exact flux (eq. qplate): DOP853 for φ(h), tanh-sinh for the integral.
-    pub fn solve(&self) -> Result<PlateSolution> {
-        let flux = FreeSurface::new(&self.closure, self.theta)?.plate_flux(self.h, self.vs)?;
-        Ok(PlateSolution { flux: flux.into() })
+    fn solve(&self) -> Result<PlateSolution> {
+        Ok(PlateSolution { flux: self.solver()?.plate_flux(self.h, self.vs)?.into() })
     }
 }
 
