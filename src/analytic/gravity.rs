@@ -8,7 +8,7 @@
 //! φ < φ*, where S = μF(φ*); when the moving profile would pass φ* above the lower plate
 //! the shear localizes. Here: the lengths, φ*, the two profiles, the mass-conserving φ(0)
 //! of a layer that moves all the way down ([`phi_top_uniform`]) and of a localized layer
-//! ([`layer`], the reading of `numeric::gravity` in closed-form pieces).
+//! ([`layer`], the reading of `numeric::flows::gravity` in closed-form pieces).
 
 use super::{check_depth, logistic};
 use crate::error::{check, Error, Range, Result};
@@ -174,7 +174,7 @@ pub struct LayerErrors {
 
 /// φ(0), φ(h) and the localization depth of a layer of height h at rest with φ0(0) =
 /// `phi0`, under shear stress S, for the paper's closure: the reading of
-/// [`crate::numeric::gravity`] (the layer moves down to where its profile reaches φ*,
+/// [`crate::numeric::flows::gravity`] (the layer moves down to where its profile reaches φ*,
 /// rests below and follows the static law from φ*; the mass of the composite layer equals
 /// the mass at rest), with every piece in closed form.
 ///
@@ -253,14 +253,26 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
     // ln u(0) − ln u* and φ(0)/φ*, thin layers near φM lost up to 3.6e-4 of z_loc.
     // ln(φ(0)/φ*) = ln(1 − (u(0) − u*)/φ*) = ln1p(−u* expm1(d)/φ*).
     // u(0) − u* = u* expm1(d), or u(0) = e^{ln u* + d} itself where u* has underflowed.
-    let gap_excess =
-        |d: f64| if star.gap > 1e-290 { star.gap * d.exp_m1() } else { (log_star_gap + d).exp() - star.gap };
+    let gap_excess = |d: f64| {
+        if star.gap > 1e-290 {
+            star.gap * exp_minus_one(d)
+        } else {
+            (log_star_gap + d).exp() - star.gap
+        }
+    };
     let log_phi_ratio = |d: f64| (-gap_excess(d) / star.phi).ln_1p();
-    let depth_of = |d: f64| l * (d - log_phi_ratio(d));
+    // The balance's two terms at d, the moving part's L ln(φ(0)/φ*) and the static part's
+    // L0 (ln(1 − u*(1 − e^{−D/L0})/φM) − rest deficit), with ln(φ(0)/φ*) computed once for
+    // both the term and the depth z_loc = L (d − ln(φ(0)/φ*)).
+    let terms = |d: f64| {
+        let ratio = log_phi_ratio(d);
+        let rest = (h - l * (d - ratio)).max(0.0);
+        let static_deficit = (star.gap * exp_minus_one(-rest / l0) / p.phi_max).ln_1p();
+        (l * ratio, l0 * static_deficit, l0 * (static_deficit - rest_deficit))
+    };
     let excess = |d: f64| {
-        let rest = (h - depth_of(d)).max(0.0);
-        let static_deficit = (star.gap * (-rest / l0).exp_m1() / p.phi_max).ln_1p();
-        l * log_phi_ratio(d) + l0 * (static_deficit - rest_deficit)
+        let (moving, _, resting) = terms(d);
+        moving + resting
     };
     // The top whose moving profile reaches φ* exactly at h: a(0) = a* e^{h/L}, so
     // d = ln(u(0)/u*) = h/L + ln(φM/φ*) − ln(1 + a(0)).
@@ -283,17 +295,16 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
         .map_err(|e| Error::NoSolution(format!("no top compaction conserves mass: {e}")))?;
     let log_top_gap = log_star_gap + root.value;
     let top = Compaction::from_gap(p.phi_max, log_top_gap.exp());
-    let depth = depth_of(root.value).clamp(0.0, h);
+    let d = root.value;
+    let (moving, static_term, resting) = terms(d);
+    let depth = (l * (d - log_phi_ratio(d))).clamp(0.0, h);
     let bottom = logistic::profile(p.phi_max, star, (h - depth) / l0);
     // The balance is a sum of terms each rounded to a few ε of its size: that noise over
-    // the balance's slope (a secant) bounds how far rounding moves the root, beyond Brent's
-    // bracket. 16ε covers the ln1p/expm1 chains of each term.
-    let d = root.value;
-    let static_term = excess(d) - l * log_phi_ratio(d) + l0 * rest_deficit;
-    let noise =
-        16.0 * f64::EPSILON * (l * log_phi_ratio(d).abs() + l0 * rest_deficit.abs() + static_term.abs());
+    // the balance's slope (a forward secant) bounds how far rounding moves the root, beyond
+    // Brent's bracket. 16ε covers the ln1p/expm1 chains of each term.
+    let noise = 16.0 * f64::EPSILON * (moving.abs() + l0 * rest_deficit.abs() + static_term.abs());
     let step = 1e-7 * d.abs().max(1e-3);
-    let slope = ((excess(d + step) - excess(d - step)) / (2.0 * step)).abs();
+    let slope = ((excess(d + step) - (moving + resting)) / step).abs();
     let conditioned = if slope > 0.0 && (noise / slope).is_finite() { noise / slope } else { 0.0 };
     let d_error = root.error_estimate.abs() + conditioned;
     let depth_error = l * p.phi_max / top.phi * d_error + 8.0 * f64::EPSILON * (l * (d.abs() + 1.0) + depth);
@@ -312,6 +323,18 @@ pub fn layer(p: &Params, h: f64, phi0: f64, s: f64) -> Result<GravityLayer> {
             localization_depth: depth_error,
         }),
     })
+}
+
+/// e^x − 1 to 3ε relative: `exp_m1` where it matters (|x| < 1/2, where e^x − 1 cancels),
+/// else e^x − 1 itself, whose relative error there is ≤ ε e^x/|e^x − 1| + ε/2 ≤ 2.6ε.
+/// The mass balance calls it twice per evaluation, and libm's `exp` costs about half of
+/// `expm1`: most of the localized layer's time is these calls.
+fn exp_minus_one(x: f64) -> f64 {
+    if x.abs() < 0.5 {
+        x.exp_m1()
+    } else {
+        x.exp() - 1.0
+    }
 }
 
 /// ln(1 + e^x) without overflow or loss of digits for either sign of x.

@@ -282,8 +282,11 @@ impl Heap {
         params.validate()?;
         check_friction_below_vertical(params.mu)?;
         let params = *params;
-        let range = Range::open(params.mu.atan(), tan_theta_max(&params).to_f64().atan()).as_angle();
-        let out = || Error::out_of_range("theta", theta, range, "(theta_min, theta_max)");
+        // The printed range costs two atans: built only for the error.
+        let out = || {
+            let range = Range::open(params.mu.atan(), tan_theta_max(&params).to_f64().atan()).as_angle();
+            Error::out_of_range("theta", theta, range, "(theta_min, theta_max)")
+        };
         // tan is monotone on (0, π/2), so the exact signs of tanθ − μ and tanθmax − tanθ
         // decide membership, even where atan has rounded the printed bounds.
         check("theta", theta, Range::open(0.0, std::f64::consts::FRAC_PI_2).as_angle(), "")
