@@ -15,8 +15,8 @@
 mod quadrature_crate;
 use criterion::{black_box, BenchmarkId, Criterion};
 use granshear::model::PaperClosure;
-use granshear::numeric::free_surface::FreeSurface;
-use granshear::numeric::gravity::GravityShear;
+use granshear::numeric::flows::free_surface::FreeSurface;
+use granshear::numeric::flows::gravity::GravityShear;
 use granshear::numeric::ode::Dop853;
 use granshear::numeric::quad::TanhSinh;
 use granshear::report::figure::{Figure, Panel, Role, Series};

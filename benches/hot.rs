@@ -15,9 +15,9 @@ use granshear::analytic::{
 };
 use granshear::api::{PreparedEval, Settings};
 use granshear::model::PaperClosure;
-use granshear::numeric::chute::ChuteSolver;
-use granshear::numeric::free_surface::FreeSurface;
-use granshear::numeric::gravity::GravityShear;
+use granshear::numeric::flows::chute::ChuteSolver;
+use granshear::numeric::flows::free_surface::FreeSurface;
+use granshear::numeric::flows::gravity::GravityShear;
 use granshear::Params;
 use std::fmt::Write as _;
 use std::path::Path;

@@ -5,7 +5,7 @@
 use criterion::black_box;
 use granshear::analytic::{gravity, heap::Heap};
 use granshear::model::PaperClosure;
-use granshear::numeric::free_surface::FreeSurface;
+use granshear::numeric::flows::free_surface::FreeSurface;
 use granshear::Params;
 
 mod common;

@@ -3,7 +3,7 @@
 //! Rust's `{}` never uses an exponent (`4.9185e-19` prints as 36 characters) and `{:e}`
 //! always does (`0.5` prints as `5e-1`); both print the shortest digits that round-trip.
 //! [`shortest`] takes whichever text is shorter, so CSV cells stay short at any magnitude
-//! and parse back bit for bit. Both the profile CSV (`numeric::profile`) and the figure
+//! and parse back bit for bit. Both the profile CSV (`numeric::flows::profile`) and the figure
 //! CSV (`report::figure`) use it, and [`csv_text`], the one CSV writer (the `csv` crate); tested by its doctest and `tests/figures.rs` (round trip
 //! of random bit patterns).
 //!

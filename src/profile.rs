@@ -11,7 +11,7 @@ use crate::error::{check, Error, Range, Result};
 use crate::eval::{refuse_unused, Input, Inputs, Options, Rheology};
 use crate::flows::{FlowSpec, ProfileCompute, ProfileGrid, ProfileSpec, Request};
 use crate::model::{PaperClosure, Params};
-use crate::numeric::profile::Profile;
+use crate::numeric::flows::profile::Profile;
 
 /// A flow that has a profile.
 ///

@@ -7,7 +7,7 @@ mod common;
 
 use granshear::analytic::gravity;
 use granshear::model::PaperClosure;
-use granshear::numeric::gravity::{GravityShear, ShearState};
+use granshear::numeric::flows::gravity::{GravityShear, ShearState};
 use granshear::Params;
 
 fn sets() -> Vec<Params> {

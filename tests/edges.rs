@@ -6,7 +6,7 @@ mod common;
 
 use granshear::eval::{evaluate_with, Inputs, Options, Quantity};
 use granshear::model::PaperClosure;
-use granshear::numeric::free_surface::FreeSurface;
+use granshear::numeric::flows::free_surface::FreeSurface;
 use granshear::Params;
 use serde::Deserialize;
 
@@ -159,7 +159,7 @@ fn deep_depths_are_reached_or_refused_never_nan() {
 
 #[test]
 fn deep_gravity_layer_keeps_its_weight_and_solves() {
-    use granshear::numeric::gravity::GravityShear;
+    use granshear::numeric::flows::gravity::GravityShear;
     let p = Params::default();
     let closure = PaperClosure::new(p).unwrap();
     // At rest deep down, τzz = F(φ) with dτzz/dz = φ → φM: over the static logistic

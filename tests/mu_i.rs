@@ -189,7 +189,7 @@ fn chute_velocities_match_the_quadrature_reference() {
 #[test]
 fn friction_law_matches_the_findroot_reference() {
     use granshear::model::PaperClosure;
-    use granshear::numeric::friction_law;
+    use granshear::numeric::flows::friction_law;
     use granshear::Params;
     let state = |p: &Params, i: &std::collections::HashMap<String, f64>| {
         friction_law::plane_effective_friction(&PaperClosure::new(*p).unwrap(), i["i"], i["p"]).unwrap()
@@ -230,7 +230,7 @@ fn friction_law_matches_the_findroot_reference() {
 /// 0.01°); calibrated to the glass beads, μ = μs and μ + μT/μN = μ2 give 20.9° and 32.76°.
 #[test]
 fn calibration_maps_the_two_angles() {
-    use granshear::numeric::friction_law::calibrated_params;
+    use granshear::numeric::flows::friction_law::calibrated_params;
     use granshear::Params;
     let angles = |p: &Params| (p.mu.atan().to_degrees(), (p.mu + 1.0 / p.dilatancy).atan().to_degrees());
     let (low, high) = angles(&Params::default());

@@ -2,7 +2,7 @@
 
 use granshear::analytic::chute::{self, VerticalChute};
 use granshear::model::PaperClosure;
-use granshear::numeric::chute::ChuteSolver;
+use granshear::numeric::flows::chute::ChuteSolver;
 use granshear::Params;
 
 fn sets() -> [Params; 3] {

@@ -2,7 +2,7 @@
 
 use granshear::analytic::heap::{self, Heap};
 use granshear::model::{Closure, PaperClosure};
-use granshear::numeric::free_surface::FreeSurface;
+use granshear::numeric::flows::free_surface::FreeSurface;
 use granshear::Params;
 
 fn sets() -> Vec<Params> {

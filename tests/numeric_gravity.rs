@@ -3,7 +3,7 @@
 
 use granshear::analytic::gravity;
 use granshear::model::{Closure, PaperClosure};
-use granshear::numeric::gravity::{GravityShear, ShearState};
+use granshear::numeric::flows::gravity::{GravityShear, ShearState};
 use granshear::Params;
 
 fn sets() -> Vec<Params> {

@@ -109,7 +109,7 @@ fn numeric_flow_references() {
 #[test]
 fn heap_profiles_match_the_reference_at_every_point_to_1e_12() {
     use granshear::model::PaperClosure;
-    use granshear::numeric::free_surface::FreeSurface;
+    use granshear::numeric::flows::free_surface::FreeSurface;
     use std::collections::BTreeMap;
     let reference = load("numeric-heap-velocity");
     // One profile per (set, θ): all its depths in one ODE pass and one cumulative sweep.

@@ -9,7 +9,7 @@
 //!   tends to F0 ln(φ(0)/φM)/λ and F0 ln(φ0/φM), so φ(0)/φM → (φ0/φM)^λ, corrected by
 //!   (1 + λ u0 e^{−h/L0}/φ0).
 //! - h ≫ L at fixed S: the moving profile must pass φ* at some finite depth, so a thick
-//!   layer always localizes (our reading, [`crate::numeric::gravity`]). The moving part's
+//!   layer always localizes (our reading, [`crate::numeric::flows::gravity`]). The moving part's
 //!   deficit is then F0 ln(φ(0)/φ*)/λ and the resting part's F0 ln(φ*/φM), so
 //!   φ(0)/φ* → (φ0/φ*)^λ, corrected by (1 + λ e^{−h/L0}(u0/φ0 − (u*/φ*) e^{z_loc/L0})).
 //!   The paper's limit (φ0/φM)^λ is the S → ∞ end of this one.

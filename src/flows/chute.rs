@@ -10,8 +10,8 @@ use crate::analytic::chute::{self as closed, VerticalChute};
 use crate::error::Result;
 use crate::model::inputs::Input;
 use crate::model::{AnyClosure, Closure, ClosureSpec, PaperClosure, Params};
-use crate::numeric::chute::ChuteSolver;
-use crate::numeric::profile::Profile;
+use crate::numeric::flows::chute::ChuteSolver;
+use crate::numeric::flows::profile::Profile;
 
 /// A chute under pressure P with wall compaction φw, for a closure.
 ///

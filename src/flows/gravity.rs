@@ -1,7 +1,7 @@
 //! Plane shear with gravity (section "With gravity"), as one problem, and its one answer
 //! type, [`GravitySolution`], which both the closed-form layer
 //! ([`crate::analytic::gravity::layer`]) and the general solve
-//! ([`crate::numeric::gravity::GravityShear`]) are read into.
+//! ([`crate::numeric::flows::gravity::GravityShear`]) are read into.
 
 use super::estimate::Estimate;
 use super::problem::FlowProblem;
@@ -14,8 +14,8 @@ use crate::model::inputs::Input;
 use crate::model::{
     loose_top_warning, AnyClosure, Closure, ClosureSpec, Compaction, PaperClosure, Params, ShearState,
 };
-use crate::numeric::gravity::{phi_star_estimated, GravityShear, GravityShearSolution};
-use crate::numeric::profile::Profile;
+use crate::numeric::flows::gravity::{phi_star_estimated, GravityShear, GravityShearSolution};
+use crate::numeric::flows::profile::Profile;
 
 /// A layer of height h, at rest with φ0(0) at the upper plate, under shear stress S.
 ///

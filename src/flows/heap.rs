@@ -9,9 +9,9 @@ use crate::analytic::heap::{self as closed_heap, Heap as ClosedHeap};
 use crate::error::{check, Range, Result};
 use crate::model::inputs::Input;
 use crate::model::{AnyClosure, Closure, ClosureSpec, PaperClosure, Params};
-use crate::numeric::free_surface::FreeSurface;
+use crate::numeric::flows::free_surface::FreeSurface;
+use crate::numeric::flows::profile::Profile;
 use crate::numeric::grid::uniform_grid;
-use crate::numeric::profile::Profile;
 
 /// A heap at angle θ for a closure.
 ///

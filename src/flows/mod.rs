@@ -29,7 +29,7 @@
 //! way, with closed forms only.
 
 pub mod chute;
-pub mod estimate;
+mod estimate;
 pub mod glass_beads;
 pub mod gravity;
 pub mod heap;

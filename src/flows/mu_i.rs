@@ -12,7 +12,7 @@ use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
 use crate::analytic::mu_i::{chute::Chute, heap, incline::Incline, plane::PlaneShear};
 use crate::error::Result;
 use crate::model::inputs::Input;
-use crate::numeric::profile::Profile;
+use crate::numeric::flows::profile::Profile;
 
 /// Why a profile of μ(I) takes no closure.
 const NO_CLOSURE: &str = "mu(I) takes no closure of the paper's model";

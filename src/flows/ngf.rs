@@ -21,7 +21,7 @@ use crate::model::inputs::Input;
 use crate::model::ngf::NgfForm;
 use crate::numeric::flows::ngf::{dynamic_incline, dynamic_incline_profile, h_stop, InclineSolution};
 use crate::numeric::flows::ngf_confined::{Confined, Solved};
-use crate::numeric::profile::Profile;
+use crate::numeric::flows::profile::Profile;
 
 /// Why a profile of the nonlocal fluidity takes no closure.
 const NO_CLOSURE: &str = "NGF takes no closure of the paper's model";

@@ -12,9 +12,9 @@ use crate::analytic::plane::PlaneShear;
 use crate::error::{check, Range, Result};
 use crate::model::inputs::Input;
 use crate::model::{AnyClosure, Closure, ClosureSpec, Compaction, Params};
-use crate::numeric::friction_law::{max_inertial_number, plane_effective_friction};
+use crate::numeric::flows::friction_law::{max_inertial_number, plane_effective_friction};
+use crate::numeric::flows::profile::Profile;
 use crate::numeric::grid::uniform_grid;
-use crate::numeric::profile::Profile;
 
 /// Plane shear of a layer at φ0 under S, for a closure.
 ///

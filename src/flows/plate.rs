@@ -12,9 +12,9 @@ use crate::analytic::plate::Plate as ClosedPlate;
 use crate::error::{check, Range, Result};
 use crate::model::inputs::Input;
 use crate::model::{AnyClosure, Closure, ClosureSpec, PaperClosure, Params};
-use crate::numeric::free_surface::{sliding_angle, FreeSurface};
+use crate::numeric::flows::free_surface::{sliding_angle, FreeSurface};
+use crate::numeric::flows::profile::Profile;
 use crate::numeric::grid::uniform_grid;
-use crate::numeric::profile::Profile;
 
 /// A plate at θ with a core layer of height h sliding at Vs, for a closure.
 ///

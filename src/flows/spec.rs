@@ -21,7 +21,7 @@ use super::request::{Request, Rheology};
 use crate::error::{Error, Result};
 use crate::model::inputs::Input;
 use crate::model::{AnyClosure, PaperClosure};
-use crate::numeric::profile::Profile;
+use crate::numeric::flows::profile::Profile;
 
 /// Declares a flow and its quantities, once each (see the module docs):
 ///

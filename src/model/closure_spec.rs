@@ -137,7 +137,7 @@ impl AnyClosure {
     ///
     /// ```
     /// use granshear::{Params, model::{Closure, ClosureSpec}};
-    /// use granshear::numeric::free_surface::FreeSurface;
+    /// use granshear::numeric::flows::free_surface::FreeSurface;
     /// let any = ClosureSpec::Paper.build(&Params::default())?;
     /// let closure: &dyn Closure = any.as_dyn();
     /// let flux = FreeSurface::new(closure, 0.45)?.flux().value;

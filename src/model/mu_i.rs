@@ -18,7 +18,7 @@
 //!
 //! with ρp the grain density. In granshear's units (D = g = ρp = 1, docs/MODEL.md) I = γ̇/√P,
 //! the same I for which the paper's eq. (tzz) reads μN I² = 1 − F/P (see
-//! `numeric::friction_law`). The bulk fraction φ enters only through the weight of the
+//! `numeric::flows::friction_law`). The bulk fraction φ enters only through the weight of the
 //! medium (bulk density φ ρp). Jop et al.'s glass-bead values are the defaults:
 //! μs = tan 20.9°, μ2 = tan 32.76°, I0 = 0.279 (their Fig. 2, fitted to Pouliquen's h_stop
 //! data), φ = 0.6.

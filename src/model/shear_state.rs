@@ -1,6 +1,6 @@
 //! What plane shear with gravity has in common between its closed form
 //! ([`crate::analytic::gravity`]) and its general-closure solver
-//! ([`crate::numeric::gravity`]): how the layer responds to the shear stress, and the
+//! ([`crate::numeric::flows::gravity`]): how the layer responds to the shear stress, and the
 //! warning both give when mass conservation loosens the top below φm. Kept in the model
 //! so that the two solvers, one layer up, share it without importing each other; tested
 //! through both (`tests/analytic_gravity_layer.rs`, `tests/numeric_gravity.rs`).

@@ -11,8 +11,8 @@
 //!
 //! The building blocks know nothing of the model (no `crate::model` import); the flow
 //! solvers of [`flows`] (free surface, gravity shear, chute, and the [`profile::Profile`]
-//! they return) sit one layer up, on top of the model. Their old paths
-//! `numeric::{free_surface, gravity, chute, profile}` stay valid as re-exports.
+//! they return) sit one layer up, on top of the model, at one path each
+//! (`numeric::flows::free_surface`, …).
 //!
 //! All three exist because the crates we measured lose digits exactly where granshear's
 //! integrands and equations are delicate (`quadrature` 0.1.2 cuts its transform short of
@@ -34,5 +34,3 @@ pub mod grid;
 pub mod ode;
 pub mod quad;
 pub mod roots;
-
-pub use flows::{chute, free_surface, friction_law, gravity, profile};

@@ -15,9 +15,9 @@ use granshear::asymptotics::{
     Asymptote,
 };
 use granshear::model::{Closure, PaperClosure};
-use granshear::numeric::chute::ChuteSolver;
-use granshear::numeric::free_surface::FreeSurface;
-use granshear::numeric::gravity::{GravityShear, ShearState};
+use granshear::numeric::flows::chute::ChuteSolver;
+use granshear::numeric::flows::free_surface::FreeSurface;
+use granshear::numeric::flows::gravity::{GravityShear, ShearState};
 use granshear::numeric::quad::TanhSinh;
 use granshear::Params;
 use proptest::prelude::*;

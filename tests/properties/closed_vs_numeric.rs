@@ -5,9 +5,9 @@ use granshear::analytic::chute::VerticalChute;
 use granshear::analytic::gravity;
 use granshear::analytic::heap::Heap;
 use granshear::model::PaperClosure;
-use granshear::numeric::chute::ChuteSolver;
-use granshear::numeric::free_surface::FreeSurface;
-use granshear::numeric::gravity::{GravityShear, ShearState};
+use granshear::numeric::flows::chute::ChuteSolver;
+use granshear::numeric::flows::free_surface::FreeSurface;
+use granshear::numeric::flows::gravity::{GravityShear, ShearState};
 use proptest::prelude::*;
 
 fn relative(got: f64, want: f64) -> f64 {

@@ -5,8 +5,8 @@ use granshear::analytic::gravity;
 use granshear::analytic::heap::Heap;
 use granshear::analytic::plane::PlaneShear;
 use granshear::model::{Compaction, PaperClosure};
-use granshear::numeric::free_surface::FreeSurface;
-use granshear::numeric::gravity::{GravityShear, ShearState};
+use granshear::numeric::flows::free_surface::FreeSurface;
+use granshear::numeric::flows::gravity::{GravityShear, ShearState};
 use granshear::Params;
 use proptest::prelude::*;
 

@@ -7,7 +7,7 @@ use granshear::analytic::chute as paper_chute;
 use granshear::analytic::mu_i::{chute::Chute, incline::Incline};
 use granshear::model::mu_i::MuIParams;
 use granshear::model::PaperClosure;
-use granshear::numeric::friction_law;
+use granshear::numeric::flows::friction_law;
 use proptest::prelude::*;
 
 /// A valid μ(I) set: μs in [0, 1.2], Δμ over two decades, I0 over three, φ in (0.3, 1].

@@ -9,9 +9,9 @@ use granshear::analytic::heap::{self, Heap};
 use granshear::analytic::plate::Plate;
 use granshear::asymptotics::{angle_limits, chute_limits, gravity_limits};
 use granshear::model::PaperClosure;
-use granshear::numeric::chute::ChuteSolver;
-use granshear::numeric::free_surface::FreeSurface;
-use granshear::numeric::gravity::GravityShear;
+use granshear::numeric::flows::chute::ChuteSolver;
+use granshear::numeric::flows::free_surface::FreeSurface;
+use granshear::numeric::flows::gravity::GravityShear;
 use granshear::{Error, Params};
 
 fn relative(got: f64, want: f64) -> f64 {

@@ -24,7 +24,7 @@ const LOG_GAP_FLOOR: f64 = -680.0;
 /// A vertical chute under pressure P for a closure, with its plug solved.
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::chute::ChuteSolver};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::chute::ChuteSolver};
 /// let closure = PaperClosure::new(Params::default())?;
 /// let chute = ChuteSolver::new(&closure, 3.0)?;
 /// let jump = chute.velocity_jump(0.55)?;
@@ -52,7 +52,7 @@ impl<'c, C: Closure + ?Sized> ChuteSolver<'c, C> {
     /// close φ* is to φM). P > 0.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::chute::ChuteSolver};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::chute::ChuteSolver};
     /// let p = Params::default();
     /// let closure = PaperClosure::new(p)?;
     /// let chute = ChuteSolver::new(&closure, 30.0)?;
@@ -113,7 +113,7 @@ impl<'c, C: Closure + ?Sized> ChuteSolver<'c, C> {
     /// bracket and the rounding of P, plus an ulp of φM for φ = φM − u.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::chute::ChuteSolver};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::chute::ChuteSolver};
     /// let p = Params::default();
     /// let closure = PaperClosure::new(p)?;
     /// let chute = ChuteSolver::new(&closure, 3.0)?;
@@ -291,7 +291,7 @@ impl<'c, C: Closure + ?Sized> ChuteSolver<'c, C> {
     /// profile's own φ(z), so only the velocity law is compared.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::chute::ChuteSolver};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::chute::ChuteSolver};
     /// let closure = PaperClosure::new(Params::default())?;
     /// let (error, _z) = ChuteSolver::new(&closure, 3.0)?.fit_error(0.55, 401)?;
     /// assert!(error > 0.01 && error < 0.1);

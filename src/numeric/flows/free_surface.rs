@@ -57,7 +57,7 @@ pub struct Compactions {
 /// A free-surface flow at angle θ for a closure.
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::free_surface::FreeSurface};
 /// let closure = PaperClosure::new(Params::default())?;
 /// let flow = FreeSurface::new(&closure, 0.45)?;
 /// let v0 = flow.surface_velocity();
@@ -85,7 +85,7 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// sup μ < tanθ < inf(μ + μT/μN) ([`Closure::free_surface_tan_range`]).
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::free_surface::FreeSurface};
     /// let closure = PaperClosure::new(Params::default())?;
     /// assert!(FreeSurface::new(&closure, 0.6).is_err());
     /// # Ok::<(), granshear::Error>(())
@@ -313,7 +313,7 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// written for ln u, d ln u/dz = −φ/(u G′), which stays smooth as u → 0.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::free_surface::FreeSurface};
     /// let closure = PaperClosure::new(Params::default())?;
     /// let found = FreeSurface::new(&closure, 0.45)?.compactions(&[0.0, 3.0])?;
     /// assert_eq!(found.points[0].phi, 0.5);
@@ -427,7 +427,7 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// integral; the estimate adds the integrand at u(z) times u(z)'s error.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::free_surface::FreeSurface};
     /// let closure = PaperClosure::new(Params::default())?;
     /// let flow = FreeSurface::new(&closure, 0.45)?;
     /// let v = flow.velocity_at_depth(0.0)?;
@@ -461,7 +461,7 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// precision in the exponential tail), τzz = cosθ G, τxz = tanθ τzz.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::free_surface::FreeSurface};
     /// let closure = PaperClosure::new(Params::default())?;
     /// let flow = FreeSurface::new(&closure, 0.45)?;
     /// let profile = flow.profile(&[0.0, 1.0, 10.0])?;
@@ -476,7 +476,7 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// velocity is the slip velocity Vs, V(z) = Vs + ∫ from z to h of |V′|.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::free_surface::FreeSurface};
     /// let closure = PaperClosure::new(Params::default())?;
     /// let flow = FreeSurface::new(&closure, 0.45)?;
     /// let core = flow.plate_profile(&[0.0, 1.0, 2.0], 0.3)?;
@@ -571,7 +571,7 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// for any closure): Q = G(φ(h)) Vs + ∫_{φm}^{φ(h)} G |V′| G′ dφ/φ.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::free_surface::FreeSurface};
     /// let closure = PaperClosure::new(Params::default())?;
     /// let flow = FreeSurface::new(&closure, 0.45)?;
     /// assert!(flow.plate_flux(3.0, 0.0)?.value < flow.flux().value);
@@ -585,7 +585,7 @@ impl<'c, C: Closure + ?Sized> FreeSurface<'c, C> {
     /// (the mass-weighted mean: ∫₀ʰ φ dz = G(φ(h)) by eq. dens), with the flux it divides.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::free_surface::FreeSurface};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::free_surface::FreeSurface};
     /// let closure = PaperClosure::new(Params::default())?;
     /// let flow = FreeSurface::new(&closure, 0.45)?;
     /// let (mean, flux) = flow.plate_mean_velocity(3.0)?;
@@ -681,7 +681,7 @@ impl Node {
 /// `heap_flux` gives Q_heap at an angle (analytic or numeric), increasing up to θmax.
 ///
 /// ```
-/// use granshear::{Params, analytic::heap::{self, Heap}, numeric::free_surface::sliding_angle};
+/// use granshear::{Params, analytic::heap::{self, Heap}, numeric::flows::free_surface::sliding_angle};
 /// let p = Params::default();
 /// let flux = |t: f64| Ok(Heap::new(&p, t)?.flux());
 /// let theta = 0.4;

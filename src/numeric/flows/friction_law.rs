@@ -65,7 +65,7 @@ use crate::numeric::roots::Brent;
 /// A dense plane-shear state at inertial number I and pressure P.
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::friction_law};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::friction_law};
 /// let closure = PaperClosure::new(Params::default())?;
 /// let state = friction_law::plane_effective_friction(&closure, 0.1, 2.0)?;
 /// assert!(state.friction > 0.36 && state.friction < 0.36 + 1.0 / 4.7);
@@ -88,7 +88,7 @@ pub struct FrictionState {
 /// I_max = ((1 − F(φm)/P)/μN(φm))^{1/2} (= μN(φm)^{−1/2} when F(φm) = 0). Needs P > 0.
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::friction_law};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::friction_law};
 /// let closure = PaperClosure::new(Params::default())?;
 /// let i_max = friction_law::max_inertial_number(&closure, 3.0)?;
 /// assert!((i_max - 1.0 / 4.7f64.sqrt()).abs() < 1e-15);
@@ -116,7 +116,7 @@ pub fn max_inertial_number<C: Closure + ?Sized>(closure: &C, pressure: f64) -> R
 /// roots gets the densest one found this way bracketed, not necessarily the only one.
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::friction_law};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::friction_law};
 /// let closure = PaperClosure::new(Params::default())?;
 /// let at_rest = friction_law::plane_effective_friction(&closure, 0.0, 2.0)?;
 /// assert!((at_rest.friction - 0.36).abs() < 1e-15);               // μ at I = 0
@@ -171,7 +171,7 @@ pub fn plane_effective_friction<C: Closure + ?Sized>(
 /// The law as I → 0: μ_eff − μ(φ0) ≈ c(P) I^a.
 ///
 /// ```
-/// # use granshear::numeric::friction_law::LowInertiaLaw;
+/// # use granshear::numeric::flows::friction_law::LowInertiaLaw;
 /// let law = LowInertiaLaw { static_friction: 0.36, coefficient: 2.0, exponent: 2.0 };
 /// assert!((law.friction(0.1) - 0.38).abs() < 1e-15);
 /// ```
@@ -189,7 +189,7 @@ impl LowInertiaLaw {
     /// μ(φ0) + c(P) I^a.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::friction_law};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::friction_law};
     /// let closure = PaperClosure::new(Params::default())?;
     /// let law = friction_law::low_inertia_law(&closure, 1.0)?;
     /// let exact = friction_law::plane_effective_friction(&closure, 1e-4, 1.0)?.friction;
@@ -205,7 +205,7 @@ impl LowInertiaLaw {
 /// c(P) = μT(φ0) − μ′(φ0) P μN(φ0)/F′(φ0) and the exponent 2.
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::friction_law};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::friction_law};
 /// let closure = PaperClosure::new(Params::default())?;
 /// let law = friction_law::low_inertia_law(&closure, 2.0)?;
 /// assert!((law.coefficient / 4f64.exp() - 1.0).abs() < 1e-14); // μT0 e^{2P/F0}
@@ -229,7 +229,7 @@ pub fn low_inertia_law<C: Closure + ?Sized>(closure: &C, pressure: f64) -> Resul
 /// μ ≤ μ_eff < μ + μT/μN and P > 0.
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::friction_law};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::friction_law};
 /// let p = Params::default();
 /// let state = friction_law::plane_effective_friction(&PaperClosure::new(p)?, 0.2, 1.5)?;
 /// let i = friction_law::paper_inertial_number(&p, state.friction, 1.5)?;
@@ -251,7 +251,7 @@ pub fn paper_inertial_number(params: &Params, friction: f64, pressure: f64) -> R
 /// `base`.
 ///
 /// ```
-/// use granshear::{Params, model::mu_i::MuIParams, numeric::friction_law};
+/// use granshear::{Params, model::mu_i::MuIParams, numeric::flows::friction_law};
 /// let glass = MuIParams::default();
 /// let p = friction_law::calibrated_params(&Params::default(), &glass)?;
 /// assert!(((p.mu + 1.0 / p.dilatancy).atan().to_degrees() - 32.76).abs() < 1e-12);

@@ -34,7 +34,7 @@ use crate::numeric::roots::{expand_bracket, Brent};
 /// layer under shear stress S can move; None when μ(φM) = 0 (the layer always moves).
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::gravity::phi_star};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::gravity::phi_star};
 /// let p = Params::default();
 /// let star = phi_star(&PaperClosure::new(p)?, 0.9)?.unwrap();
 /// let exact = p.gap_at_contact_stress(0.9 / p.mu);
@@ -49,7 +49,7 @@ pub fn phi_star<C: Closure + ?Sized>(closure: &C, s: f64) -> Result<Option<Compa
 /// carried to u (δu = u δ ln u), plus the rounding of φ = φM − u (an ulp of φM).
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::gravity::phi_star_estimated};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::gravity::phi_star_estimated};
 /// let p = Params::default();
 /// let (star, error) = phi_star_estimated(&PaperClosure::new(p)?, 0.9)?.unwrap();
 /// let exact = p.phi_max - p.gap_at_contact_stress(0.9 / p.mu);
@@ -147,7 +147,7 @@ pub struct GravityShearSolution {
 /// plate, under shear stress S, for a closure.
 ///
 /// ```
-/// use granshear::{Params, model::PaperClosure, numeric::gravity::{GravityShear, ShearState}};
+/// use granshear::{Params, model::PaperClosure, numeric::flows::gravity::{GravityShear, ShearState}};
 /// let closure = PaperClosure::new(Params::default())?;
 /// let solution = GravityShear::new(&closure, 60.0, 0.55, 0.9)?.solve()?;
 /// assert_eq!(solution.state, ShearState::Localized);
@@ -171,7 +171,7 @@ impl<'c, C: Closure + ?Sized> GravityShear<'c, C> {
     /// h > 0, φm ≤ φ0(0) < φM, S ≥ 0.
     ///
     /// ```
-    /// use granshear::{Params, model::PaperClosure, numeric::gravity::GravityShear};
+    /// use granshear::{Params, model::PaperClosure, numeric::flows::gravity::GravityShear};
     /// let closure = PaperClosure::new(Params::default())?;
     /// assert!(GravityShear::new(&closure, 60.0, 0.7, 0.9).is_err());
     /// # Ok::<(), granshear::Error>(())

@@ -9,7 +9,7 @@ pub use crate::numeric::grid::uniform_grid;
 /// Values on a grid of z, one row per point, with what it cost.
 ///
 /// ```
-/// use granshear::numeric::profile::Profile;
+/// use granshear::numeric::flows::profile::Profile;
 /// let p = Profile { z: vec![0.0, 1.0], phi: vec![0.5, 0.6], gap: vec![0.15, 0.05],
 ///                   velocity: vec![1.0, 0.5], tau_xz: vec![0.0, 0.2], tau_zz: vec![0.0, 0.5],
 ///                   velocity_error: 1e-15, evaluations: 10, warnings: vec![] };
@@ -43,7 +43,7 @@ impl Profile {
     /// incompressible at a uniform φ).
     ///
     /// ```
-    /// use granshear::numeric::profile::Profile;
+    /// use granshear::numeric::flows::profile::Profile;
     /// let p = Profile { z: vec![0.0], phi: vec![0.6], gap: vec![], velocity: vec![1.0],
     ///                   tau_xz: vec![0.0], tau_zz: vec![0.0], velocity_error: 0.0,
     ///                   evaluations: 0, warnings: vec![] };

@@ -8,7 +8,7 @@ use super::{panel, series, Layout, LayoutSpec, Output, Run, Scene, SceneFlow, P}
 use crate::analytic::chute::{self as closed_chute, VerticalChute};
 use crate::error::Result;
 use crate::model::inputs::Input;
-use crate::numeric::chute::ChuteSolver;
+use crate::numeric::flows::chute::ChuteSolver;
 use crate::report::figure::{Panel, Role};
 
 /// The (flow, layout) rows drawn here.

@@ -7,7 +7,7 @@
 use super::{panel, series, Layout, LayoutSpec, Output, Run, Scene, SceneFlow, S};
 use crate::error::Result;
 use crate::model::inputs::Input;
-use crate::numeric::gravity::GravityShear;
+use crate::numeric::flows::gravity::GravityShear;
 use crate::report::figure::{Marker, Panel};
 
 /// The (flow, layout) rows drawn here.

@@ -8,7 +8,7 @@ use super::{panel, paper_only, series, Layout, LayoutSpec, Output, Run, Scene, S
 use crate::asymptotics::heap_surface;
 use crate::error::Result;
 use crate::model::inputs::Input;
-use crate::numeric::free_surface::FreeSurface;
+use crate::numeric::flows::free_surface::FreeSurface;
 use crate::report::figure::{Panel, Role};
 use crate::report::rheology_panels::heap_statement;
 

@@ -60,7 +60,7 @@ use crate::model::inputs::{Input, Inputs, ParamSpec};
 use crate::model::mu_i::MuIParams;
 use crate::model::{AnyClosure, ClosureSpec, Params};
 use crate::numeric::flows::friction_law::calibrated_params;
-use crate::numeric::profile::uniform_grid;
+use crate::numeric::flows::profile::uniform_grid;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 

@@ -8,8 +8,8 @@ use super::{panel, paper_only, series, Layout, LayoutSpec, Output, Run, Scene, S
 use crate::analytic::plate::Plate;
 use crate::error::Result;
 use crate::model::inputs::Input;
-use crate::numeric::free_surface::FreeSurface;
-use crate::numeric::profile::uniform_grid;
+use crate::numeric::flows::free_surface::FreeSurface;
+use crate::numeric::flows::profile::uniform_grid;
 use crate::report::figure::{Panel, Role};
 
 /// The (flow, layout) rows drawn here.

@@ -7,7 +7,7 @@ use super::support::{
 use crate::analytic::chute::{self, VerticalChute};
 use crate::error::{Error, Result};
 use crate::model::{Closure, Compaction, PaperClosure, Params};
-use crate::numeric::chute::ChuteSolver;
+use crate::numeric::flows::chute::ChuteSolver;
 use crate::numeric::ode::{Dop853, State};
 use crate::numeric::roots::Brent;
 

@@ -5,7 +5,7 @@ use super::support::{pick, relative, row, verdict, Check, Status};
 use crate::analytic::gravity;
 use crate::error::{Error, Result};
 use crate::model::{PaperClosure, Params};
-use crate::numeric::gravity::{GravityShear, ShearState};
+use crate::numeric::flows::gravity::{GravityShear, ShearState};
 use crate::numeric::quad::TanhSinh;
 use crate::numeric::roots::{expand_bracket, Brent};
 

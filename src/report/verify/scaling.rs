@@ -8,7 +8,7 @@ use super::support::{
 use crate::analytic::heap::{self, Heap};
 use crate::error::Result;
 use crate::model::{PaperClosure, Params};
-use crate::numeric::free_surface::FreeSurface;
+use crate::numeric::flows::free_surface::FreeSurface;
 use crate::numeric::roots::Brent;
 
 /// θmin < θ < θmax: flow just inside, an error just outside, K and s change sign.

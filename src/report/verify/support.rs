@@ -9,7 +9,7 @@
 use crate::analytic::heap;
 use crate::error::Result;
 use crate::model::{Closure, Compaction, PaperClosure, Params};
-use crate::numeric::free_surface::FreeSurface;
+use crate::numeric::flows::free_surface::FreeSurface;
 use crate::numeric::ode::{Dop853, State};
 use crate::numeric::quad::{Integral, TanhSinh};
 
