@@ -13,7 +13,7 @@
 //!   becomes the constant `Quantity::Name`.
 //!
 //! The flow is one entry of [`crate::flows::ALL`]. Evaluation is then one call through the
-//! quantity's own function ([`crate::eval::evaluate_with`]). Tested through `granshear::eval`
+//! quantity's own function (`granshear::eval::evaluate_with`). Tested through `granshear::eval`
 //! and `granshear::profile` (every quantity and profile), and by `tests/registry.rs`.
 
 use super::quantity::Quantity;
@@ -46,16 +46,16 @@ macro_rules! flow {
         $vis static $flow: $crate::flows::FlowSpec = $crate::flows::FlowSpec {
             name: $name,
             rheology: $rheology,
-            quantities: &[$($crate::eval::Quantity::$variant),*],
+            quantities: &[$($crate::flows::quantity::Quantity::$variant),*],
             profile: $profile,
         };
 
         #[allow(non_upper_case_globals)]
-        impl $crate::eval::Quantity {
+        impl $crate::flows::quantity::Quantity {
             $(
                 #[doc = $summary]
-                pub const $variant: $crate::eval::Quantity =
-                    $crate::eval::Quantity(&$crate::flows::quantity::QuantitySpec {
+                pub const $variant: $crate::flows::quantity::Quantity =
+                    $crate::flows::quantity::Quantity(&$crate::flows::quantity::QuantitySpec {
                         variant: stringify!($variant),
                         name: $qname,
                         inputs: &[$($crate::model::inputs::Input::$input),*],
