@@ -5,11 +5,11 @@ use super::estimate::Estimate;
 use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
-use super::spec::{flow, paper, ProfileCompute, ProfileGrid, ProfileSpec};
+use super::spec::{flow, general_profile, paper, ProfileGrid, ProfileSpec};
 use crate::analytic::chute::{self as closed, VerticalChute};
 use crate::error::Result;
 use crate::model::inputs::Input;
-use crate::model::{AnyClosure, Closure, ClosureSpec, PaperClosure, Params};
+use crate::model::{AnyClosure, Closure, ClosureSpec, Params};
 use crate::numeric::flows::chute::ChuteSolver;
 use crate::numeric::flows::profile::Profile;
 
@@ -113,7 +113,7 @@ flow! {
         inputs: &[Input::P, Input::PhiW],
         method: "numeric: DOP853 on eq. denschute, running integral on eq. velochute",
         depth: false,
-        compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
+        compute: general_profile!(profile),
     });
     ChutePhiStar = "chute-phi-star", [P], One, "φ*, plug compaction, P = F(φ*)",
         closed: phi_star_closed, general: phi_star;

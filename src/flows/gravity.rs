@@ -7,13 +7,11 @@ use super::estimate::Estimate;
 use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
-use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
+use super::spec::{flow, general_profile, ProfileGrid, ProfileSpec};
 use crate::analytic::gravity::{self as closed, GravityLayer};
 use crate::error::Result;
 use crate::model::inputs::Input;
-use crate::model::{
-    loose_top_warning, AnyClosure, Closure, ClosureSpec, Compaction, PaperClosure, Params, ShearState,
-};
+use crate::model::{loose_top_warning, AnyClosure, Closure, ClosureSpec, Compaction, Params, ShearState};
 use crate::numeric::flows::gravity::{phi_star_estimated, GravityShear, GravityShearSolution};
 use crate::numeric::flows::profile::Profile;
 
@@ -152,7 +150,7 @@ flow! {
         inputs: &[Input::H, Input::Phi0, Input::S],
         method: "numeric: mass conservation by Brent, moving and static laws, running integral for V",
         depth: false,
-        compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
+        compute: general_profile!(profile),
     });
     GravityStaticLength = "gravity-static-length", [], Length, "L0 = F0/φM, static compaction length",
         closed: static_length_closed;

@@ -4,11 +4,11 @@ use super::estimate::Estimate;
 use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
-use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
+use super::spec::{flow, general_profile, ProfileGrid, ProfileSpec};
 use crate::analytic::heap::{self as closed_heap, Heap as ClosedHeap};
 use crate::error::{check, Range, Result};
 use crate::model::inputs::Input;
-use crate::model::{AnyClosure, Closure, ClosureSpec, PaperClosure, Params};
+use crate::model::{AnyClosure, Closure, ClosureSpec, Params};
 use crate::numeric::flows::free_surface::FreeSurface;
 use crate::numeric::flows::profile::Profile;
 use crate::numeric::grid::uniform_grid;
@@ -106,7 +106,7 @@ flow! {
         inputs: &[Input::Theta],
         method: "numeric: DOP853 on eq. dens, cumulative quadrature on eq. velo",
         depth: true,
-        compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
+        compute: general_profile!(profile),
     });
     ThetaMin = "theta-min", [], Angle, "θmin = atan μ, the lowest flowing angle",
         closed: theta_min_closed, general: theta_min;

@@ -6,7 +6,7 @@ use super::estimate::Estimate;
 use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
-use super::spec::{flow, paper, ProfileCompute, ProfileGrid, ProfileSpec};
+use super::spec::{flow, general_profile, paper, ProfileGrid, ProfileSpec};
 use crate::analytic::heap::finite_or_overflow;
 use crate::analytic::plate::Plate as ClosedPlate;
 use crate::error::{check, Range, Result};
@@ -107,7 +107,7 @@ flow! {
         inputs: &[Input::Theta, Input::H, Input::Vs],
         method: "numeric: DOP853 on eq. dens, cumulative quadrature on eq. velo",
         depth: false,
-        compute: ProfileCompute::General { paper: profile::<PaperClosure>, any: profile::<AnyClosure> },
+        compute: general_profile!(profile),
     });
     PlateFluxSmallH = "plate-flux-small-h", [Theta, H, Vs], Flux, "Q_plate for h/L ≲ 0.2 (eq. qsimp)",
         closed: flux_small_h_closed;

@@ -81,6 +81,19 @@ macro_rules! flow {
 }
 pub(crate) use flow;
 
+/// The [`ProfileCompute::General`] of a generic profile function `f<C: Closure>(&C, &Request,
+/// ProfileGrid)`: its two instantiations, for the paper's closure and for any closure, as
+/// `flow!` makes them for a quantity's `general:`.
+macro_rules! general_profile {
+    ($profile:ident) => {
+        $crate::flows::ProfileCompute::General {
+            paper: $profile::<$crate::model::PaperClosure>,
+            any: $profile::<$crate::model::AnyClosure>,
+        }
+    };
+}
+pub(crate) use general_profile;
+
 /// The grid of a profile: its number of points and, for a flow whose extent is a multiple
 /// of its own length scale ([`ProfileSpec::depth`]), that multiple.
 #[derive(Debug, Clone, Copy, PartialEq)]
