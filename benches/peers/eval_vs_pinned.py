@@ -11,12 +11,16 @@ the ratio of two interleaved runs does not.
     cargo build --release --bin granshear
     python3 benches/peers/eval_vs_pinned.py target/release/granshear /tmp/pin/target/release/granshear [ROUNDS]
 
-Exits 1 if a ratio is above its limit.
+Prints the table and writes it to reports/eval-vs-pinned.md; exits 1 if a ratio is above
+its limit.
 """
 
 import json
+import os
 import subprocess
 import sys
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
 # (arguments of `granshear eval`, calls per timing, limit of now/pinned)
 CASES = [
@@ -40,8 +44,7 @@ def main() -> int:
         return 2
     now, pinned = sys.argv[1], sys.argv[2]
     rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 3
-    print("| quantity | now | pinned | ratio | limit | met |")
-    print("|---|---|---|---|---|---|")
+    rows = ["| quantity | now | pinned | ratio | limit | met |", "|---|---|---|---|---|---|"]
     missed = 0
     for args, repeat, limit in CASES:
         best = {"now": float("inf"), "pinned": float("inf")}
@@ -51,10 +54,24 @@ def main() -> int:
         ratio = best["now"] / best["pinned"]
         met = ratio <= limit
         missed += not met
-        print(
+        rows.append(
             f"| `{args}` | {best['now'] * 1e9:.0f} ns | {best['pinned'] * 1e9:.0f} ns "
             f"| {ratio:.2f}× | {limit}× | {'yes' if met else 'NO'} |"
         )
+    print("\n".join(rows))
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True)
+    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True, text=True)
+    head = commit.stdout.strip() + (" plus uncommitted changes" if dirty.stdout.strip() else "")
+    load = os.getloadavg()[0]
+    text = (
+        "# The eval path against the pinned build a1081f7\n\n"
+        "Written by `python3 benches/peers/eval_vs_pinned.py`: `granshear eval … --json --repeat N` of this "
+        f"build (commit {head}) and of a build of a1081f7 (the last version before the registry), "
+        f"interleaved, best of {rounds} rounds each; 2 cores, 1-minute load average {load:.2f} when it ended. "
+        "Limits: 1.15× for closed forms, 1.5× for numeric values.\n\n" + "\n".join(rows) + "\n"
+    )
+    with open(os.path.join(ROOT, "reports", "eval-vs-pinned.md"), "w", encoding="utf-8") as out:
+        out.write(text)
     return 1 if missed else 0
 
 

@@ -124,7 +124,9 @@ pub fn finite_or_overflow(value: f64, quantity: &str, cause: &'static str) -> Re
 
 /// tanθmax = μ + 1/(μN/μT) in double-double.
 fn tan_theta_max(p: &Params) -> DoubleDouble {
-    DoubleDouble::from(p.mu) + DoubleDouble::from(1.0) / DoubleDouble::from(p.dilatancy)
+    // 1/(μN/μT) as a double-double over a double (one two_prod, relative error ≤ 3u²):
+    // the double-double long division cost most of θmin's and θmax's time.
+    DoubleDouble::from(p.mu) + DoubleDouble::from(1.0) / p.dilatancy
 }
 
 /// The velocity coefficient of eq. (vheap) for the paper's closure with F0 = μT0 = 1:

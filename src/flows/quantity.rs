@@ -266,12 +266,13 @@ impl Quantity {
 /// assert!(matches!(err, Error::UnusedInput { ref unused, .. } if unused == &["z", "p"]));
 /// ```
 pub fn refuse_unused(consumer: &str, inputs: &Inputs, reads: &[Input]) -> Result<()> {
-    // The consumer's name is copied only for an error: eval calls this on every evaluation.
-    let unused: Vec<&'static str> =
-        inputs.given().filter(|(i, _)| !reads.contains(i)).map(|(i, _)| i.name()).collect();
-    if unused.is_empty() {
+    // Names are collected (and the consumer's copied) only for an error: eval calls this on
+    // every evaluation.
+    if inputs.given().all(|(i, _)| reads.contains(&i)) {
         return Ok(());
     }
+    let unused: Vec<&'static str> =
+        inputs.given().filter(|(i, _)| !reads.contains(i)).map(|(i, _)| i.name()).collect();
     let names: Vec<&str> = reads.iter().map(|i| i.name()).collect();
     let reads = if names.is_empty() { "nothing".to_string() } else { names.join(", ") };
     Err(Error::UnusedInput { consumer: consumer.to_string(), unused, reads })
