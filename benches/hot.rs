@@ -56,8 +56,6 @@ type Call = Box<dyn FnMut() -> bool>;
 /// again, a numeric path 15 %.
 struct EvalPath {
     name: &'static str,
-    /// Criterion's function names: `eval_path/{id}/eval` and `…/direct`.
-    id: &'static str,
     limit: f64,
     eval: Call,
     direct: Call,
@@ -79,41 +77,36 @@ fn eval_paths() -> Vec<EvalPath> {
         PreparedEval::new(quantity, &settings).unwrap()
     };
     let eval = |request: PreparedEval| -> Call { Box::new(move || black_box(&request).evaluate().is_ok()) };
-    let row = |name, id, limit, eval, direct| EvalPath { name, id, limit, eval, direct };
+    let row = |name, limit, eval, direct| EvalPath { name, limit, eval, direct };
     vec![
         row(
             "heap-flux (closed form)",
-            "heap_flux",
             1.5,
             eval(prepared("heap-flux", &[("theta", 25.0)], false)),
             Box::new(move || Heap::new(&p, black_box(theta)).map(|h| h.flux()).is_ok()),
         ),
-        // L(θ) costs ~130 ns, and the layer's checks a fixed ~50–70 ns of it: a ratio of 2 still
-        // catches a quantity that computes more than it returns.
+        // L(θ) costs ~50 ns, and the layer's checks a fixed ~25–30 ns beside it: a ratio of 2
+        // still catches a quantity that computes more than it returns.
         row(
             "heap-thickness",
-            "heap_thickness",
             2.0,
             eval(prepared("heap-thickness", &[("theta", 25.0)], false)),
             Box::new(move || Heap::new(&p, black_box(theta)).map(|h| h.thickness()).is_ok()),
         ),
         row(
             "gravity-phi-top (closed form)",
-            "gravity_phi_top",
             1.5,
             eval(prepared("gravity-phi-top", &[("h", 60.0), ("phi0", 0.6), ("s", 0.9)], false)),
             Box::new(move || gravity::layer(&p, black_box(60.0), 0.6, 0.9).map(|l| l.phi_top.phi).is_ok()),
         ),
         row(
             "heap-flux, numeric",
-            "heap_flux_numeric",
             1.15,
             eval(prepared("heap-flux", &[("theta", 25.0)], true)),
             Box::new(move || FreeSurface::new(&closure, black_box(theta)).map(|f| f.flux()).is_ok()),
         ),
         row(
             "chute-velocity-jump (numeric)",
-            "chute_velocity_jump",
             1.15,
             eval(prepared("chute-velocity-jump", &[("p", 3.0), ("phi_w", 0.55)], false)),
             Box::new(move || {
@@ -121,25 +114,6 @@ fn eval_paths() -> Vec<EvalPath> {
             }),
         ),
     ]
-}
-
-/// Criterion's medians of every eval-path pair.
-fn eval_path(c: &mut criterion::Criterion) -> Vec<(&'static str, f64, f64, f64)> {
-    let mut g = c.benchmark_group("eval_path");
-    let mut rows = Vec::new();
-    for mut pair in eval_paths() {
-        g.bench_function(format!("{}/eval", pair.id), |b| b.iter(&mut pair.eval));
-        g.bench_function(format!("{}/direct", pair.id), |b| b.iter(&mut pair.direct));
-        rows.push(pair);
-    }
-    g.finish();
-    rows.iter()
-        .map(|r| {
-            let eval = median_seconds(&format!("eval_path/{}_eval", r.id));
-            let direct = median_seconds(&format!("eval_path/{}_direct", r.id));
-            (r.name, r.limit, eval, direct)
-        })
-        .collect()
 }
 
 /// The eval-path table: each ratio beside its limit; and whether every limit is met.
@@ -172,10 +146,12 @@ fn batch_seconds(n: u32, f: &mut Call) -> f64 {
     start.elapsed().as_secs_f64() / f64::from(n)
 }
 
-/// The quick check CI runs: for each pair, 31 rounds of one batch (~5 ms) of each side in
-/// turn, so that a drift of the machine's speed hits both sides of a round alike; the
-/// median of the rounds' ratios against its limit.
-fn quick_check() -> bool {
+/// Every eval-path pair timed as 31 rounds of one batch (~5 ms) of each side in turn, so
+/// that a drift of the machine's speed hits both sides of a round alike: the median of the
+/// rounds' ratios, and the eval time as that ratio of the direct call's median. Criterion's
+/// medians of the two sides, timed one after the other, moved a ratio by 1.5× between runs
+/// here (heap-flux 1.77 in one run, 1.11 interleaved before and after it).
+fn interleaved() -> Vec<(&'static str, f64, f64, f64)> {
     let median = |mut v: Vec<f64>| {
         v.sort_by(f64::total_cmp);
         v[v.len() / 2]
@@ -191,12 +167,18 @@ fn quick_check() -> bool {
             ratios.push(e / d);
             directs.push(d);
         }
-        // The table shows the median ratio, and the eval time as that ratio of the direct call's median.
-        let ratio = median(ratios);
-        let direct = median(directs);
+        let (ratio, direct) = (median(ratios), median(directs));
         rows.push((pair.name, pair.limit, ratio * direct, direct));
     }
-    let (table, met) = eval_path_table(&rows, "median of 31 interleaved rounds");
+    rows
+}
+
+/// How the eval-path table is measured, for its header.
+const INTERLEAVED: &str = "median of 31 interleaved rounds";
+
+/// The quick check CI runs: the interleaved ratios against their limits.
+fn quick_check() -> bool {
+    let (table, met) = eval_path_table(&interleaved(), INTERLEAVED);
     println!("{table}");
     met
 }
@@ -209,8 +191,8 @@ fn main() {
         }
         return;
     }
+    let eval_rows = interleaved();
     let mut c = criterion();
-    let eval_rows = eval_path(&mut c);
     let p = Params::default();
     let closure = PaperClosure::new(p).unwrap();
     let mut targets = Vec::new();
@@ -408,13 +390,13 @@ fn main() {
         .ok()
         .and_then(|o| String::from_utf8(o.stdout).ok())
         .map_or_else(|| "unknown".to_string(), |s| s.trim().to_string());
-    let (eval_table, _) = eval_path_table(&eval_rows, "criterion medians");
+    let (eval_table, _) = eval_path_table(&eval_rows, INTERLEAVED);
     let text = format!(
         "{}\nMeasured on commit {commit} (plus any uncommitted change).\n\n#### The eval path against the engine\n\n\
          What `granshear eval`, the Python package and the explorer run ([`granshear::api::PreparedEval::evaluate`]) \
          beside the library's direct call for the same value, in the same run. \
-         CI runs this part in a quick mode (`GRANSHEAR_BENCH_QUICK=1 cargo bench --bench hot`) and fails when a ratio is \
-         above its limit.\n\n{eval_table}",
+         Measured as CI measures it in its quick mode (`GRANSHEAR_BENCH_QUICK=1 cargo bench --bench hot`, which \
+         fails when a ratio is above its limit): both sides in turn, round by round.\n\n{eval_table}",
         table(&targets)
     );
     std::fs::write(reports_dir().join("targets.md"), text).unwrap();
