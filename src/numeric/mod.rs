@@ -10,7 +10,7 @@
 //! - [`bvp`]: two-point boundary-value problems g″ = S(z, g), finite volumes, Newton, Richardson.
 //!
 //! The building blocks know nothing of the model (no `crate::model` import); the flow
-//! solvers of [`flows`] (free surface, gravity shear, chute, and the [`profile::Profile`]
+//! solvers of [`flows`] (free surface, gravity shear, chute, and the [`flows::profile::Profile`]
 //! they return) sit one layer up, on top of the model, at one path each
 //! (`numeric::flows::free_surface`, …).
 //!
