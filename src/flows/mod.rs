@@ -12,8 +12,9 @@
 //! - `solver()` (heap, plate, gravity, chute) is the general solver underneath, for profiles
 //!   and values at a depth;
 //!
-//! the first two through the one trait [`FlowProblem`], both returning the same solution type, whose [`Estimate`]s carry an error estimate
-//! where the method gives one (closed forms in floating point give none). Tested by the
+//! the first two through the one trait [`FlowProblem`], both returning the same solution
+//! type, whose [`Estimate`]s carry an error estimate where the method gives one (closed
+//! forms in floating point give none). Tested by the
 //! doctests here (closed form against general solve for the paper's closure) and through
 //! `granshear::eval`, which computes every flow quantity with them.
 //!
