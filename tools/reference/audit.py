@@ -3,7 +3,7 @@
 
 What it computes
 ----------------
-For each quantity of src/flows/quantity.rs's ``quantities!`` table it draws ``N_CASES`` random
+For each quantity the flows declare (their ``flow!`` blocks in src/flows/) it draws ``N_CASES`` random
 parameter sets and inputs over the space of issue 11, point 2 -- phi_m in [0.3, 0.8],
 phi_M in (phi_m, 0.9], F0 in [0.2, 5], mu_T0 in [0.1, 10], mu_N/mu_T in [0.5, 20],
 mu in [0.1, 1] (log-uniform for the positive scales), depths and thicknesses z/L, h/L
@@ -479,7 +479,7 @@ def ref_uniform_top(p, x, check=True):
 
 
 # --------------------------------------------------------------------------
-# Inputs of each quantity (as src/flows/quantity.rs's table)
+# Inputs of each quantity (as its flow! declaration in src/flows/ states them)
 # --------------------------------------------------------------------------
 
 QUANTITIES = [
