@@ -5,7 +5,7 @@ use super::estimate::Estimate;
 use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
-use super::spec::{flow, general_profile, paper, ProfileGrid, ProfileSpec};
+use super::spec::{flow, general_profile, ProfileGrid, ProfileSpec};
 use crate::analytic::chute::{self as closed, VerticalChute};
 use crate::error::Result;
 use crate::model::inputs::Input;
@@ -147,9 +147,10 @@ fn layer_length_closed(request: &Request) -> Result<Evaluation> {
 }
 
 fn layer_width_closed(request: &Request) -> Result<Evaluation> {
-    let (p, phi_w) = (request.need(Input::P)?, request.need(Input::PhiW)?);
-    let flow = ChuteFlow::new(request.params, ClosureSpec::Paper, p, phi_w)?;
-    Ok(Evaluation::estimated(paper(flow.closed_form())?.layer_width, "closed form: shear-layer width"))
+    // The closed chute alone (it checks φm < φw < φ*): ChuteFlow would also find φ* by
+    // Brent on the general path, only to check φw again.
+    let chute = VerticalChute::new(request.params, request.need(Input::P)?, request.need(Input::PhiW)?)?;
+    Ok(Evaluation::closed_form(chute.layer_width(), "closed form: shear-layer width"))
 }
 
 fn phi_closed(request: &Request) -> Result<Evaluation> {

@@ -136,7 +136,7 @@ flow! {
 // general solver would (θmin < θ < θmax), without building that solver.
 
 /// The closed heap at the request's θ.
-fn closed_heap(request: &Request) -> Result<ClosedHeap> {
+fn heap_at(request: &Request) -> Result<ClosedHeap> {
     ClosedHeap::new(request.params, request.need(Input::Theta)?)
 }
 
@@ -151,16 +151,16 @@ fn theta_max_closed(request: &Request) -> Result<Evaluation> {
 }
 
 fn thickness_closed(request: &Request) -> Result<Evaluation> {
-    Ok(Evaluation::closed_form(closed_heap(request)?.thickness(), "closed form (eq. ltetha)"))
+    Ok(Evaluation::closed_form(heap_at(request)?.thickness(), "closed form (eq. ltetha)"))
 }
 
 fn phi_closed(request: &Request) -> Result<Evaluation> {
-    let phi = closed_heap(request)?.compaction(request.need(Input::Z)?)?.phi;
+    let phi = heap_at(request)?.compaction(request.need(Input::Z)?)?.phi;
     Ok(Evaluation::closed_form(phi, "closed form (eq. plog)"))
 }
 
 fn velocity_fit_closed(request: &Request) -> Result<Evaluation> {
-    let ratio = closed_heap(request)?.velocity_fit(request.need(Input::Z)?)?;
+    let ratio = heap_at(request)?.velocity_fit(request.need(Input::Z)?)?;
     Ok(Evaluation::closed_form(ratio, "paper's fit (eq. vsimpl)"))
 }
 
@@ -175,12 +175,12 @@ fn flux_coefficient_closed(request: &Request) -> Result<Evaluation> {
 }
 
 fn surface_velocity_closed(request: &Request) -> Result<Evaluation> {
-    let velocity = closed_heap(request)?.surface_velocity();
+    let velocity = heap_at(request)?.surface_velocity();
     Ok(Evaluation::closed_form(velocity, "closed form (eq. vheap), exact series"))
 }
 
 fn flux_closed(request: &Request) -> Result<Evaluation> {
-    let flux = closed_heap(request)?.flux();
+    let flux = heap_at(request)?.flux();
     closed_heap::finite_or_overflow(flux, "heap-flux", "f0 (Q grows like F0^{5/2}/muT0^{1/2})")?;
     Ok(Evaluation::closed_form(flux, "closed form (eq. qheap), exact series"))
 }

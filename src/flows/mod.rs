@@ -113,8 +113,9 @@ impl Quantity {
     /// assert_eq!(granshear::eval::Quantity::HeapFlux.flow().name, "heap");
     /// ```
     pub fn flow(self) -> &'static FlowSpec {
-        // A quantity's constant names its flow; `tests/registry.rs` checks that every flow
-        // that declares quantities is in ALL (and Quantity::ALL is gathered from ALL).
+        // A quantity's constant names its flow. Only a constant of a flow left out of ALL
+        // could miss here, and such a flow's quantities are in no list (Quantity::ALL is
+        // gathered from ALL): forgetting the line in ALL is the one way to reach the panic.
         let flow = ALL.iter().find(|f| f.name == self.0.flow);
         flow.unwrap_or_else(|| {
             panic!("{} is declared by flow {}, which flows::ALL lacks", self.0.name, self.0.flow)

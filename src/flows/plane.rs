@@ -7,7 +7,7 @@ use super::estimate::Estimate;
 use super::problem::FlowProblem;
 use super::quantity::Evaluation;
 use super::request::{Request, Rheology};
-use super::spec::{flow, paper, ProfileCompute, ProfileGrid, ProfileSpec};
+use super::spec::{flow, ProfileCompute, ProfileGrid, ProfileSpec};
 use crate::analytic::plane::PlaneShear;
 use crate::error::{check, Range, Result};
 use crate::model::inputs::Input;
@@ -133,22 +133,28 @@ flow! {
         general: max_inertial;
 }
 
-/// The closed forms of the paper's closure at the request's φ0 and S.
-fn closed_plane(request: &Request) -> Result<PlaneSolution> {
-    let (phi0, s) = (request.need(Input::Phi0)?, request.need(Input::S)?);
-    paper(PlaneFlow::new(request.params, ClosureSpec::Paper, phi0, s)?.closed_form())
+/// The closed forms of the paper's closure at the request's φ0 and S (they validate both;
+/// PlaneFlow would also build a closure, only to check the same ranges again).
+fn closed_plane(request: &Request) -> Result<PlaneShear> {
+    PlaneShear::new(request.params, request.need(Input::Phi0)?, request.need(Input::S)?)
 }
 
 fn pressure_closed(request: &Request) -> Result<Evaluation> {
-    Ok(Evaluation::estimated(closed_plane(request)?.pressure, "closed form: P(S) (section Without gravity)"))
+    Ok(Evaluation::closed_form(
+        closed_plane(request)?.pressure(),
+        "closed form: P(S) (section Without gravity)",
+    ))
 }
 
 fn shear_rate_closed(request: &Request) -> Result<Evaluation> {
-    Ok(Evaluation::estimated(closed_plane(request)?.shear_rate, "closed form (section Without gravity)"))
+    Ok(Evaluation::closed_form(closed_plane(request)?.shear_rate(), "closed form (section Without gravity)"))
 }
 
 fn friction_closed(request: &Request) -> Result<Evaluation> {
-    Ok(Evaluation::estimated(closed_plane(request)?.friction, "closed form: S/P (section Without gravity)"))
+    Ok(Evaluation::closed_form(
+        closed_plane(request)?.friction(),
+        "closed form: S/P (section Without gravity)",
+    ))
 }
 
 fn effective_friction<C: Closure>(closure: &C, request: &Request) -> Result<Evaluation> {

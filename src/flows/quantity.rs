@@ -142,12 +142,6 @@ impl std::fmt::Debug for Quantity {
     }
 }
 
-impl std::fmt::Display for Quantity {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.0.name)
-    }
-}
-
 impl Quantity {
     /// The CLI name (`heap-thickness`, …).
     ///

@@ -167,11 +167,3 @@ pub(crate) fn no_general_path(quantity: Quantity) -> Error {
             .to_string(),
     }
 }
-
-/// The closed form of a problem built for the paper's closure (always there).
-pub(crate) fn paper<T>(closed: Option<Result<T>>) -> Result<T> {
-    closed.ok_or_else(|| Error::Unavailable {
-        quantity: "closed form".to_string(),
-        reason: "the closure is not the paper's".to_string(),
-    })?
-}
